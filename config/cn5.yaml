@@ -1,0 +1,10 @@
+# Cooperative navigation with 5 agents and 5 landmarks (Table 1 row cn5): the authors' reward,
+# no obstacles, world-axis observations.
+seed: 0
+sim:
+  scenario: navigation
+  num_agents: 5
+  num_obstacles: 0
+  reward: authors
+  episode_limit: 25
+  frame: world

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Shared set-up: installs the Debian packages the project needs when any is missing (quiet when all
+# are there), then configures and builds with CMake (Release, incremental, -j2) into build/.
+# Sourced or run by the other scripts; run it alone to just build.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${RDH_BUILD_DIR:-$ROOT/build}"
+JOBS="${RDH_JOBS:-2}"
+
+# libopenblas0-openmp: without it LibTorch runs on the reference BLAS, about 30x slower.
+PACKAGES=(
+  build-essential cmake
+  cyclonedds-dev cyclonedds-tools
+  libeigen3-dev
+  libtorch-dev libopenblas0-openmp
+  libyaml-cpp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  status="$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)"
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  if [[ "$(id -u)" != 0 ]]; then SUDO="sudo"; fi
+  log="$(mktemp)"
+  if ! { $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq \
+         --no-install-recommends "${missing[@]}"; } >"$log" 2>&1; then
+    cat "$log" >&2
+    echo "setup: package installation failed (log above)" >&2
+    exit 1
+  fi
+  rm -f "$log"
+fi
+
+mkdir -p "$BUILD_DIR"
+log="$BUILD_DIR/build.log"
+if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
+  echo "setup: configuring (Release) in $BUILD_DIR"
+  if ! cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >"$log" 2>&1; then
+    cat "$log" >&2
+    echo "setup: cmake configure failed (log: $log)" >&2
+    exit 1
+  fi
+fi
+if ! cmake --build "$BUILD_DIR" -j "$JOBS" >"$log" 2>&1; then
+  grep -E -B2 -A12 'error|Error' "$log" | head -80 >&2 || tail -40 "$log" >&2
+  echo "setup: build failed (full log: $log)" >&2
+  exit 1
+fi

@@ -1,0 +1,25 @@
+include(GoogleTest)
+
+# One test binary per source folder (each links its folder's library); every TEST is its own ctest.
+function(rdh_test_binary name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE RDH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+rdh_test_binary(sim_tests
+  SOURCES
+    sim/env_test.cc
+    sim/navigation_test.cc
+    sim/predator_prey_test.cc
+    sim/rng_test.cc
+    sim/scripted_policy_test.cc
+    sim/world_test.cc
+  LIBS rdh_sim)
+
+rdh_test_binary(nodes_tests
+  SOURCES
+    nodes/run_config_test.cc
+  LIBS rdh_nodes)
