@@ -36,7 +36,7 @@ endif()
 #   rdh_learner -> rdh_policy                 (replay, mixers, algorithms)
 #   rdh_nodes   -> rdh_sim, rdh_learner, yaml-cpp, CycloneDDS   (the only DDS/YAML user)
 add_subdirectory(sim)
-# policy/ and learner/ join the build with their first sources.
+add_subdirectory(policy)
 add_subdirectory(nodes)
 
 if(RDH_BUILD_TESTS)

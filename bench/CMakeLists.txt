@@ -1,3 +1,7 @@
 # Benchmarks: not tests. Run them with launch_scripts/bench.sh; results are recorded in bench/*.md.
 add_executable(sim_bench sim_bench.cc)
 target_link_libraries(sim_bench PRIVATE rdh_sim benchmark::benchmark)
+
+add_executable(policy_bench policy_bench.cc)
+target_link_libraries(policy_bench PRIVATE rdh_nodes benchmark::benchmark)
+target_precompile_headers(policy_bench REUSE_FROM rdh_policy)

@@ -21,5 +21,16 @@ rdh_test_binary(sim_tests
 
 rdh_test_binary(nodes_tests
   SOURCES
+    nodes/policy_input_test.cc
     nodes/run_config_test.cc
   LIBS rdh_nodes)
+
+rdh_test_binary(policy_tests
+  SOURCES
+    policy/cem_test.cc
+    policy/rdhnet_test.cc
+    policy/weights_test.cc
+  LIBS rdh_policy rdh_nodes)
+# Test files include <torch/torch.h>: reuse the policy library's precompiled header.
+target_precompile_headers(policy_tests REUSE_FROM rdh_policy)
+target_precompile_headers(nodes_tests REUSE_FROM rdh_policy)

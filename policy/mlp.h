@@ -1,0 +1,90 @@
+#pragma once
+// The MLP networks of the baselines: the COMIX utility and per-agent critic (one split MLP), the
+// deterministic actor, and MADDPG's centralised critic.
+#include <torch/nn/modules/container/modulelist.h>
+#include <torch/nn/modules/linear.h>
+
+#include <vector>
+
+#include "policy/utility.h"
+
+namespace rdh::policy {
+
+// A plain MLP with ReLU between layers: in -> hidden... -> out.
+class MlpImpl : public torch::nn::Module {
+ public:
+  MlpImpl(int64_t in, std::vector<int64_t> hidden, int64_t out);
+  torch::Tensor forward(const torch::Tensor& x);  // [.., in] -> [.., out]
+  int64_t in_features() const { return in_; }
+  torch::nn::ModuleList& layers() { return layers_; }
+
+ private:
+  int64_t in_;
+  torch::nn::ModuleList layers_;
+};
+TORCH_MODULE(Mlp);
+
+struct MlpUtilityConfig {
+  int obs_dim = 0;     // flat observation width D, >= 1
+  int num_agents = 0;  // one-hot agent id width (COMIX utility); 0 = no id (per-agent critic)
+  int action_dim = 2;
+  std::vector<int64_t> hidden = {64, 64};
+  void Validate() const;
+};
+
+// Q([obs, one-hot id, action]); its first layer splits into an observation and an action part.
+class MlpUtilityImpl : public UtilityNet {
+ public:
+  explicit MlpUtilityImpl(MlpUtilityConfig config);
+  Encoding Encode(const ObsBatch& obs) override;  // hidden [B, 1, hidden0] (pre-activation)
+  torch::Tensor Evaluate(const Encoding& enc, const torch::Tensor& actions) override;
+  std::string Architecture() const override;
+
+ private:
+  torch::Tensor Input(const ObsBatch& obs) const;  // [B, D (+ n)]
+  MlpUtilityConfig config_;
+  torch::nn::Linear first_{nullptr};  // Linear(D + n + action_dim, hidden[0])
+  Mlp rest_{nullptr};                 // hidden[0] -> ... -> 1
+};
+TORCH_MODULE(MlpUtility);
+
+struct ActorConfig {
+  int obs_dim = 0;     // >= 1
+  int num_agents = 0;  // one-hot agent id width; 0 = none
+  int action_dim = 2;
+  std::vector<int64_t> hidden = {64, 64};
+  void Validate() const;
+};
+
+// The deterministic policy mu(o) = tanh(MLP([obs, one-hot id])) of FACMAC, MADDPG and IDDPG.
+class ActorImpl : public torch::nn::Module {
+ public:
+  explicit ActorImpl(ActorConfig config);
+  torch::Tensor forward(const ObsBatch& obs);  // -> [B, action_dim] in (-1, 1)
+  std::string Architecture() const;
+
+ private:
+  ActorConfig config_;
+  Mlp mlp_{nullptr};
+};
+TORCH_MODULE(Actor);
+
+// MADDPG's critic Q(s, a_1..a_n): [state, every agent's action] -> 64 -> 64 -> 1.
+class CentralCriticImpl : public torch::nn::Module {
+ public:
+  CentralCriticImpl(int state_dim, int num_agents, int action_dim = 2,
+                    std::vector<int64_t> hidden = {64, 64});
+  // state [B, S], actions [B, n, action_dim] -> [B]
+  torch::Tensor forward(const torch::Tensor& state, const torch::Tensor& actions);
+  std::string Architecture() const;
+
+ private:
+  int state_dim_, num_agents_, action_dim_;
+  Mlp mlp_{nullptr};
+};
+TORCH_MODULE(CentralCritic);
+
+// One-hot rows of `ids` [B] with `n` columns.
+torch::Tensor OneHot(const torch::Tensor& ids, int64_t n, const torch::TensorOptions& options);
+
+}  // namespace rdh::policy
