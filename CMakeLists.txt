@@ -37,6 +37,7 @@ endif()
 #   rdh_nodes   -> rdh_sim, rdh_learner, yaml-cpp, CycloneDDS   (the only DDS/YAML user)
 add_subdirectory(sim)
 add_subdirectory(policy)
+add_subdirectory(learner)
 add_subdirectory(nodes)
 
 if(RDH_BUILD_TESTS)

@@ -4,6 +4,8 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include "policy/allocator.h"
+
 #include "nodes/policy_input.h"
 #include "policy/cem.h"
 #include "policy/rdhnet.h"
@@ -75,4 +77,11 @@ RDH_BENCH_TASK(pp6, "predator_prey", 6);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  rdh::policy::KeepTensorMemoryInProcess();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -8,3 +8,10 @@ sim:
   reward: authors
   episode_limit: 25
   frame: world
+policy:
+  network: rdhnet       # RDHNet utility inside COMIX
+  references: random    # as the authors ran it: 1 random reference entities per forward call
+  num_references: 1
+learner:
+  algorithm: comix      # QMIX mixer, CEM targets
+  t_max: 500000         # env steps (the authors' runs: 300k-500k, up to 2M)

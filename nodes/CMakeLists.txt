@@ -1,12 +1,20 @@
-# The process layer: configuration loading, the sim <-> policy boundary and (later) the DDS nodes.
-# The only folder that sees YAML and DDS.
+# The process layer: configuration loading, the sim <-> policy boundary, the trainer and (later)
+# the DDS nodes. The only folder that sees YAML and DDS.
 add_library(rdh_nodes STATIC
+  agent_factory.cc
   policy_input.cc
+  progress.cc
   run_config.cc
+  run_folder.cc
+  trainer.cc
   yaml_section.cc
 )
 target_include_directories(rdh_nodes PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rdh_nodes PUBLIC rdh_sim rdh_policy yaml-cpp)
+target_link_libraries(rdh_nodes PUBLIC rdh_sim rdh_learner yaml-cpp)
+target_precompile_headers(rdh_nodes REUSE_FROM rdh_policy)
 
 add_executable(rdh_rollout rollout_main.cc)
 target_link_libraries(rdh_rollout PRIVATE rdh_nodes CLI11::CLI11)
+
+add_executable(rdh_train train_main.cc)
+target_link_libraries(rdh_train PRIVATE rdh_nodes CLI11::CLI11)

@@ -58,7 +58,75 @@ sim::EnvConfig ReadSim(YamlSection s, uint64_t seed) {
   return c;
 }
 
+PolicySection ReadPolicy(YamlSection s) {
+  PolicySection p;
+  const std::string net = s.Choice("network", "rdhnet", {"rdhnet", "mlp", "hpn"});
+  p.network = net == "rdhnet" ? NetworkKind::kRdhNet : net == "mlp" ? NetworkKind::kMlp : NetworkKind::kHpn;
+  const std::string refs = s.Choice("references", "random", {"all", "nearest", "random"});
+  p.references = refs == "all"       ? policy::ReferenceMode::kAll
+                 : refs == "nearest" ? policy::ReferenceMode::kNearest
+                                     : policy::ReferenceMode::kRandom;
+  p.num_references = static_cast<int>(s.Int("num_references", p.num_references, 1, 1000));
+  p.authors_compat = s.Bool("authors_compat", p.authors_compat);
+  YamlSection c = s.Child("cem");
+  p.cem.samples = static_cast<int>(c.Int("samples", p.cem.samples, 2, 100000));
+  p.cem.elites = static_cast<int>(c.Int("elites", p.cem.elites, 2, 100000));
+  if (p.cem.elites > p.cem.samples) {
+    c.Fail("elites", "must be <= policy.cem.samples (" + std::to_string(p.cem.samples) + ")",
+           std::to_string(p.cem.elites));
+  }
+  p.cem.iterations = static_cast<int>(c.Int("iterations", p.cem.iterations, 1, 1000));
+  p.cem.init_std = c.Real("init_std", p.cem.init_std, 1e-9, 1e3);
+  p.cem.explore_std = c.Real("explore_std", p.cem.explore_std, 0.0, 10.0);
+  const std::string squash = c.Choice("squash", "box", {"box", "disk"});
+  p.cem.squash = squash == "box" ? policy::CemSquash::kBox : policy::CemSquash::kDisk;
+  p.nearest_frame = c.Choice("frame", "axes", {"axes", "nearest"}) == "nearest";
+  c.RejectUnknownKeys();
+  s.RejectUnknownKeys();
+  return p;
+}
+
+LearnerSection ReadLearner(YamlSection s) {
+  LearnerSection l;
+  l.algorithm = s.Choice("algorithm", l.algorithm, {"comix", "covdn"});
+  auto& c = l.comix;
+  c.mixer = l.algorithm == "covdn" ? learner::MixerKind::kVdn : learner::MixerKind::kQmix;
+  l.batch_size = static_cast<int>(s.Int("batch_size", l.batch_size, 1, 100000));
+  l.buffer_size = static_cast<int>(s.Int("buffer_size", l.buffer_size, 1, 10000000));
+  if (l.batch_size > l.buffer_size) {
+    s.Fail("batch_size", "must be <= learner.buffer_size (" + std::to_string(l.buffer_size) + ")",
+           std::to_string(l.batch_size));
+  }
+  c.lr = s.Real("lr", c.lr, 1e-12, 10.0);
+  c.adam_eps = s.Real("adam_eps", c.adam_eps, 1e-12, 10.0);
+  c.gamma = s.Real("gamma", c.gamma, 0.0, 1.0);
+  c.grad_clip = s.Real("grad_clip", c.grad_clip, 1e-9, 1e9);
+  c.target_update = s.Choice("target_update", "soft", {"soft", "hard"}) == "soft"
+                        ? learner::TargetUpdate::kSoft
+                        : learner::TargetUpdate::kHard;
+  c.tau = s.Real("tau", c.tau, 1e-9, 1.0);
+  c.target_update_interval =
+      static_cast<int>(s.Int("target_update_interval", c.target_update_interval, 1, 100000000));
+  c.mixer_embed = static_cast<int>(s.Int("mixer_embed", c.mixer_embed, 1, 4096));
+  l.t_max = s.Int("t_max", l.t_max, 1, int64_t{1} << 40);
+  l.eval_interval = s.Int("eval_interval", l.eval_interval, 1, int64_t{1} << 40);
+  l.eval_episodes = static_cast<int>(s.Int("eval_episodes", l.eval_episodes, 0, 100000));
+  l.checkpoint_interval = s.Int("checkpoint_interval", l.checkpoint_interval, 1, int64_t{1} << 40);
+  l.threads = static_cast<int>(s.Int("threads", l.threads, 1, 256));
+  s.RejectUnknownKeys();
+  return l;
+}
+
 }  // namespace
+
+std::string_view NetworkKindName(NetworkKind k) {
+  switch (k) {
+    case NetworkKind::kRdhNet: return "rdhnet";
+    case NetworkKind::kMlp: return "mlp";
+    case NetworkKind::kHpn: return "hpn";
+  }
+  return "unknown";
+}
 
 RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source,
                          const std::vector<std::string>& overrides) {
@@ -75,6 +143,10 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
   c.source = source;
   c.seed = static_cast<uint64_t>(top.Int("seed", 0, 0, std::numeric_limits<int64_t>::max()));
   c.env = ReadSim(top.Child("sim"), c.seed);
+  c.policy = ReadPolicy(top.Child("policy"));
+  c.learner = ReadLearner(top.Child("learner"));
+  c.learner.comix.cem = c.policy.cem;
+  c.learner.comix.nearest_frame = c.policy.nearest_frame;
   top.RejectUnknownKeys();
   try {
     c.env.Validate();
@@ -116,7 +188,42 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "damping" << YAML::Value << c.env.physics.damping;
   out << YAML::Key << "contact_force" << YAML::Value << c.env.physics.contact_force;
   out << YAML::Key << "contact_margin" << YAML::Value << c.env.physics.contact_margin;
-  out << YAML::EndMap << YAML::EndMap << YAML::EndMap;
+  out << YAML::EndMap << YAML::EndMap;
+  const PolicySection& p = c.policy;
+  out << YAML::Key << "policy" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "network" << YAML::Value << std::string(NetworkKindName(p.network));
+  out << YAML::Key << "references" << YAML::Value << std::string(policy::ReferenceModeName(p.references));
+  out << YAML::Key << "num_references" << YAML::Value << p.num_references;
+  out << YAML::Key << "authors_compat" << YAML::Value << p.authors_compat;
+  out << YAML::Key << "cem" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "samples" << YAML::Value << p.cem.samples;
+  out << YAML::Key << "elites" << YAML::Value << p.cem.elites;
+  out << YAML::Key << "iterations" << YAML::Value << p.cem.iterations;
+  out << YAML::Key << "init_std" << YAML::Value << p.cem.init_std;
+  out << YAML::Key << "explore_std" << YAML::Value << p.cem.explore_std;
+  out << YAML::Key << "squash" << YAML::Value << (p.cem.squash == policy::CemSquash::kBox ? "box" : "disk");
+  out << YAML::Key << "frame" << YAML::Value << (p.nearest_frame ? "nearest" : "axes");
+  out << YAML::EndMap << YAML::EndMap;
+  const LearnerSection& l = c.learner;
+  out << YAML::Key << "learner" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "algorithm" << YAML::Value << l.algorithm;
+  out << YAML::Key << "batch_size" << YAML::Value << l.batch_size;
+  out << YAML::Key << "buffer_size" << YAML::Value << l.buffer_size;
+  out << YAML::Key << "lr" << YAML::Value << l.comix.lr;
+  out << YAML::Key << "adam_eps" << YAML::Value << l.comix.adam_eps;
+  out << YAML::Key << "gamma" << YAML::Value << l.comix.gamma;
+  out << YAML::Key << "grad_clip" << YAML::Value << l.comix.grad_clip;
+  out << YAML::Key << "target_update" << YAML::Value
+      << (l.comix.target_update == learner::TargetUpdate::kSoft ? "soft" : "hard");
+  out << YAML::Key << "tau" << YAML::Value << l.comix.tau;
+  out << YAML::Key << "target_update_interval" << YAML::Value << l.comix.target_update_interval;
+  out << YAML::Key << "mixer_embed" << YAML::Value << l.comix.mixer_embed;
+  out << YAML::Key << "t_max" << YAML::Value << l.t_max;
+  out << YAML::Key << "eval_interval" << YAML::Value << l.eval_interval;
+  out << YAML::Key << "eval_episodes" << YAML::Value << l.eval_episodes;
+  out << YAML::Key << "checkpoint_interval" << YAML::Value << l.checkpoint_interval;
+  out << YAML::Key << "threads" << YAML::Value << l.threads;
+  out << YAML::EndMap << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 

@@ -1,18 +1,49 @@
 #pragma once
 // The configuration of a run, read strictly from a YAML preset (config/*.yaml) plus --set
-// overrides. Sections: `seed`, `sim`.
+// overrides. Sections: `seed`, `sim`, `policy`, `learner`.
 #include <string>
 #include <vector>
 
+#include "learner/comix.h"
 #include "nodes/yaml_section.h"
+#include "policy/cem.h"
+#include "policy/rdhnet.h"
 #include "sim/env.h"
 
 namespace rdh::nodes {
+
+enum class NetworkKind { kRdhNet, kMlp, kHpn };
+std::string_view NetworkKindName(NetworkKind k);
+
+// The agent network and how it acts.
+struct PolicySection {
+  NetworkKind network = NetworkKind::kRdhNet;
+  policy::ReferenceMode references = policy::ReferenceMode::kRandom;  // RDHNet
+  int num_references = 3;       // K for nearest / random (RDHNet)
+  bool authors_compat = false;  // RDHNet: the authors' raw relative velocity and action ReLU
+  policy::CemConfig cem;        // acting and the learner's targets
+  bool nearest_frame = false;   // CEM draws candidates in the nearest entity's frame
+};
+
+// The training algorithm, its schedule and its outputs.
+struct LearnerSection {
+  std::string algorithm = "comix";     // comix (QMIX mixer) | covdn (sum mixer)
+  learner::ComixConfig comix;          // optimiser, gamma, targets (mixer set by the algorithm)
+  int batch_size = 32;                 // episodes per gradient step
+  int buffer_size = 5000;              // episodes kept
+  int64_t t_max = 500000;              // env steps of training
+  int64_t eval_interval = 2000;        // env steps between greedy evaluations
+  int eval_episodes = 10;              // episodes per evaluation
+  int64_t checkpoint_interval = 20000; // env steps between checkpoints (and one at the end)
+  int threads = 1;                     // torch threads
+};
 
 struct RunConfig {
   std::string source;  // the file it was read from
   uint64_t seed = 0;   // master seed of the run (the simulator's RNG is seeded from it)
   sim::EnvConfig env;
+  PolicySection policy;
+  LearnerSection learner;
 };
 
 // Throws ConfigError naming the file, key, rule and value for every mistake, before anything runs.

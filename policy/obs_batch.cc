@@ -27,6 +27,10 @@ ObsBatch ObsBatch::Index(const torch::Tensor& rows) const {
   return Map(*this, [&rows](const torch::Tensor& t) { return t.index_select(0, rows); });
 }
 
+ObsBatch ObsBatch::Rows(int64_t begin, int64_t count) const {
+  return Map(*this, [=](const torch::Tensor& t) { return t.narrow(0, begin, count); });
+}
+
 ObsBatch ObsBatch::RepeatEach(int64_t times) const {
   return Map(*this, [times](const torch::Tensor& t) { return t.repeat_interleave(times, 0); });
 }

@@ -19,6 +19,7 @@ struct ObsBatch {
 
   int64_t size() const;                       // B, from whichever field is defined
   ObsBatch Index(const torch::Tensor& rows) const;      // the rows `rows` [R] int64
+  ObsBatch Rows(int64_t begin, int64_t count) const;    // rows [begin, begin + count), views
   ObsBatch RepeatEach(int64_t times) const;             // every row `times` times in a row
   ObsBatch To(torch::Dtype dtype) const;                // float fields converted (tests in double)
 };

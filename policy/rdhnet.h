@@ -60,6 +60,7 @@ class RdhNetImpl : public UtilityNet {
   torch::Tensor References(const ObsBatch& obs);
   const RdhNetConfig& config() const { return config_; }
   at::Generator& generator() { return generator_; }
+  at::Generator* random_generator() override { return &generator_; }
 
  private:
   struct Geometry;  // per-batch directions and pair features

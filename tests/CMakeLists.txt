@@ -3,8 +3,8 @@ include(GoogleTest)
 # One test binary per source folder (each links its folder's library); every TEST is its own ctest.
 function(rdh_test_binary name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  add_executable(${name} ${ARG_SOURCES} test_main.cc)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} rdh_policy GTest::gtest)
   target_compile_definitions(${name} PRIVATE RDH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -23,6 +23,7 @@ rdh_test_binary(nodes_tests
   SOURCES
     nodes/policy_input_test.cc
     nodes/run_config_test.cc
+    nodes/trainer_test.cc
   LIBS rdh_nodes)
 
 rdh_test_binary(policy_tests
@@ -31,6 +32,14 @@ rdh_test_binary(policy_tests
     policy/rdhnet_test.cc
     policy/weights_test.cc
   LIBS rdh_policy rdh_nodes)
+rdh_test_binary(learner_tests
+  SOURCES
+    learner/comix_test.cc
+    learner/mixer_test.cc
+    learner/replay_buffer_test.cc
+  LIBS rdh_learner)
+
 # Test files include <torch/torch.h>: reuse the policy library's precompiled header.
 target_precompile_headers(policy_tests REUSE_FROM rdh_policy)
 target_precompile_headers(nodes_tests REUSE_FROM rdh_policy)
+target_precompile_headers(learner_tests REUSE_FROM rdh_policy)

@@ -51,7 +51,7 @@ TEST(RunConfigTest, UnknownKeysAreErrorsListingTheValidOnes) {
   EXPECT_EQ(ErrorOf("sim:\n  num_agent: 3\n"),
             "test.yaml: unknown key 'sim.num_agent' (valid keys of sim: scenario, num_agents, "
             "num_obstacles, reward, episode_limit, frame, physics)");
-  EXPECT_EQ(ErrorOf("simm: {}\n"), "test.yaml: unknown key 'simm' (valid keys: seed, sim)");
+  EXPECT_EQ(ErrorOf("simm: {}\n"), "test.yaml: unknown key 'simm' (valid keys: seed, sim, policy, learner)");
   // num_prey is a predator_prey parameter, not a navigation one.
   EXPECT_NE(ErrorOf("sim:\n  scenario: navigation\n  num_prey: 2\n").find("unknown key 'sim.num_prey'"),
             std::string::npos);
@@ -123,6 +123,34 @@ TEST(RunConfigTest, ResolvedYamlParsesBackToTheSameConfig) {
   EXPECT_EQ(b.env.params.num_agents, 6);
   EXPECT_EQ(b.env.params.num_prey, 2);
   EXPECT_EQ(b.env.frame, sim::ObservationFrame::kBody);
+}
+
+}  // namespace
+}  // namespace rdh::nodes
+
+namespace rdh::nodes {
+namespace {
+
+TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
+  EXPECT_EQ(ErrorOf("learner:\n  algorithm: ppo\n"),
+            "test.yaml: learner.algorithm must be one of {comix, covdn}, got 'ppo'");
+  EXPECT_EQ(ErrorOf("learner:\n  batch_size: 64\n  buffer_size: 32\n"),
+            "test.yaml: learner.batch_size must be <= learner.buffer_size (32), got 64");
+  EXPECT_EQ(ErrorOf("learner:\n  lr: -0.01\n"),
+            "test.yaml: learner.lr must be in [1e-12, 10], got '-0.01'");
+  EXPECT_NE(ErrorOf("learner:\n  learning_rate: 0.1\n").find("unknown key 'learner.learning_rate'"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("policy:\n  network: transformer\n"),
+            "test.yaml: policy.network must be one of {rdhnet, mlp, hpn}, got 'transformer'");
+  EXPECT_EQ(ErrorOf("policy:\n  cem:\n    samples: 4\n    elites: 6\n"),
+            "test.yaml: policy.cem.elites must be <= policy.cem.samples (4), got 6");
+  EXPECT_EQ(ErrorOf("learner:\n  gamma: 1.5\n"), "test.yaml: learner.gamma must be in [0, 1], got '1.5'");
+}
+
+TEST(RunConfigTest, AlgorithmChoosesTheMixer) {
+  EXPECT_EQ(ParseRunConfig("learner:\n  algorithm: covdn\n", "t").learner.comix.mixer,
+            learner::MixerKind::kVdn);
+  EXPECT_EQ(ParseRunConfig("{}", "t").learner.comix.mixer, learner::MixerKind::kQmix);
 }
 
 }  // namespace

@@ -1,0 +1,86 @@
+// Training throughput, one thread, one process: one COMIX gradient step (32 episodes x 25 steps,
+// CEM targets included) and one acting step (every agent's greedy CEM action, batched), for the
+// presets the issue names. Steady env steps/s = 25 / (25 * acting + gradient step).
+#include <benchmark/benchmark.h>
+#include <torch/torch.h>
+
+#include "policy/allocator.h"
+
+#include "learner/comix.h"
+#include "nodes/agent_factory.h"
+#include "nodes/run_config.h"
+
+namespace {
+
+using namespace rdh;
+
+struct Setup {
+  nodes::RunConfig config;
+  std::unique_ptr<sim::Env> env;
+  nodes::PolicyLayout layout;
+  learner::EpisodeSpec spec;
+};
+
+Setup Make(const std::string& preset) {
+  torch::set_num_threads(1);
+  Setup s;
+  s.config = nodes::LoadRunConfig(std::string(RDH_SOURCE_DIR) + "/config/" + preset + ".yaml");
+  s.env = std::make_unique<sim::Env>(s.config.env);
+  s.layout = nodes::MakePolicyLayout(*s.env);
+  s.spec = {s.env->num_agents(), s.config.env.episode_limit, s.env->state_dim(),
+            s.env->num_entities() - 1, s.env->flat_obs_dim(), 2};
+  return s;
+}
+
+learner::EpisodeBatch RandomBatch(const learner::EpisodeSpec& spec, int episodes) {
+  torch::manual_seed(0);
+  learner::EpisodeBatch b = learner::EpisodeBatch::Zeros(spec, episodes);
+  for (torch::Tensor* t : {&b.state, &b.entity_pos, &b.entity_vel, &b.own_vel, &b.own_pos, &b.flat}) {
+    t->normal_();
+  }
+  b.actions.uniform_(-1, 1);
+  b.reward.normal_();
+  b.filled.fill_(1);
+  return b;
+}
+
+void BM_GradientStep(benchmark::State& state, const char* preset) {
+  Setup s = Make(preset);
+  learner::Comix comix(s.config.learner.comix,
+                       nodes::MakeUtilityFactory(s.config.policy, s.layout, 0), s.spec.num_agents,
+                       s.spec.state_dim, 1);
+  const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
+  for (auto _ : state) benchmark::DoNotOptimize(comix.Train(batch).loss);
+}
+
+void BM_ActingStep(benchmark::State& state, const char* preset) {
+  Setup s = Make(preset);
+  auto net = nodes::MakeUtilityFactory(s.config.policy, s.layout, 0)();
+  nodes::ObsBatchBuilder builder(s.layout, s.env->num_agents());
+  policy::Cem cem(s.config.policy.cem, 1);
+  torch::NoGradGuard no_grad;
+  for (auto _ : state) {
+    for (int i = 0; i < s.env->num_agents(); ++i) builder.Set(i, *s.env, i);
+    benchmark::DoNotOptimize(cem.Explore(cem.Greedy(*net, builder.Batch(s.env->num_agents())).actions));
+  }
+}
+
+BENCHMARK_CAPTURE(BM_GradientStep, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStep, rdhnet_pp3_ref1, "pp3")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStep, comix_cn3, "cn3_comix")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStep, comix_pp3, "pp3_comix")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_pp3_ref1, "pp3")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, comix_cn3, "cn3_comix")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, comix_pp3, "pp3_comix")->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rdh::policy::KeepTensorMemoryInProcess();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

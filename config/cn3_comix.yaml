@@ -1,0 +1,15 @@
+# Cooperative navigation with 3 agents and 3 landmarks (Table 1 row cn3): the authors' reward,
+# COMIX baseline: the MLP utility [obs, one-hot id, action] with the QMIX mixer.
+seed: 0
+sim:
+  scenario: navigation
+  num_agents: 3
+  num_obstacles: 0
+  reward: authors
+  episode_limit: 25
+  frame: world
+policy:
+  network: mlp
+learner:
+  algorithm: comix
+  t_max: 500000

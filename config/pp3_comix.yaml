@@ -1,0 +1,15 @@
+# Predator-prey: 3 learning predators, 1 scripted prey, 2 obstacles (Table 1 row pp3 where present).
+# COMIX baseline: the MLP utility [obs, one-hot id, action] with the QMIX mixer.
+seed: 0
+sim:
+  scenario: predator_prey
+  num_agents: 3
+  num_prey: 1
+  num_obstacles: 2
+  episode_limit: 25
+  frame: world
+policy:
+  network: mlp
+learner:
+  algorithm: comix
+  t_max: 500000

@@ -1,0 +1,15 @@
+# Predator-prey: 6 learning predators, 2 scripted prey, 4 obstacles (Table 1 row pp6 where present).
+# COVDN baseline: the MLP utility with the sum (VDN) mixer.
+seed: 0
+sim:
+  scenario: predator_prey
+  num_agents: 6
+  num_prey: 2
+  num_obstacles: 4
+  episode_limit: 25
+  frame: world
+policy:
+  network: mlp
+learner:
+  algorithm: covdn
+  t_max: 500000

@@ -1,0 +1,178 @@
+#include "learner/comix.h"
+
+#include <torch/torch.h>
+
+#include <stdexcept>
+
+namespace rdh::learner {
+namespace {
+
+void Need(bool ok, const char* what, double got) {
+  if (!ok) {
+    std::ostringstream s;
+    s << what << ", got " << got;
+    throw std::invalid_argument(s.str());
+  }
+}
+
+void WriteModule(torch::serialize::OutputArchive& a, const std::string& prefix,
+                 const torch::nn::Module& m) {
+  for (const auto& p : m.named_parameters(true)) a.write(prefix + p.key(), p.value());
+  for (const auto& b : m.named_buffers(true)) a.write(prefix + b.key(), b.value(), true);
+}
+
+void ReadModule(torch::serialize::InputArchive& a, const std::string& prefix, torch::nn::Module& m) {
+  torch::NoGradGuard no_grad;
+  for (auto& p : m.named_parameters(true)) {
+    torch::Tensor t;
+    a.read(prefix + p.key(), t);
+    if (t.sizes() != p.value().sizes()) {
+      throw std::invalid_argument("checkpoint " + prefix + p.key() + " has shape " +
+                                  c10::str(t.sizes()) + ", the network " + c10::str(p.value().sizes()));
+    }
+    p.value().copy_(t);
+  }
+}
+
+}  // namespace
+
+void ComixConfig::Validate() const {
+  Need(lr > 0, "ComixConfig.lr must be > 0", lr);
+  Need(adam_eps > 0, "ComixConfig.adam_eps must be > 0", adam_eps);
+  Need(gamma >= 0 && gamma <= 1, "ComixConfig.gamma must be in [0, 1]", gamma);
+  Need(grad_clip > 0, "ComixConfig.grad_clip must be > 0", grad_clip);
+  Need(tau > 0 && tau <= 1, "ComixConfig.tau must be in (0, 1]", tau);
+  Need(target_update_interval >= 1, "ComixConfig.target_update_interval must be >= 1",
+       target_update_interval);
+  cem.Validate();
+}
+
+void CopyWeights(const torch::nn::Module& from, torch::nn::Module& to) {
+  torch::NoGradGuard no_grad;
+  const auto src = from.named_parameters(true);
+  for (auto& p : to.named_parameters(true)) p.value().copy_(src[p.key()]);
+  const auto src_b = from.named_buffers(true);
+  for (auto& b : to.named_buffers(true)) b.value().copy_(src_b[b.key()]);
+}
+
+void SoftUpdate(const torch::nn::Module& from, torch::nn::Module& to, double tau) {
+  torch::NoGradGuard no_grad;
+  const auto src = from.named_parameters(true);
+  for (auto& p : to.named_parameters(true)) p.value().mul_(1.0 - tau).add_(src[p.key()], tau);
+}
+
+Comix::Comix(const ComixConfig& config, const UtilityFactory& make_utility, int num_agents,
+             int state_dim, uint64_t seed)
+    : config_(config), num_agents_(num_agents), cem_(config.cem, seed) {
+  config_.Validate();
+  utility_ = make_utility();
+  target_utility_ = make_utility();
+  mixer_ = MakeMixer(config_.mixer, num_agents, state_dim, config_.mixer_embed);
+  target_mixer_ = MakeMixer(config_.mixer, num_agents, state_dim, config_.mixer_embed);
+  CopyWeights(*utility_, *target_utility_);
+  CopyWeights(*mixer_, *target_mixer_);
+  for (auto& p : utility_->parameters()) params_.push_back(p);
+  for (auto& p : mixer_->parameters()) params_.push_back(p);
+  optimizer_ = std::make_unique<torch::optim::Adam>(
+      params_, torch::optim::AdamOptions(config_.lr).eps(config_.adam_eps));
+  if (auto* g = target_utility_->random_generator()) g->set_current_seed(seed ^ 0x7a67);
+  if (auto* g = utility_->random_generator()) g->set_current_seed(seed ^ 0x0471);
+}
+
+torch::Tensor Comix::Frame(const policy::ObsBatch& obs) const {
+  return config_.nearest_frame ? policy::NearestEntityFrame(obs) : torch::Tensor();
+}
+
+torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
+  torch::NoGradGuard no_grad;
+  const int64_t b = batch.size(), t = batch.reward.size(1), n = num_agents_;
+  // a*_{t+1} = CEM argmax of the target utility on the next observations, all rows at once.
+  // Blocks of rows keep the [rows x samples x hidden] candidate tensors cache-sized: one huge
+  // block was several times slower here (fresh multi-MB allocations page-fault on every call).
+  const policy::ObsBatch next = batch.Observations(1, t);  // rows (b, t, agent)
+  const int64_t rows = next.size();
+  std::vector<torch::Tensor> q_blocks;
+  for (int64_t r0 = 0; r0 < rows; r0 += kTargetBlockRows) {
+    const policy::ObsBatch block = next.Rows(r0, std::min(kTargetBlockRows, rows - r0));
+    const policy::Encoding enc = target_utility_->Encode(block);
+    q_blocks.push_back(cem_.Maximize(
+                               [&](const torch::Tensor& c) { return target_utility_->Evaluate(enc, c); },
+                               block.size(), Frame(block), nullptr, enc.hidden.scalar_type())
+                           .q);
+  }
+  const torch::Tensor q_next = torch::cat(q_blocks).view({b * t, n});
+  const torch::Tensor s_next = batch.state.narrow(1, 1, t).reshape({b * t, -1});
+  const torch::Tensor qtot_next = target_mixer_->Mix(q_next, s_next).view({b, t});
+  return batch.reward + config_.gamma * (1.0 - batch.terminal) * qtot_next;
+}
+
+TrainStats Comix::Train(const EpisodeBatch& batch) {
+  const int64_t b = batch.size(), t = batch.reward.size(1), n = num_agents_;
+  const torch::Tensor y = Targets(batch);  // [B, T]
+  // Qtot(s_t, a_t) of the actions taken, whole batch in one call per network.
+  const policy::ObsBatch now = batch.Observations(0, t);
+  const torch::Tensor actions = batch.actions.reshape({b * t * n, -1});
+  const torch::Tensor q = utility_->Forward(now, actions).view({b * t, n});
+  const torch::Tensor s = batch.state.narrow(1, 0, t).reshape({b * t, -1});
+  const torch::Tensor qtot = mixer_->Mix(q, s).view({b, t});
+  const torch::Tensor mask = batch.filled;
+  const torch::Tensor count = mask.sum().clamp_min(1.0);
+  const torch::Tensor td = (qtot - y) * mask;
+  const torch::Tensor loss = td.pow(2).sum() / count;
+  optimizer_->zero_grad();
+  loss.backward();
+  const double grad_norm = torch::nn::utils::clip_grad_norm_(params_, config_.grad_clip);
+  optimizer_->step();
+  ++steps_;
+  UpdateTargets();
+  TrainStats stats;
+  stats.loss = loss.item<double>();
+  stats.mean_q = ((qtot.detach() * mask).sum() / count).item<double>();
+  stats.grad_norm = grad_norm;
+  return stats;
+}
+
+void Comix::UpdateTargets() {
+  if (config_.target_update == TargetUpdate::kSoft) {
+    SoftUpdate(*utility_, *target_utility_, config_.tau);
+    SoftUpdate(*mixer_, *target_mixer_, config_.tau);
+  } else if (steps_ % config_.target_update_interval == 0) {
+    CopyWeights(*utility_, *target_utility_);
+    CopyWeights(*mixer_, *target_mixer_);
+  }
+}
+
+void Comix::Save(torch::serialize::OutputArchive& archive) const {
+  WriteModule(archive, "utility.", *utility_);
+  WriteModule(archive, "target_utility.", *target_utility_);
+  WriteModule(archive, "mixer.", *mixer_);
+  WriteModule(archive, "target_mixer.", *target_mixer_);
+  torch::serialize::OutputArchive opt;
+  optimizer_->save(opt);
+  archive.write("optimizer", opt);
+  archive.write("learner.steps", torch::tensor({steps_}));
+  archive.write("learner.cem_rng", const_cast<policy::Cem&>(cem_).generator().get_state());
+  if (auto* g = utility_->random_generator()) archive.write("utility.rng", g->get_state());
+  if (auto* g = target_utility_->random_generator()) archive.write("target_utility.rng", g->get_state());
+}
+
+void Comix::Load(torch::serialize::InputArchive& archive) {
+  ReadModule(archive, "utility.", *utility_);
+  ReadModule(archive, "target_utility.", *target_utility_);
+  ReadModule(archive, "mixer.", *mixer_);
+  ReadModule(archive, "target_mixer.", *target_mixer_);
+  torch::serialize::InputArchive opt;
+  archive.read("optimizer", opt);
+  optimizer_->load(opt);
+  auto read = [&archive](const std::string& key) {  // a fresh tensor per read
+    torch::Tensor t;
+    archive.read(key, t);
+    return t;
+  };
+  steps_ = read("learner.steps")[0].item<int64_t>();
+  cem_.generator().set_state(read("learner.cem_rng"));
+  if (auto* g = utility_->random_generator()) g->set_state(read("utility.rng"));
+  if (auto* g = target_utility_->random_generator()) g->set_state(read("target_utility.rng"));
+}
+
+}  // namespace rdh::learner

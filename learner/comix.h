@@ -1,0 +1,85 @@
+#pragma once
+// COMIX: per-agent utilities Q_i(o_i, a_i) with shared parameters, CEM for the maximum over
+// continuous actions, and a mixer (QMIX or VDN) trained on the masked TD error of Qtot. The whole
+// batch [episodes x time x agents] goes through each network call at once.
+#include <torch/optim/adam.h>
+
+#include <functional>
+#include <memory>
+
+#include "learner/mixer.h"
+#include "learner/replay_buffer.h"
+#include "policy/cem.h"
+#include "policy/utility.h"
+
+namespace rdh::learner {
+
+enum class TargetUpdate {
+  kSoft,  // Polyak: target <- (1 - tau) target + tau online after every gradient step (authors)
+  kHard,  // copy every target_update_interval gradient steps (the paper's "every 200")
+};
+
+struct ComixConfig {
+  double lr = 0.01;           // Adam learning rate, > 0
+  double adam_eps = 0.01;     // Adam epsilon, > 0
+  double gamma = 0.85;        // discount in [0, 1] (paper 0.99; authors' code and runs 0.85)
+  double grad_clip = 0.5;     // max global gradient norm over utility and mixer, > 0
+  TargetUpdate target_update = TargetUpdate::kSoft;
+  double tau = 0.001;         // soft update rate in (0, 1]
+  int target_update_interval = 200;  // gradient steps between hard copies, >= 1
+  MixerKind mixer = MixerKind::kQmix;
+  int mixer_embed = 64;
+  policy::CemConfig cem;      // the target's maximisation (no exploration noise)
+  bool nearest_frame = false; // draw CEM candidates in the nearest entity's frame
+  void Validate() const;      // throws std::invalid_argument
+};
+
+struct TrainStats {
+  double loss = 0;       // masked mean squared TD error
+  double mean_q = 0;     // masked mean of Qtot(s_t, a_t)
+  double grad_norm = 0;  // global gradient norm before clipping
+};
+
+using UtilityFactory = std::function<std::shared_ptr<policy::UtilityNet>()>;
+
+class Comix {
+ public:
+  Comix(const ComixConfig& config, const UtilityFactory& make_utility, int num_agents,
+        int state_dim, uint64_t seed);
+
+  // One gradient step on a batch; then the target update.
+  TrainStats Train(const EpisodeBatch& batch);
+  // y_t = r_t + gamma * (1 - terminal_t) * Qtot_target(s_{t+1}, a*_{t+1}) [B, T], a* by CEM on the
+  // target utility.
+  torch::Tensor Targets(const EpisodeBatch& batch);
+  void UpdateTargets();
+
+  policy::UtilityNet& utility() { return *utility_; }
+  policy::UtilityNet& target_utility() { return *target_utility_; }
+  MixerImpl& mixer() { return *mixer_; }
+  MixerImpl& target_mixer() { return *target_mixer_; }
+  int64_t gradient_steps() const { return steps_; }
+  const ComixConfig& config() const { return config_; }
+
+  void Save(torch::serialize::OutputArchive& archive) const;
+  void Load(torch::serialize::InputArchive& archive);
+
+ private:
+  static constexpr int64_t kTargetBlockRows = 256;  // rows per CEM block of the targets
+  torch::Tensor Frame(const policy::ObsBatch& obs) const;
+  ComixConfig config_;
+  int num_agents_;
+  std::shared_ptr<policy::UtilityNet> utility_, target_utility_;
+  std::shared_ptr<MixerImpl> mixer_, target_mixer_;
+  std::vector<torch::Tensor> params_;
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  policy::Cem cem_;
+  int64_t steps_ = 0;
+};
+
+// Copies every parameter and buffer of `from` into `to` (same architecture).
+void CopyWeights(const torch::nn::Module& from, torch::nn::Module& to);
+// to <- (1 - tau) to + tau from.
+void SoftUpdate(const torch::nn::Module& from, torch::nn::Module& to, double tau);
+
+}  // namespace rdh::learner

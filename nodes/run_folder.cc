@@ -1,0 +1,48 @@
+#include "nodes/run_folder.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace rdh::nodes {
+
+RunFolder::RunFolder(std::filesystem::path dir, bool resume) : dir_(std::move(dir)) {
+  std::filesystem::create_directories(dir_);
+  const bool had_log = std::filesystem::exists(log());
+  if (!resume && had_log) {
+    throw std::runtime_error(dir_.string() +
+                             " already holds a run (log.csv); use --resume to continue it or "
+                             "another --out");
+  }
+  log_.open(log(), std::ios::app);
+  if (!log_) throw std::runtime_error(log().string() + ": cannot open for writing");
+  if (!had_log) log_ << CsvHeader() << "\n" << std::flush;
+}
+
+std::string RunFolder::CsvHeader() {
+  return "env_steps,episodes,test_return_mean,test_return_std,train_return,loss,mean_q,grad_norm,"
+         "updates_per_s,env_steps_per_s,wall_time";
+}
+
+void RunFolder::WriteConfig(const std::string& yaml) const { WriteFileAtomically(config(), yaml); }
+
+void RunFolder::Append(const LogRow& r) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%lld,%lld,%.4f,%.4f,%.4f,%.6g,%.6g,%.6g,%.3f,%.2f,%.1f",
+                static_cast<long long>(r.env_steps), static_cast<long long>(r.episodes),
+                r.test_return_mean, r.test_return_std, r.train_return, r.loss, r.mean_q,
+                r.grad_norm, r.updates_per_s, r.env_steps_per_s, r.wall_time);
+  log_ << line << "\n" << std::flush;
+}
+
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& bytes) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out) throw std::runtime_error(tmp.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace rdh::nodes

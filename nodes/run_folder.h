@@ -1,0 +1,51 @@
+#pragma once
+// A run folder: the resolved config, the CSV log, checkpoints and the final model. The in-process
+// trainer and the DDS learner write the same layout.
+//   config.yaml     every value the run used
+//   log.csv         one row per evaluation
+//   checkpoint.pt   the latest checkpoint (written to a temporary file, then renamed)
+//   model.rdhw      the final agent network as a weights blob
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace rdh::nodes {
+
+struct LogRow {
+  int64_t env_steps = 0;
+  int64_t episodes = 0;
+  double test_return_mean = 0;
+  double test_return_std = 0;
+  double train_return = 0;  // mean over the training episodes since the previous row
+  double loss = 0;          // means over the gradient steps since the previous row
+  double mean_q = 0;
+  double grad_norm = 0;
+  double updates_per_s = 0;
+  double env_steps_per_s = 0;
+  double wall_time = 0;  // [s] since the run started (cumulative over resumes)
+};
+
+class RunFolder {
+ public:
+  // Creates the folder; `resume` keeps (and appends to) an existing log.
+  RunFolder(std::filesystem::path dir, bool resume);
+
+  const std::filesystem::path& dir() const { return dir_; }
+  std::filesystem::path checkpoint() const { return dir_ / "checkpoint.pt"; }
+  std::filesystem::path model() const { return dir_ / "model.rdhw"; }
+  std::filesystem::path config() const { return dir_ / "config.yaml"; }
+  std::filesystem::path log() const { return dir_ / "log.csv"; }
+
+  void WriteConfig(const std::string& yaml) const;
+  void Append(const LogRow& row);
+  static std::string CsvHeader();
+
+ private:
+  std::filesystem::path dir_;
+  std::ofstream log_;
+};
+
+// Writes `bytes` to `path` atomically (temporary file in the same folder, then rename).
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& bytes);
+
+}  // namespace rdh::nodes

@@ -1,0 +1,251 @@
+#include "nodes/trainer.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "nodes/agent_factory.h"
+#include "policy/weights.h"
+
+namespace rdh::nodes {
+namespace {
+
+double Now() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+learner::EpisodeSpec SpecOf(const sim::Env& env) {
+  learner::EpisodeSpec s;
+  s.num_agents = env.num_agents();
+  s.episode_limit = env.config().episode_limit;
+  s.state_dim = env.state_dim();
+  s.num_entities = env.num_entities() - 1;
+  s.flat_dim = env.flat_obs_dim();
+  return s;
+}
+
+sim::EnvConfig EvalEnvConfig(const RunConfig& c) {
+  sim::EnvConfig e = c.env;
+  e.seed = c.seed ^ 0x9e3779b97f4a7c15ULL;  // its own stream: evaluations never shift training
+  return e;
+}
+
+torch::Tensor RngTensor(const sim::Rng& rng) {
+  torch::Tensor t = torch::empty({4}, torch::TensorOptions().dtype(torch::kInt64));
+  std::memcpy(t.data_ptr(), rng.state().data(), sizeof(sim::Rng::State));
+  return t;
+}
+
+void SetRng(sim::Rng& rng, const torch::Tensor& t) {
+  sim::Rng::State s;
+  std::memcpy(s.data(), t.contiguous().data_ptr(), sizeof s);
+  rng.set_state(s);
+}
+
+learner::UtilityFactory SeededFactory(const RunConfig& c, const PolicyLayout& layout) {
+  torch::manual_seed(c.seed);  // initial weights
+  return MakeUtilityFactory(c.policy, layout, c.seed);
+}
+
+}  // namespace
+
+Trainer::Trainer(const RunConfig& config, const std::filesystem::path& out, bool resume)
+    : config_(config),
+      env_(config.env),
+      eval_env_(EvalEnvConfig(config)),
+      layout_(MakePolicyLayout(env_)),
+      builder_(layout_, env_.num_agents()),
+      buffer_(SpecOf(env_), config.learner.buffer_size, config.seed + 1),
+      comix_(config.learner.comix, SeededFactory(config, layout_), env_.num_agents(),
+             env_.state_dim(), config.seed + 2),
+      acting_(config.policy.cem, config.seed + 3),
+      episode_(learner::EpisodeBatch::Zeros(SpecOf(env_), 1)),
+      folder_(out, resume),
+      state_(env_.state_dim()),
+      actions_(env_.num_agents()) {
+  torch::set_num_threads(config_.learner.threads);
+  if (resume) {
+    LoadCheckpoint();
+  } else {
+    folder_.WriteConfig(ToYaml(config_));
+  }
+}
+
+double Trainer::PlayEpisode(sim::Env& env, bool explore, learner::EpisodeBatch* record) {
+  torch::NoGradGuard no_grad;
+  const int n = env.num_agents();
+  policy::UtilityNet& net = comix_.utility();
+  env.Reset();
+  double ret = 0;
+  auto record_obs = [&](int t) {
+    if (!record) return;
+    env.State(state_);
+    std::memcpy(record->state[0][t].data_ptr<float>(), state_.data(), state_.size() * sizeof(float));
+    const policy::ObsBatch obs = builder_.Batch(n);
+    record->entity_pos[0][t].copy_(obs.entity_pos);
+    record->entity_vel[0][t].copy_(obs.entity_vel);
+    record->own_vel[0][t].copy_(obs.own_vel);
+    record->own_pos[0][t].copy_(obs.own_pos);
+    record->flat[0][t].copy_(obs.flat);
+  };
+  for (int t = 0; !env.done(); ++t) {
+    for (int i = 0; i < n; ++i) builder_.Set(i, env, i);
+    record_obs(t);
+    const policy::ObsBatch obs = builder_.Batch(n);
+    const torch::Tensor frame =
+        config_.policy.nearest_frame ? policy::NearestEntityFrame(obs) : torch::Tensor();
+    torch::Tensor a = acting_.Greedy(net, obs, frame).actions;  // [n, 2]
+    if (explore) a = acting_.Explore(a);
+    const float* ap = a.contiguous().data_ptr<float>();
+    for (int i = 0; i < n; ++i) actions_[i] = sim::Vec2(ap[2 * i], ap[2 * i + 1]);
+    const sim::StepResult r = env.Step(actions_);
+    ret += r.reward;
+    if (record) {
+      record->actions[0][t].copy_(a.clamp(-1.0, 1.0));
+      record->reward[0][t] = r.reward;
+      record->terminal[0][t] = r.terminal ? 1.0 : 0.0;
+      record->filled[0][t] = 1.0;
+      record->version[0][t] = comix_.gradient_steps();
+    }
+  }
+  for (int i = 0; i < n; ++i) builder_.Set(i, env, i);
+  record_obs(env.config().episode_limit);
+  return ret;
+}
+
+std::pair<double, double> Trainer::Evaluate(int episodes) {
+  if (episodes <= 0) return {NAN, NAN};
+  double sum = 0, sq = 0;
+  for (int e = 0; e < episodes; ++e) {
+    const double r = PlayEpisode(eval_env_, /*explore=*/false, nullptr);
+    sum += r;
+    sq += r * r;
+  }
+  const double mean = sum / episodes;
+  return {mean, std::sqrt(std::max(0.0, sq / episodes - mean * mean))};
+}
+
+LogRow Trainer::MakeRow(double test_mean, double test_std) {
+  const double now = Now();
+  const double dt = std::max(now - row_start_, 1e-9);
+  LogRow r;
+  r.env_steps = env_steps_;
+  r.episodes = episodes_;
+  r.test_return_mean = test_mean;
+  r.test_return_std = test_std;
+  r.train_return = train_episodes_ ? train_return_sum_ / train_episodes_ : NAN;
+  r.loss = updates_ ? loss_sum_ / updates_ : NAN;
+  r.mean_q = updates_ ? q_sum_ / updates_ : NAN;
+  r.grad_norm = updates_ ? grad_sum_ / updates_ : NAN;
+  r.updates_per_s = updates_ / dt;
+  r.env_steps_per_s = row_env_steps_ / dt;
+  r.wall_time = wall_offset_ + now;
+  train_return_sum_ = loss_sum_ = q_sum_ = grad_sum_ = 0;
+  train_episodes_ = updates_ = row_env_steps_ = 0;
+  row_start_ = now;
+  return r;
+}
+
+void Trainer::Run(const std::atomic<bool>& stop, const std::function<void(const LogRow&)>& on_row,
+                  const std::function<void(int64_t)>& on_episode) {
+  const LearnerSection& l = config_.learner;
+  const double start = Now();
+  wall_offset_ -= start;  // wall_time = earlier sessions + time since this start
+  row_start_ = start;
+  while (env_steps_ < l.t_max && !stop.load()) {
+    if (env_steps_ >= next_eval_) {
+      const auto [mean, std] = Evaluate(l.eval_episodes);
+      const LogRow row = MakeRow(mean, std);
+      folder_.Append(row);
+      if (on_row) on_row(row);
+      next_eval_ += l.eval_interval;
+    }
+    const double ret = PlayEpisode(env_, /*explore=*/true, &episode_);
+    buffer_.Add(episode_);
+    env_steps_ += env_.config().episode_limit;
+    row_env_steps_ += env_.config().episode_limit;
+    ++episodes_;
+    train_return_sum_ += ret;
+    ++train_episodes_;
+    if (buffer_.size() >= l.batch_size) {
+      const learner::TrainStats s = comix_.Train(buffer_.Sample(l.batch_size));
+      loss_sum_ += s.loss;
+      q_sum_ += s.mean_q;
+      grad_sum_ += s.grad_norm;
+      ++updates_;
+    }
+    if (env_steps_ >= next_checkpoint_) {
+      SaveCheckpoint();
+      next_checkpoint_ += l.checkpoint_interval;
+    }
+    if (on_episode) on_episode(env_steps_);
+  }
+  if (env_steps_ >= l.t_max && env_steps_ >= next_eval_) {  // the final test at t_max
+    const auto [mean, std] = Evaluate(l.eval_episodes);
+    const LogRow row = MakeRow(mean, std);
+    folder_.Append(row);
+    if (on_row) on_row(row);
+    next_eval_ = env_steps_ + l.eval_interval;
+  }
+  SaveCheckpoint();
+  const std::vector<uint8_t> model =
+      policy::SaveWeights(comix_.utility(), comix_.utility().Architecture());
+  WriteFileAtomically(folder_.model(), std::string(model.begin(), model.end()));
+  wall_offset_ += Now();
+}
+
+void Trainer::SaveCheckpoint() {
+  torch::serialize::OutputArchive a;
+  comix_.Save(a);
+  buffer_.Save(a);
+  a.write("trainer.env_rng", RngTensor(env_.rng()));
+  a.write("trainer.eval_env_rng", RngTensor(eval_env_.rng()));
+  a.write("trainer.acting_rng", acting_.generator().get_state());
+  a.write("trainer.counters",
+          torch::tensor({env_steps_, episodes_, next_eval_, next_checkpoint_, train_episodes_,
+                         updates_, row_env_steps_}));
+  a.write("trainer.sums", torch::tensor({train_return_sum_, loss_sum_, q_sum_, grad_sum_,
+                                         wall_offset_ + Now()},
+                                        torch::TensorOptions().dtype(torch::kFloat64)));
+  std::ostringstream bytes;
+  a.save_to(bytes);
+  WriteFileAtomically(folder_.checkpoint(), bytes.str());
+}
+
+void Trainer::LoadCheckpoint() {
+  if (!std::filesystem::exists(folder_.checkpoint())) {
+    throw std::runtime_error(folder_.checkpoint().string() + ": no checkpoint to resume from");
+  }
+  torch::serialize::InputArchive a;
+  a.load_from(folder_.checkpoint().string());
+  comix_.Load(a);
+  buffer_.Load(a);
+  // A fresh tensor per read: reading into a defined tensor would try to resize its storage.
+  auto read = [&a](const char* key) {
+    torch::Tensor t;
+    a.read(key, t);
+    return t;
+  };
+  SetRng(env_.rng(), read("trainer.env_rng"));
+  SetRng(eval_env_.rng(), read("trainer.eval_env_rng"));
+  acting_.generator().set_state(read("trainer.acting_rng"));
+  torch::Tensor t = read("trainer.counters");
+  env_steps_ = t[0].item<int64_t>();
+  episodes_ = t[1].item<int64_t>();
+  next_eval_ = t[2].item<int64_t>();
+  next_checkpoint_ = t[3].item<int64_t>();
+  train_episodes_ = t[4].item<int64_t>();
+  updates_ = t[5].item<int64_t>();
+  row_env_steps_ = t[6].item<int64_t>();
+  t = read("trainer.sums");
+  train_return_sum_ = t[0].item<double>();
+  loss_sum_ = t[1].item<double>();
+  q_sum_ = t[2].item<double>();
+  grad_sum_ = t[3].item<double>();
+  wall_offset_ = t[4].item<double>();
+}
+
+}  // namespace rdh::nodes

@@ -1,0 +1,110 @@
+#include "nodes/trainer.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace rdh::nodes {
+namespace {
+
+std::string Read(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The columns of log.csv that must reproduce exactly (everything but the timings).
+std::vector<std::string> Deterministic(const std::filesystem::path& log) {
+  std::vector<std::string> rows;
+  std::istringstream in(Read(log));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cols;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) cols.push_back(c);
+    cols.resize(8);  // env_steps .. grad_norm
+    std::string joined;
+    for (const auto& x : cols) joined += x + ",";
+    rows.push_back(joined);
+  }
+  return rows;
+}
+
+std::filesystem::path Fresh(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("rdh_trainer_test_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+RunConfig Small(const std::string& network, int64_t t_max) {
+  return LoadRunConfig(RDH_SOURCE_DIR "/config/cn3.yaml",
+                       {"policy.network=" + network, "learner.t_max=" + std::to_string(t_max),
+                        "learner.batch_size=4", "learner.buffer_size=50",
+                        "learner.eval_interval=100", "learner.eval_episodes=2",
+                        "learner.checkpoint_interval=100", "policy.references=random",
+                        "policy.num_references=2", "seed=3"});
+}
+
+class TrainerResumeTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TrainerResumeTest, AResumedRunReproducesTheUninterruptedRun) {
+  torch::set_num_threads(1);
+  const std::string net = GetParam();
+  std::atomic<bool> stop{false};
+  const auto whole = Fresh(net + "_whole"), split = Fresh(net + "_split");
+  {
+    Trainer t(Small(net, 400), whole, false);
+    t.Run(stop);
+  }
+  {
+    Trainer t(Small(net, 200), split, false);
+    t.Run(stop);
+  }
+  {
+    Trainer t(LoadRunConfig((split / "config.yaml").string(), {"learner.t_max=400"}), split, true);
+    EXPECT_EQ(t.env_steps(), 200);
+    t.Run(stop);
+  }
+  EXPECT_EQ(Read(whole / "model.rdhw"), Read(split / "model.rdhw"));
+  std::vector<std::string> a = Deterministic(whole / "log.csv"), b = Deterministic(split / "log.csv");
+  // Every evaluation row (steps 0, 100, ..., 400) is the same, losses and test returns included.
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a, b);
+}
+
+INSTANTIATE_TEST_SUITE_P(Networks, TrainerResumeTest, ::testing::Values("mlp", "rdhnet"));
+
+TEST(TrainerTest, WritesTheRunFolder) {
+  std::atomic<bool> stop{false};
+  const auto dir = Fresh("folder");
+  Trainer t(Small("mlp", 100), dir, false);
+  t.Run(stop);
+  EXPECT_TRUE(std::filesystem::exists(dir / "config.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.pt"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "model.rdhw"));
+  const std::string log = Read(dir / "log.csv");
+  EXPECT_EQ(log.substr(0, log.find('\n')), RunFolder::CsvHeader());
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 3);  // header, step 0, step 100
+  // The resolved config loads back.
+  EXPECT_EQ(LoadRunConfig((dir / "config.yaml").string()).learner.t_max, 100);
+  // A second run into the same folder without --resume is refused.
+  EXPECT_THROW(Trainer(Small("mlp", 100), dir, false), std::runtime_error);
+}
+
+TEST(TrainerTest, StopsBetweenEpisodesAndLeavesACheckpoint) {
+  std::atomic<bool> stop{true};
+  const auto dir = Fresh("stop");
+  Trainer t(Small("mlp", 1000), dir, false);
+  t.Run(stop);
+  EXPECT_EQ(t.env_steps(), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.pt"));
+}
+
+}  // namespace
+}  // namespace rdh::nodes
