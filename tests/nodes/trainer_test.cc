@@ -108,3 +108,38 @@ TEST(TrainerTest, StopsBetweenEpisodesAndLeavesACheckpoint) {
 
 }  // namespace
 }  // namespace rdh::nodes
+
+namespace rdh::nodes {
+namespace {
+
+// COMIX on cn3 for 10k env steps (400 episodes, ~30 s on one core). Soft targets with tau 0.05:
+// with the authors' 0.001 the target network stays near its random initialisation for the first
+// ~1000 episodes and nothing is learnt at this budget. Measured over seeds 0-5 (bench/RESULTS.md):
+// untrained -102 .. -191, mean of the last three tests -70 .. -86, improvement 26 .. 105.
+TEST(TrainerLearningTest, ComixOnCn3BeatsTheUntrainedPolicy) {
+  torch::set_num_threads(1);
+  std::atomic<bool> stop{false};
+  const auto dir = Fresh("learning");
+  Trainer t(LoadRunConfig(RDH_SOURCE_DIR "/config/cn3_comix.yaml",
+                          {"learner.t_max=10000", "learner.tau=0.05", "learner.eval_interval=1000"}),
+            dir, false);
+  t.Run(stop);
+  std::vector<double> tests;
+  std::istringstream in(Read(dir / "log.csv"));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const auto c1 = line.find(','), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
+    tests.push_back(std::stod(line.substr(c2 + 1, c3 - c2 - 1)));
+  }
+  ASSERT_EQ(tests.size(), 11u);
+  const double untrained = tests.front();
+  const double trained = (tests[8] + tests[9] + tests[10]) / 3;
+  RecordProperty("untrained", std::to_string(untrained));
+  RecordProperty("trained", std::to_string(trained));
+  EXPECT_GT(trained, untrained + 15.0);
+  EXPECT_GT(trained, -95.0);
+}
+
+}  // namespace
+}  // namespace rdh::nodes
