@@ -4,7 +4,6 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-#include "policy/allocator.h"
 
 #include "nodes/policy_input.h"
 #include "policy/cem.h"
@@ -76,12 +75,3 @@ RDH_BENCH_TASK(pp3, "predator_prey", 3);
 RDH_BENCH_TASK(pp6, "predator_prey", 6);
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  rdh::policy::KeepTensorMemoryInProcess();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

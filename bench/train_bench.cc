@@ -4,7 +4,6 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-#include "policy/allocator.h"
 
 #include "learner/comix.h"
 #include "nodes/agent_factory.h"
@@ -75,12 +74,3 @@ BENCHMARK_CAPTURE(BM_ActingStep, comix_cn3, "cn3_comix")->Unit(benchmark::kMicro
 BENCHMARK_CAPTURE(BM_ActingStep, comix_pp3, "pp3_comix")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  rdh::policy::KeepTensorMemoryInProcess();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

@@ -2,6 +2,7 @@
 # the DDS nodes. The only folder that sees YAML and DDS.
 add_library(rdh_nodes STATIC
   agent_factory.cc
+  main_guard.cc
   policy_input.cc
   progress.cc
   run_config.cc

@@ -5,6 +5,7 @@
 #include <exception>
 #include <vector>
 
+#include "nodes/main_guard.h"
 #include "nodes/run_config.h"
 #include "sim/env.h"
 #include "sim/scripted_policy.h"
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("--policy", policy, "scripted or random")->check(CLI::IsMember({"scripted", "random"}));
   CLI11_PARSE(app, argc, argv);
 
-  try {
+  return rdh::nodes::RunMain([&] {
     const rdh::nodes::RunConfig config = rdh::nodes::LoadRunConfig(config_path, overrides);
     rdh::sim::Env env(config.env);
     rdh::sim::Rng policy_rng(config.seed ^ 0x5eed);
@@ -48,11 +49,5 @@ int main(int argc, char** argv) {
     }
     std::printf("mean return over %d episodes: %.3f\n", episodes, total / episodes);
     return 0;
-  } catch (const rdh::nodes::ConfigError& e) {
-    std::fprintf(stderr, "config error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "nodes/progress.h"
+#include "nodes/main_guard.h"
 #include "nodes/run_config.h"
 #include "nodes/trainer.h"
 #include "policy/allocator.h"
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
   app.add_option("--resume", resume, "continue the run in this folder from its checkpoint");
   CLI11_PARSE(app, argc, argv);
 
-  try {
+  return rdh::nodes::RunMain([&] {
     if (resume.empty() && config_path.empty()) {
       throw rdh::nodes::ConfigError("give --config PRESET (or --resume RUN_DIR)");
     }
@@ -74,11 +75,5 @@ int main(int argc, char** argv) {
     std::printf("%s at %lld env steps; run folder %s\n", g_stop ? "stopped" : "finished",
                 static_cast<long long>(trainer.env_steps()), out.c_str());
     return 0;
-  } catch (const rdh::nodes::ConfigError& e) {
-    std::fprintf(stderr, "config error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

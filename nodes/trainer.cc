@@ -99,7 +99,8 @@ double Trainer::PlayEpisode(sim::Env& env, bool explore, learner::EpisodeBatch* 
         config_.policy.nearest_frame ? policy::NearestEntityFrame(obs) : torch::Tensor();
     torch::Tensor a = acting_.Greedy(net, obs, frame).actions;  // [n, 2]
     if (explore) a = acting_.Explore(a);
-    const float* ap = a.contiguous().data_ptr<float>();
+    a = a.contiguous();  // keep the storage alive while reading it
+    const float* ap = a.data_ptr<float>();
     for (int i = 0; i < n; ++i) actions_[i] = sim::Vec2(ap[2 * i], ap[2 * i + 1]);
     const sim::StepResult r = env.Step(actions_);
     ret += r.reward;
