@@ -270,3 +270,30 @@ TEST(RdhNetTest, RejectsBadConfigsAndInputs) {
 
 }  // namespace
 }  // namespace rdh::policy
+
+namespace rdh::policy {
+namespace {
+
+TEST(BaselineTest, ActorIsBoundedAndCriticsHaveTheirInputs) {
+  torch::manual_seed(4);
+  Actor actor(ActorConfig{.obs_dim = 18, .num_agents = 3});
+  ObsBatch obs;
+  obs.flat = torch::randn({16, 18}) * 10;
+  obs.agent_id = torch::arange(16) % 3;
+  const torch::Tensor mu = actor->forward(obs);
+  EXPECT_EQ(mu.sizes(), (std::vector<int64_t>{16, 2}));
+  EXPECT_LT(mu.abs().max().item<float>(), 1.0f);
+  // The per-agent critic is the MLP utility without the agent id: Q(obs, action).
+  MlpUtility critic(MlpUtilityConfig{.obs_dim = 18, .num_agents = 0});
+  EXPECT_EQ(critic->Forward(obs, mu).sizes(), (std::vector<int64_t>{16}));
+  // MADDPG's critic sees every agent's action: changing agent 2's alone changes Q.
+  CentralCritic central(54, 3);
+  const torch::Tensor state = torch::randn({8, 54});
+  torch::Tensor actions = torch::rand({8, 3, 2}) * 2 - 1;
+  const torch::Tensor q = central->forward(state, actions);
+  actions.select(1, 2).mul_(-1);
+  EXPECT_GT((q - central->forward(state, actions)).abs().min().item<float>(), 0.0f);
+}
+
+}  // namespace
+}  // namespace rdh::policy
