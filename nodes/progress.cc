@@ -52,12 +52,11 @@ void Progress::Row(const LogRow& r) {
   std::fflush(stdout);
 }
 
-void Progress::Tick(int64_t env_steps, double test) {
+void Progress::Tick(int64_t env_steps) {
   if (!tty_) return;
   const double now = Now();
   if (now - last_draw_ < 0.5) return;
   last_draw_ = now;
-  if (std::isfinite(test)) last_test_ = test;
   std::printf("\r\033[K%s", Status(env_steps).c_str());
   std::fflush(stdout);
 }

@@ -12,7 +12,7 @@ class Progress {
  public:
   Progress(int64_t start_steps, int64_t t_max);
   void Row(const LogRow& row);                 // an evaluation: always one line
-  void Tick(int64_t env_steps, double test);   // status line, on a terminal only (rate-limited)
+  void Tick(int64_t env_steps);                // status line, on a terminal only (rate-limited)
   void Done();
 
  private:

@@ -11,18 +11,14 @@ constexpr int64_t kMaxAgents = 64;
 
 sim::EnvConfig ReadSim(YamlSection s, uint64_t seed) {
   sim::EnvConfig c;
-  std::vector<std::string> scenario_names;
-  for (const auto& info : sim::RegisteredScenarios()) scenario_names.push_back(info.name);
   c.scenario = s.String("scenario", c.scenario);
   const sim::ScenarioInfo* info = nullptr;
+  std::string known;
   for (const auto& i : sim::RegisteredScenarios()) {
     if (i.name == c.scenario) info = &i;
+    known += (known.empty() ? "" : ", ") + i.name;
   }
-  if (!info) {
-    std::string list;
-    for (const auto& n : scenario_names) list += (list.empty() ? "" : ", ") + n;
-    s.Fail("scenario", "must be one of {" + list + "}", "'" + c.scenario + "'");
-  }
+  if (!info) s.Fail("scenario", "must be one of {" + known + "}", "'" + c.scenario + "'");
   auto has_param = [info](const char* p) {
     for (const auto& q : info->params) {
       if (q == p) return true;

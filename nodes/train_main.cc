@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
     rdh::nodes::Progress progress(trainer.env_steps(), config.learner.t_max);
     trainer.Run(
         g_stop, [&](const rdh::nodes::LogRow& row) { progress.Row(row); },
-        [&](int64_t steps) { progress.Tick(steps, NAN); });
+        [&](int64_t steps) { progress.Tick(steps); });
     progress.Done();
     std::printf("%s at %lld env steps; run folder %s\n", g_stop ? "stopped" : "finished",
                 static_cast<long long>(trainer.env_steps()), out.c_str());

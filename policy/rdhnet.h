@@ -36,7 +36,7 @@ struct RdhNetConfig {
   double eps = 1e-6;                // [m] added to norms before dividing (zero vectors -> 0)
   uint64_t seed = 0;                // generator of the random references
 
-  static constexpr int kPairFeatures = 9;  // with rbf_count 3: 3 RBF + 4 sin/cos + 2 velocity
+  // RBFs + sin/cos of two angles + the relative velocity: 9 with the default 3 RBFs.
   int pair_features() const { return rbf_count + 6; }
   int num_classes() const;
   void Validate() const;  // throws std::invalid_argument
