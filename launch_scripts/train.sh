@@ -1,16 +1,129 @@
 #!/usr/bin/env bash
-# The main job: set-up, build, then training with a progress display and a run folder under runs/.
-# With no arguments it trains RDHNet on cooperative navigation with 3 agents (config/cn3.yaml).
+# The main job: set-up and build, then distributed training over DDS on this machine: the
+# simulator, one policy process per agent and the central learner, with the learner's progress
+# display. With no arguments it trains RDHNet on cooperative navigation with 3 agents.
 #   ./launch_scripts/train.sh [--config config/<preset>.yaml] [--seed N] [--out DIR]
-#                             [--set key=value ...] [--resume RUN_DIR]
-# Training currently runs in one process (simulator, agents and learner; no DDS yet).
-# Ctrl-C stops after the current episode and leaves a checkpoint to --resume from.
-set -euo pipefail
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$ROOT/launch_scripts/setup.sh"
+#                             [--set key=value ...] [--resume RUN_DIR] [--no-respawn]
+# The run folder (default runs/<preset>-<time>) gets config.yaml, log.csv, checkpoint.pt,
+# model.rdhw and logs/ (one log per process). A process that dies is restarted (the learner with
+# --resume from its checkpoint) unless --no-respawn. Ctrl-C stops every process within a few
+# seconds and leaves a checkpoint to --resume from.
+# RDH_SKIP_SETUP=1 skips the set-up and build step. For the fastest single-machine training without DDS: ./launch_scripts/train_local.sh.
+set -uo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh"
+[[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
 cd "$ROOT"
-args=("$@")
-if [[ " ${args[*]-} " != *" --config "* && " ${args[*]-} " != *" --resume "* ]]; then
-  args=(--config config/cn3.yaml "${args[@]}")
+
+config="" out="" resume="" respawn=1
+common=()   # options every process takes (--seed, --set)
+while (($#)); do
+  case "$1" in
+    --config) config="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --resume) resume="$2"; shift 2 ;;
+    --seed|--set) common+=("$1" "$2"); shift 2 ;;
+    --no-respawn) respawn=0; shift ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    *) echo "train.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+if [[ -n "$resume" ]]; then
+  [[ -z "$config$out" ]] || { echo "train.sh: --resume takes the run's own config: drop --config and --out" >&2; exit 2; }
+  out="$resume"
+  config="$resume/config.yaml"
+  learner_args=(--resume "$resume")
+  for ((i = 0; i < ${#common[@]}; i += 2)); do
+    [[ "${common[i]}" == --seed ]] && { echo "train.sh: --resume keeps the run's seed: drop --seed" >&2; exit 2; }
+    learner_args+=("${common[i]}" "${common[i+1]}")
+  done
+else
+  config="${config:-config/cn3.yaml}"
+  out="${out:-runs/$(basename "$config" .yaml)-$(date +%Y%m%d-%H%M%S)}"
+  learner_args=(--config "$config" --out "$out" "${common[@]}")
 fi
-exec "${RDH_BUILD_DIR:-$ROOT/build}/nodes/rdh_train" "${args[@]}"
+resume_args=(--resume "$out")  # a restarted learner continues from its checkpoint
+for ((i = 0; i < ${#common[@]}; i += 2)); do
+  [[ "${common[i]}" == --set ]] && resume_args+=(--set "${common[i+1]}")
+done
+# A bad config fails here, before any process starts.
+agents="$("$BIN/sim_node" --config "$config" "${common[@]}" --num-agents)" || exit 2
+mkdir -p "$out/logs"
+logs="$out/logs"
+echo "train.sh: $agents agents, simulator and learner over DDS (domain ${ROS_DOMAIN_ID:-0}); run folder $out"
+
+declare -A pid restarts ended
+start() {  # start ROLE: launches one process in the background
+  local role="$1"
+  case "$role" in
+    learner)
+      if [[ -n "${restarts[learner]:-}" && -f "$out/checkpoint.pt" ]]; then
+        "$BIN/learner_node" "${resume_args[@]}" 2>>"$logs/learner.log" &
+      else
+        "$BIN/learner_node" "${learner_args[@]}" 2>>"$logs/learner.log" &
+      fi ;;
+    sim) "$BIN/sim_node" --config "$config" "${common[@]}" >>"$logs/sim.log" 2>&1 & ;;
+    agent_*) "$BIN/agent_node" --config "$config" "${common[@]}" --agent "${role#agent_}" \
+               >>"$logs/$role.log" 2>&1 & ;;
+  esac
+  pid[$role]=$!
+}
+
+roles=(learner)
+for ((i = 0; i < agents; i++)); do roles+=("agent_$i"); done
+roles+=(sim)
+for r in "${roles[@]}"; do start "$r"; done
+
+stopping=0
+stop_all() {
+  stopping=1
+  for r in "${roles[@]}"; do kill -INT "${pid[$r]}" 2>/dev/null; done
+  local deadline=$((SECONDS + 15))
+  for r in "${roles[@]}"; do
+    while kill -0 "${pid[$r]}" 2>/dev/null && ((SECONDS < deadline)); do sleep 0.1; done
+    if kill -0 "${pid[$r]}" 2>/dev/null; then
+      echo "train.sh: $r did not stop in time; killing it" >&2
+      kill -KILL "${pid[$r]}" 2>/dev/null
+      clean=0
+    fi
+    wait "${pid[$r]}" 2>/dev/null
+  done
+}
+clean=1
+trap 'echo; echo "train.sh: stopping (signal)"; stop_all; echo "train.sh: stopped; resume with: ./launch_scripts/train.sh --resume $out"; exit $((clean ? 0 : 1))' INT TERM
+
+# Supervise: the learner finishing ends the run; a process that dies is restarted after a 2 s
+# back-off (so the others notice the loss first, and a crash loop does not spin).
+declare -A due  # role -> time (ns) of its restart
+now_ns() { date +%s%N; }
+while :; do
+  sleep 0.2 & wait $!
+  for r in "${roles[@]}"; do
+    [[ -n "${ended[$r]:-}" ]] && continue
+    if [[ -n "${due[$r]:-}" ]]; then
+      if (( $(now_ns) >= due[$r] )) && ((stopping == 0)); then
+        unset "due[$r]"
+        echo "train.sh: restarting $r (${restarts[$r]} of 5)" >&2
+        start "$r"
+      fi
+      continue
+    fi
+    kill -0 "${pid[$r]}" 2>/dev/null && continue
+    wait "${pid[$r]}"; rc=$?
+    if [[ "$r" == learner && $rc == 0 ]]; then
+      stop_all
+      echo "train.sh: finished; run folder $out (process logs in $logs)"
+      exit 0
+    fi
+    if [[ $rc == 0 ]]; then ended[$r]=1; continue; fi  # the simulator is done
+    ((stopping)) && continue
+    echo "train.sh: $r exited with status $rc (log: $logs/$r.log)" >&2
+    n=$(( ${restarts[$r]:-0} + 1 ))
+    if ((respawn == 0 || n > 5)) || [[ $rc == 2 ]]; then
+      echo "train.sh: not restarting $r; stopping the run" >&2
+      stop_all
+      exit 1
+    fi
+    restarts[$r]=$n
+    due[$r]=$(( $(now_ns) + 2000000000 ))
+  done
+done

@@ -1,5 +1,7 @@
 #include "nodes/agent_factory.h"
 
+#include <torch/torch.h>
+
 #include "policy/hpn.h"
 #include "policy/mlp.h"
 #include "policy/rdhnet.h"
@@ -32,6 +34,21 @@ learner::UtilityFactory MakeUtilityFactory(const PolicySection& p, const PolicyL
     }
   }
   throw std::logic_error("unknown network kind");
+}
+
+learner::UtilityFactory SeededUtilityFactory(const RunConfig& c, const PolicyLayout& layout) {
+  torch::manual_seed(c.seed);  // initial weights
+  return MakeUtilityFactory(c.policy, layout, c.seed);
+}
+
+learner::EpisodeSpec EpisodeSpecOf(const sim::Env& env) {
+  learner::EpisodeSpec s;
+  s.num_agents = env.num_agents();
+  s.episode_limit = env.config().episode_limit;
+  s.state_dim = env.state_dim();
+  s.num_entities = env.num_entities() - 1;
+  s.flat_dim = env.flat_obs_dim();
+  return s;
 }
 
 }  // namespace rdh::nodes

@@ -1,6 +1,7 @@
 #pragma once
 // Builds the configured agent network for a task.
 #include "learner/comix.h"
+#include "learner/replay_buffer.h"
 #include "nodes/policy_input.h"
 #include "nodes/run_config.h"
 
@@ -9,5 +10,12 @@ namespace rdh::nodes {
 // Each call returns a freshly initialised network (weights drawn from torch's global generator).
 learner::UtilityFactory MakeUtilityFactory(const PolicySection& policy, const PolicyLayout& layout,
                                            uint64_t seed);
+
+// The run's factory with torch's generator seeded from config.seed first, so the in-process
+// trainer and the DDS learner start from the same initial weights.
+learner::UtilityFactory SeededUtilityFactory(const RunConfig& config, const PolicyLayout& layout);
+
+// The replay layout of a task.
+learner::EpisodeSpec EpisodeSpecOf(const sim::Env& env);
 
 }  // namespace rdh::nodes

@@ -1,5 +1,7 @@
 #include "nodes/run_config.h"
 
+#include "nodes/dds.h"
+
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -113,6 +115,21 @@ LearnerSection ReadLearner(YamlSection s) {
   return l;
 }
 
+RuntimeSection ReadRuntime(YamlSection s) {
+  RuntimeSection r;
+  r.ns = s.String("namespace", r.ns);
+  try {
+    if (!r.ns.empty()) dds::TopicName(r.ns, "x");
+  } catch (const std::invalid_argument&) {
+    s.Fail("namespace", "letters, digits, '_' and single inner '/' only", r.ns);
+  }
+  r.step_timeout_ms = static_cast<int>(s.Int("step_timeout_ms", r.step_timeout_ms, 1, 600000));
+  r.weights_interval = static_cast<int>(s.Int("weights_interval", r.weights_interval, 1, 1000000));
+  r.max_episode_lag = static_cast<int>(s.Int("max_episode_lag", r.max_episode_lag, 0, 1000000));
+  s.RejectUnknownKeys();
+  return r;
+}
+
 }  // namespace
 
 std::string_view NetworkKindName(NetworkKind k) {
@@ -141,6 +158,7 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
   c.env = ReadSim(top.Child("sim"), c.seed);
   c.policy = ReadPolicy(top.Child("policy"));
   c.learner = ReadLearner(top.Child("learner"));
+  c.runtime = ReadRuntime(top.Child("runtime"));
   c.learner.comix.cem = c.policy.cem;
   c.learner.comix.nearest_frame = c.policy.nearest_frame;
   top.RejectUnknownKeys();
@@ -159,6 +177,12 @@ RunConfig LoadRunConfig(const std::string& path, const std::vector<std::string>&
   std::stringstream text;
   text << in.rdbuf();
   return ParseRunConfig(text.str(), path, overrides);
+}
+
+sim::EnvConfig EvaluationEnvConfig(const RunConfig& c) {
+  sim::EnvConfig e = c.env;
+  e.seed = c.seed ^ 0x9e3779b97f4a7c15ULL;
+  return e;
 }
 
 std::string ToYaml(const RunConfig& c) {
@@ -219,6 +243,13 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "eval_episodes" << YAML::Value << l.eval_episodes;
   out << YAML::Key << "checkpoint_interval" << YAML::Value << l.checkpoint_interval;
   out << YAML::Key << "threads" << YAML::Value << l.threads;
+  out << YAML::EndMap;
+  const RuntimeSection& r = c.runtime;
+  out << YAML::Key << "runtime" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "namespace" << YAML::Value << r.ns;
+  out << YAML::Key << "step_timeout_ms" << YAML::Value << r.step_timeout_ms;
+  out << YAML::Key << "weights_interval" << YAML::Value << r.weights_interval;
+  out << YAML::Key << "max_episode_lag" << YAML::Value << r.max_episode_lag;
   out << YAML::EndMap << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -38,18 +38,31 @@ struct LearnerSection {
   int threads = 1;                     // torch threads
 };
 
+// The distributed runtime (sim_node, agent_node, learner_node over DDS).
+struct RuntimeSection {
+  std::string ns;              // ROS 2 namespace of every topic: rt/<ns>/agent_0/... ("" = none)
+  int step_timeout_ms = 1000;  // how long the simulator waits for an agent's action
+  int weights_interval = 1;    // gradient steps between weight publications
+  int max_episode_lag = 1;     // training episodes the simulator may run ahead of the learner
+};
+
 struct RunConfig {
   std::string source;  // the file it was read from
   uint64_t seed = 0;   // master seed of the run (the simulator's RNG is seeded from it)
   sim::EnvConfig env;
   PolicySection policy;
   LearnerSection learner;
+  RuntimeSection runtime;
 };
 
 // Throws ConfigError naming the file, key, rule and value for every mistake, before anything runs.
 RunConfig LoadRunConfig(const std::string& path, const std::vector<std::string>& overrides = {});
 RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source,
                          const std::vector<std::string>& overrides = {});
+
+// The evaluation world: the training world's config on its own RNG stream, so evaluations never
+// shift the training episodes (the in-process trainer and the DDS simulator both use it).
+sim::EnvConfig EvaluationEnvConfig(const RunConfig& config);
 
 // The resolved configuration as YAML (every value, defaults included); parses back to the same.
 std::string ToYaml(const RunConfig& config);

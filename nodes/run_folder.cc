@@ -1,5 +1,8 @@
 #include "nodes/run_folder.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <cstdio>
 #include <stdexcept>
 
@@ -32,6 +35,26 @@ void RunFolder::Append(const LogRow& r) {
                 r.test_return_mean, r.test_return_std, r.train_return, r.loss, r.mean_q,
                 r.grad_norm, r.updates_per_s, r.env_steps_per_s, r.wall_time);
   log_ << line << "\n" << std::flush;
+}
+
+LogRow RowAccumulator::Take(int64_t total_env_steps, int64_t total_episodes, double test_mean,
+                            double test_std, double now, double wall_time) {
+  const double dt = std::max(now - start, 1e-9);
+  LogRow r;
+  r.env_steps = total_env_steps;
+  r.episodes = total_episodes;
+  r.test_return_mean = test_mean;
+  r.test_return_std = test_std;
+  r.train_return = episodes ? return_sum / episodes : NAN;
+  r.loss = updates ? loss_sum / updates : NAN;
+  r.mean_q = updates ? q_sum / updates : NAN;
+  r.grad_norm = updates ? grad_sum / updates : NAN;
+  r.updates_per_s = updates / dt;
+  r.env_steps_per_s = env_steps / dt;
+  r.wall_time = wall_time;
+  *this = RowAccumulator{};
+  start = now;
+  return r;
 }
 
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& bytes) {

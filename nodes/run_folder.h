@@ -25,6 +25,28 @@ struct LogRow {
   double wall_time = 0;  // [s] since the run started (cumulative over resumes)
 };
 
+// The sums behind one log row, since the previous row (public for checkpoints).
+struct RowAccumulator {
+  double return_sum = 0, loss_sum = 0, q_sum = 0, grad_sum = 0;
+  int64_t episodes = 0, updates = 0, env_steps = 0;
+  double start = 0;  // [s] monotonic time of the previous row
+
+  void AddEpisode(double train_return, int64_t steps) {
+    return_sum += train_return;
+    ++episodes;
+    env_steps += steps;
+  }
+  void AddUpdate(double loss, double mean_q, double grad_norm) {
+    loss_sum += loss;
+    q_sum += mean_q;
+    grad_sum += grad_norm;
+    ++updates;
+  }
+  // The row (means over what was added, rates over the time since `start`), then starts over.
+  LogRow Take(int64_t total_env_steps, int64_t total_episodes, double test_mean, double test_std,
+              double now, double wall_time);
+};
+
 class RunFolder {
  public:
   // Creates the folder; `resume` keeps (and appends to) an existing log.

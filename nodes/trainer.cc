@@ -17,22 +17,6 @@ double Now() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
-learner::EpisodeSpec SpecOf(const sim::Env& env) {
-  learner::EpisodeSpec s;
-  s.num_agents = env.num_agents();
-  s.episode_limit = env.config().episode_limit;
-  s.state_dim = env.state_dim();
-  s.num_entities = env.num_entities() - 1;
-  s.flat_dim = env.flat_obs_dim();
-  return s;
-}
-
-sim::EnvConfig EvalEnvConfig(const RunConfig& c) {
-  sim::EnvConfig e = c.env;
-  e.seed = c.seed ^ 0x9e3779b97f4a7c15ULL;  // its own stream: evaluations never shift training
-  return e;
-}
-
 torch::Tensor RngTensor(const sim::Rng& rng) {
   torch::Tensor t = torch::empty({4}, torch::TensorOptions().dtype(torch::kInt64));
   std::memcpy(t.data_ptr(), rng.state().data(), sizeof(sim::Rng::State));
@@ -45,24 +29,19 @@ void SetRng(sim::Rng& rng, const torch::Tensor& t) {
   rng.set_state(s);
 }
 
-learner::UtilityFactory SeededFactory(const RunConfig& c, const PolicyLayout& layout) {
-  torch::manual_seed(c.seed);  // initial weights
-  return MakeUtilityFactory(c.policy, layout, c.seed);
-}
-
 }  // namespace
 
 Trainer::Trainer(const RunConfig& config, const std::filesystem::path& out, bool resume)
     : config_(config),
       env_(config.env),
-      eval_env_(EvalEnvConfig(config)),
+      eval_env_(EvaluationEnvConfig(config)),
       layout_(MakePolicyLayout(env_)),
       builder_(layout_, env_.num_agents()),
-      buffer_(SpecOf(env_), config.learner.buffer_size, config.seed + 1),
-      comix_(config.learner.comix, SeededFactory(config, layout_), env_.num_agents(),
+      buffer_(EpisodeSpecOf(env_), config.learner.buffer_size, config.seed + 1),
+      comix_(config.learner.comix, SeededUtilityFactory(config, layout_), env_.num_agents(),
              env_.state_dim(), config.seed + 2),
       acting_(config.policy.cem, config.seed + 3),
-      episode_(learner::EpisodeBatch::Zeros(SpecOf(env_), 1)),
+      episode_(learner::EpisodeBatch::Zeros(EpisodeSpecOf(env_), 1)),
       folder_(out, resume),
       state_(env_.state_dim()),
       actions_(env_.num_agents()) {
@@ -131,23 +110,7 @@ std::pair<double, double> Trainer::Evaluate(int episodes) {
 
 LogRow Trainer::MakeRow(double test_mean, double test_std) {
   const double now = Now();
-  const double dt = std::max(now - row_start_, 1e-9);
-  LogRow r;
-  r.env_steps = env_steps_;
-  r.episodes = episodes_;
-  r.test_return_mean = test_mean;
-  r.test_return_std = test_std;
-  r.train_return = train_episodes_ ? train_return_sum_ / train_episodes_ : NAN;
-  r.loss = updates_ ? loss_sum_ / updates_ : NAN;
-  r.mean_q = updates_ ? q_sum_ / updates_ : NAN;
-  r.grad_norm = updates_ ? grad_sum_ / updates_ : NAN;
-  r.updates_per_s = updates_ / dt;
-  r.env_steps_per_s = row_env_steps_ / dt;
-  r.wall_time = wall_offset_ + now;
-  train_return_sum_ = loss_sum_ = q_sum_ = grad_sum_ = 0;
-  train_episodes_ = updates_ = row_env_steps_ = 0;
-  row_start_ = now;
-  return r;
+  return rows_.Take(env_steps_, episodes_, test_mean, test_std, now, wall_offset_ + now);
 }
 
 void Trainer::Run(const std::atomic<bool>& stop, const std::function<void(const LogRow&)>& on_row,
@@ -155,7 +118,7 @@ void Trainer::Run(const std::atomic<bool>& stop, const std::function<void(const 
   const LearnerSection& l = config_.learner;
   const double start = Now();
   wall_offset_ -= start;  // wall_time = earlier sessions + time since this start
-  row_start_ = start;
+  rows_.start = start;
   while (env_steps_ < l.t_max && !stop.load()) {
     if (env_steps_ >= next_eval_) {
       const auto [mean, std] = Evaluate(l.eval_episodes);
@@ -167,16 +130,11 @@ void Trainer::Run(const std::atomic<bool>& stop, const std::function<void(const 
     const double ret = PlayEpisode(env_, /*explore=*/true, &episode_);
     buffer_.Add(episode_);
     env_steps_ += env_.config().episode_limit;
-    row_env_steps_ += env_.config().episode_limit;
     ++episodes_;
-    train_return_sum_ += ret;
-    ++train_episodes_;
+    rows_.AddEpisode(ret, env_.config().episode_limit);
     if (buffer_.size() >= l.batch_size) {
       const learner::TrainStats s = comix_.Train(buffer_.Sample(l.batch_size));
-      loss_sum_ += s.loss;
-      q_sum_ += s.mean_q;
-      grad_sum_ += s.grad_norm;
-      ++updates_;
+      rows_.AddUpdate(s.loss, s.mean_q, s.grad_norm);
     }
     if (env_steps_ >= next_checkpoint_) {
       SaveCheckpoint();
@@ -206,10 +164,10 @@ void Trainer::SaveCheckpoint() {
   a.write("trainer.eval_env_rng", RngTensor(eval_env_.rng()));
   a.write("trainer.acting_rng", acting_.generator().get_state());
   a.write("trainer.counters",
-          torch::tensor({env_steps_, episodes_, next_eval_, next_checkpoint_, train_episodes_,
-                         updates_, row_env_steps_}));
-  a.write("trainer.sums", torch::tensor({train_return_sum_, loss_sum_, q_sum_, grad_sum_,
-                                         wall_offset_ + Now()},
+          torch::tensor({env_steps_, episodes_, next_eval_, next_checkpoint_, rows_.episodes,
+                         rows_.updates, rows_.env_steps}));
+  a.write("trainer.sums", torch::tensor({rows_.return_sum, rows_.loss_sum, rows_.q_sum,
+                                         rows_.grad_sum, wall_offset_ + Now()},
                                         torch::TensorOptions().dtype(torch::kFloat64)));
   std::ostringstream bytes;
   a.save_to(bytes);
@@ -238,14 +196,14 @@ void Trainer::LoadCheckpoint() {
   episodes_ = t[1].item<int64_t>();
   next_eval_ = t[2].item<int64_t>();
   next_checkpoint_ = t[3].item<int64_t>();
-  train_episodes_ = t[4].item<int64_t>();
-  updates_ = t[5].item<int64_t>();
-  row_env_steps_ = t[6].item<int64_t>();
+  rows_.episodes = t[4].item<int64_t>();
+  rows_.updates = t[5].item<int64_t>();
+  rows_.env_steps = t[6].item<int64_t>();
   t = read("trainer.sums");
-  train_return_sum_ = t[0].item<double>();
-  loss_sum_ = t[1].item<double>();
-  q_sum_ = t[2].item<double>();
-  grad_sum_ = t[3].item<double>();
+  rows_.return_sum = t[0].item<double>();
+  rows_.loss_sum = t[1].item<double>();
+  rows_.q_sum = t[2].item<double>();
+  rows_.grad_sum = t[3].item<double>();
   wall_offset_ = t[4].item<double>();
 }
 

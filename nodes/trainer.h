@@ -55,10 +55,7 @@ class Trainer {
 
   int64_t env_steps_ = 0, episodes_ = 0, next_eval_ = 0, next_checkpoint_ = 0;
   double wall_offset_ = 0;  // wall time of earlier sessions of this run
-  // Since the previous log row.
-  double train_return_sum_ = 0, loss_sum_ = 0, q_sum_ = 0, grad_sum_ = 0;
-  int64_t train_episodes_ = 0, updates_ = 0, row_env_steps_ = 0;
-  double row_start_ = 0;
+  RowAccumulator rows_;     // since the previous log row
 };
 
 }  // namespace rdh::nodes

@@ -23,6 +23,7 @@ rdh_test_binary(nodes_tests
   SOURCES
     nodes/policy_input_test.cc
     nodes/run_config_test.cc
+    nodes/runtime_test.cc
     nodes/trainer_test.cc
   LIBS rdh_nodes)
 
@@ -43,3 +44,13 @@ rdh_test_binary(learner_tests
 target_precompile_headers(policy_tests REUSE_FROM rdh_policy)
 target_precompile_headers(nodes_tests REUSE_FROM rdh_policy)
 target_precompile_headers(learner_tests REUSE_FROM rdh_policy)
+
+# The DDS runtime: real processes on loopback, each test in its own network namespace when it can
+# (root + unshare), else its own domain id and topic namespace.
+add_executable(rdh_fault dds/fault_main.cc)
+target_link_libraries(rdh_fault PRIVATE rdh_nodes)
+foreach(t train_end_to_end topic_tools faults learning)
+  add_test(NAME Dds.${t}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Dds.${t} PROPERTIES TIMEOUT 300)
+endforeach()

@@ -47,11 +47,23 @@ TEST(RunConfigTest, MissingKeysKeepTheDefaults) {
   EXPECT_DOUBLE_EQ(c.env.physics.damping, 0.25);
 }
 
+TEST(RunConfigTest, RuntimeSectionIsCheckedBeforeAnythingStarts) {
+  const RunConfig c = ParseRunConfig("runtime:\n  namespace: exp_1/robots\n  step_timeout_ms: 250\n", "t.yaml");
+  EXPECT_EQ(c.runtime.ns, "exp_1/robots");
+  EXPECT_EQ(c.runtime.step_timeout_ms, 250);
+  EXPECT_EQ(c.runtime.max_episode_lag, 1);
+  EXPECT_NE(ErrorOf("runtime:\n  namespace: a-b\n").find("runtime.namespace"), std::string::npos);
+  EXPECT_NE(ErrorOf("runtime:\n  namespace: a//b\n").find("runtime.namespace"), std::string::npos);
+  EXPECT_NE(ErrorOf("runtime:\n  step_timeout_ms: 0\n").find("runtime.step_timeout_ms"), std::string::npos);
+  EXPECT_NE(ErrorOf("runtime:\n  weights_every: 3\n").find("unknown key 'runtime.weights_every'"),
+            std::string::npos);
+}
+
 TEST(RunConfigTest, UnknownKeysAreErrorsListingTheValidOnes) {
   EXPECT_EQ(ErrorOf("sim:\n  num_agent: 3\n"),
             "test.yaml: unknown key 'sim.num_agent' (valid keys of sim: scenario, num_agents, "
             "num_obstacles, reward, episode_limit, frame, physics)");
-  EXPECT_EQ(ErrorOf("simm: {}\n"), "test.yaml: unknown key 'simm' (valid keys: seed, sim, policy, learner)");
+  EXPECT_EQ(ErrorOf("simm: {}\n"), "test.yaml: unknown key 'simm' (valid keys: seed, sim, policy, learner, runtime)");
   // num_prey is a predator_prey parameter, not a navigation one.
   EXPECT_NE(ErrorOf("sim:\n  scenario: navigation\n  num_prey: 2\n").find("unknown key 'sim.num_prey'"),
             std::string::npos);

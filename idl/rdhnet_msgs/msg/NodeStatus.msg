@@ -1,0 +1,11 @@
+# A node's heartbeat.
+string node
+string state
+uint64 policy_version
+int64 episode
+uint64 env_steps
+uint64 received
+uint64 rejected
+uint64 missed
+uint64 gradient_steps
+float64 uptime

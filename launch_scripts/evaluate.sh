@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Loads a trained model and runs greedy episodes over DDS (the simulator and one agent process
+# per agent, no learner), printing the mean return.
+#   ./launch_scripts/evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]
+# --set changes the evaluation world, e.g. --set sim.frame=body (no compass).
+set -uo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh"
+run="${1:-}"
+[[ -n "$run" && "$run" != -* ]] || { echo "usage: evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]" >&2; exit 2; }
+shift
+episodes=10 sets=()
+while (($#)); do
+  case "$1" in
+    --episodes) episodes="$2"; shift 2 ;;
+    --set) sets+=(--set "$2"); shift 2 ;;
+    *) echo "evaluate.sh: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+for f in config.yaml model.rdhw; do
+  [[ -f "$run/$f" ]] || { echo "evaluate.sh: $run/$f not found (a finished or stopped run folder has it)" >&2; exit 2; }
+done
+[[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
+config="$run/config.yaml"
+mkdir -p "$run/logs"
+agents="$("$BIN/sim_node" --config "$config" "${sets[@]}" --num-agents)" || exit 2
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done; wait "${pids[@]}" 2>/dev/null; }
+trap 'cleanup; exit 130' INT TERM
+for ((i = 0; i < agents; i++)); do
+  "$BIN/agent_node" --config "$config" "${sets[@]}" --agent "$i" --model "$run/model.rdhw" 2>>"$run/logs/evaluate_agent_$i.log" &
+  pids+=($!)
+done
+"$BIN/sim_node" --config "$config" "${sets[@]}" --evaluate "$episodes" 2>>"$run/logs/evaluate_sim.log"
+rc=$?
+cleanup
+exit $rc

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# rdh_topic with the project's DDS configuration: list | info | echo | hz | bw, like `ros2 topic`.
+#   ./launch_scripts/topic.sh list -v
+#   ./launch_scripts/topic.sh hz rt/world/state
+#   ./launch_scripts/topic.sh echo rt/agent_0/observation -n 1
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh"
+exec "$BIN/rdh_topic" "$@"

@@ -1,0 +1,97 @@
+#include "nodes/dds.h"
+
+#include <cstdlib>
+
+namespace rdh::nodes::dds {
+
+dds_entity_t Check(dds_entity_t rc, const std::string& what) {
+  if (rc < 0) throw DdsError("DDS: " + what + ": " + dds_strretcode(rc));
+  return rc;
+}
+
+std::string TopicName(const std::string& ns, const std::string& relative) {
+  std::string name = "rt/";
+  if (!ns.empty()) name += ns + "/";
+  name += relative;
+  for (size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '/';
+    if (!ok || (c == '/' && i + 1 < name.size() && name[i + 1] == '/') || name.back() == '/') {
+      throw std::invalid_argument("topic name '" + name +
+                                  "': use letters, digits, '_' and single '/' only");
+    }
+  }
+  return name;
+}
+
+uint32_t DomainFromEnvironment() {
+  const char* v = std::getenv("ROS_DOMAIN_ID");
+  if (!v || !*v) return 0;
+  char* end = nullptr;
+  const long d = std::strtol(v, &end, 10);
+  if (*end != '\0' || d < 0 || d > 232) {
+    throw std::invalid_argument(std::string("ROS_DOMAIN_ID='") + v + "': expected 0..232");
+  }
+  return static_cast<uint32_t>(d);
+}
+
+Qos::Qos(Profile profile) : qos_(dds_create_qos()) {
+  switch (profile) {
+    case Profile::kLockstep:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 8);
+      dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
+      break;
+    case Profile::kLossless:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, 0);
+      dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
+      break;
+    case Profile::kLatched:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
+      break;
+    case Profile::kSensorData:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_BEST_EFFORT, 0);
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 5);
+      dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+      break;
+  }
+}
+
+Qos::~Qos() { dds_delete_qos(qos_); }
+
+Participant::Participant(const std::string& name, uint32_t domain) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_entity_name(qos, name.c_str());
+  handle_ = dds_create_participant(domain, qos, nullptr);
+  dds_delete_qos(qos);
+  Check(handle_, "create participant '" + name + "' on domain " + std::to_string(domain) +
+                     " (is CYCLONEDDS_URI a valid config file?)");
+}
+
+Participant::~Participant() { dds_delete(handle_); }
+
+dds_entity_t Participant::Topic(const dds_topic_descriptor_t* type, const std::string& name) {
+  return Check(dds_create_topic(handle_, type, name.c_str(), nullptr, nullptr), "create topic " + name);
+}
+
+WaitSet::WaitSet(Participant& p) : handle_(Check(dds_create_waitset(p.handle()), "create waitset")) {}
+
+void WaitSet::Attach(dds_entity_t reader) {
+  const dds_entity_t cond = Check(dds_create_readcondition(reader, DDS_ANY_STATE), "read condition");
+  Check(dds_waitset_attach(handle_, cond, cond), "waitset attach");
+}
+
+bool WaitSet::Wait(std::chrono::milliseconds timeout) {
+  const dds_return_t n = dds_waitset_wait(handle_, nullptr, 0, DDS_MSECS(timeout.count()));
+  Check(n, "waitset wait");
+  return n > 0;
+}
+
+}  // namespace rdh::nodes::dds

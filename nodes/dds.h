@@ -1,0 +1,167 @@
+#pragma once
+// A thin C++ layer over Cyclone DDS's C API: RAII entities, the project's QoS profiles, ROS 2
+// topic names, typed writers and readers over the idlc-generated types, and waiting with a
+// timeout. Nothing here runs on Cyclone's threads: nodes take samples in their own loop.
+#include <dds/dds.h>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "nodes/msgs.h"
+
+namespace rdh::nodes::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws DdsError naming `what` when `rc` is a negative DDS return code; returns `rc` otherwise.
+dds_entity_t Check(dds_entity_t rc, const std::string& what);
+
+// ROS 2's mapping of a topic in a namespace: ("", "agent_0/observation") -> "rt/agent_0/observation",
+// ("exp1", "world/state") -> "rt/exp1/world/state". Throws on characters Cyclone rejects.
+std::string TopicName(const std::string& ns, const std::string& relative);
+
+// The domain every process joins: $ROS_DOMAIN_ID (as in ROS 2) or 0. Throws on a bad value.
+uint32_t DomainFromEnvironment();
+
+// The QoS of each stream (README "Topics and QoS" explains each choice).
+enum class Profile {
+  kLockstep,    // observations, actions: reliable, keep-last 8, volatile, liveliness 1 s
+  kLossless,    // transitions, evaluations: reliable, keep-all (the writer blocks, never drops)
+  kLatched,     // weights, status: reliable, transient-local, keep-last 1 per instance
+  kSensorData,  // world state, episode summaries: best effort, keep-last 5 (ROS 2 sensor data)
+};
+
+class Qos {
+ public:
+  explicit Qos(Profile profile);
+  ~Qos();
+  Qos(const Qos&) = delete;
+  Qos& operator=(const Qos&) = delete;
+  const dds_qos_t* get() const { return qos_; }
+
+ private:
+  dds_qos_t* qos_;
+};
+
+// Owns a participant and, through it, every entity created from it.
+class Participant {
+ public:
+  // `name` appears in the discovery data (`rdh_topic info`).
+  Participant(const std::string& name, uint32_t domain);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+  dds_entity_t handle() const { return handle_; }
+  dds_entity_t Topic(const dds_topic_descriptor_t* type, const std::string& name);
+
+ private:
+  dds_entity_t handle_;
+};
+
+template <typename T>
+class Writer {
+ public:
+  Writer() = default;
+  Writer(Participant& p, const std::string& topic, Profile profile) {
+    const Qos qos(profile);
+    handle_ = Check(dds_create_writer(p.handle(), p.Topic(MsgType<T>::descriptor(), topic),
+                                      qos.get(), nullptr),
+                    "create writer " + topic);
+    topic_ = topic;
+  }
+  void Write(const T& sample) const { Check(dds_write(handle_, &sample), "write " + topic_); }
+  // Readers currently matched (discovered and compatible).
+  uint32_t Matched() const {
+    dds_publication_matched_status_t s;
+    Check(dds_get_publication_matched_status(handle_, &s), "matched status " + topic_);
+    return s.current_count;
+  }
+  dds_entity_t handle() const { return handle_; }
+  const std::string& topic() const { return topic_; }
+
+ private:
+  dds_entity_t handle_ = 0;
+  std::string topic_;
+};
+
+template <typename T>
+class Reader {
+ public:
+  Reader() = default;
+  Reader(Participant& p, const std::string& topic, Profile profile) {
+    const Qos qos(profile);
+    handle_ = Check(dds_create_reader(p.handle(), p.Topic(MsgType<T>::descriptor(), topic),
+                                      qos.get(), nullptr),
+                    "create reader " + topic);
+    topic_ = topic;
+  }
+  // Takes every available sample, calling `f` on each valid one (the sample is a loan: copy what
+  // you keep). Returns the number of valid samples.
+  int Take(const std::function<void(const T&)>& f) const {
+    int taken = 0;
+    constexpr int kBatch = 32;
+    void* buf[kBatch] = {};
+    dds_sample_info_t info[kBatch];
+    for (;;) {
+      const dds_return_t n = dds_take(handle_, buf, info, kBatch, kBatch);
+      Check(n, "take " + topic_);
+      for (int i = 0; i < n; ++i) {
+        if (info[i].valid_data) {
+          f(*static_cast<const T*>(buf[i]));
+          ++taken;
+        }
+      }
+      if (n > 0) dds_return_loan(handle_, buf, n);
+      if (n < kBatch) return taken;
+    }
+  }
+  // Writers alive on this topic (liveliness): 0 once every writer died or left.
+  uint32_t AliveWriters() const {
+    dds_liveliness_changed_status_t s;
+    Check(dds_get_liveliness_changed_status(handle_, &s), "liveliness " + topic_);
+    return s.alive_count;
+  }
+  dds_entity_t handle() const { return handle_; }
+  const std::string& topic() const { return topic_; }
+
+ private:
+  dds_entity_t handle_ = 0;
+  std::string topic_;
+};
+
+// Blocks the calling thread until one of the attached readers has data or the timeout passes.
+class WaitSet {
+ public:
+  explicit WaitSet(Participant& p);
+  void Attach(dds_entity_t reader);
+  // True when something became available before `timeout`.
+  bool Wait(std::chrono::milliseconds timeout);
+
+ private:
+  dds_entity_t handle_;
+};
+
+// A sequence field that borrows `v`'s storage for a write (the vector must outlive the write).
+template <typename Seq, typename V>
+void Borrow(Seq& seq, V& v) {
+  seq._maximum = seq._length = static_cast<uint32_t>(v.size());
+  seq._buffer = v.data();
+  seq._release = false;
+}
+
+template <typename Seq>
+auto View(const Seq& seq) {
+  using E = std::remove_pointer_t<decltype(seq._buffer)>;
+  return std::span<const E>(seq._buffer, seq._length);
+}
+
+}  // namespace rdh::nodes::dds

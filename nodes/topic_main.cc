@@ -1,0 +1,447 @@
+// rdh_topic: inspect a DDS domain the way `ros2 topic` does, with no ROS 2 installation.
+//   list            every topic in the domain with its type (from discovery: any vendor's)
+//   info TOPIC      its type, and each publisher / subscriber with participant and QoS
+//   echo TOPIC      print samples of the project's types readably
+//   hz TOPIC        the publishing rate
+//   bw TOPIC        the bandwidth (serialized bytes per second)
+#include <dds/ddsi/ddsi_serdata.h>
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "nodes/cli.h"
+#include "nodes/dds.h"
+#include "nodes/main_guard.h"
+#include "nodes/runtime.h"
+#include "nodes/yaml_section.h"
+
+namespace rdh::nodes {
+namespace {
+
+// ---- discovery ---------------------------------------------------------------------------------
+
+struct Endpoint {
+  bool writer = false;
+  std::string topic, type, participant;
+  std::string reliability, durability, history;
+  bool transient_local = false, reliable = false;
+};
+
+std::string GuidKey(const dds_guid_t& g) { return std::string(reinterpret_cast<const char*>(g.v), 16); }
+
+std::string QosText(const dds_qos_t* q, Endpoint& e) {
+  dds_reliability_kind_t rel;
+  dds_duration_t blocking;
+  if (dds_qget_reliability(q, &rel, &blocking)) {
+    e.reliable = rel == DDS_RELIABILITY_RELIABLE;
+    e.reliability = e.reliable ? "reliable" : "best_effort";
+  }
+  dds_durability_kind_t dur;
+  if (dds_qget_durability(q, &dur)) {
+    e.transient_local = dur == DDS_DURABILITY_TRANSIENT_LOCAL;
+    e.durability = dur == DDS_DURABILITY_VOLATILE ? "volatile"
+                   : e.transient_local             ? "transient_local"
+                                                   : "transient/persistent";
+  }
+  dds_history_kind_t hist;
+  int32_t depth;
+  if (dds_qget_history(q, &hist, &depth)) {
+    e.history = hist == DDS_HISTORY_KEEP_ALL ? "keep_all" : "keep_last " + std::to_string(depth);
+  }
+  return e.reliability + ", " + e.durability + ", " + e.history;
+}
+
+// Everything discovered within `wait` seconds (other than this tool's own participant).
+std::vector<Endpoint> Discover(dds::Participant& p, double wait) {
+  dds_guid_t self;
+  dds::Check(dds_get_guid(p.handle(), &self), "own guid");
+  const dds_entity_t parts = dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr), "participant reader");
+  const dds_entity_t pubs = dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr), "publication reader");
+  const dds_entity_t subs = dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr), "subscription reader");
+  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(wait * 1000)));
+  constexpr int kMax = 4096;
+  std::vector<void*> buf(kMax, nullptr);
+  std::vector<dds_sample_info_t> info(kMax);
+  std::map<std::string, std::string> names;  // participant guid -> name
+  dds_return_t n = dds::Check(dds_read(parts, buf.data(), info.data(), kMax, kMax), "read participants");
+  for (int i = 0; i < n; ++i) {
+    if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE) continue;
+    const auto* s = static_cast<const dds_builtintopic_participant_t*>(buf[i]);
+    char* name = nullptr;
+    names[GuidKey(s->key)] = s->qos && dds_qget_entity_name(s->qos, &name) && name ? name : "?";
+    dds_free(name);
+  }
+  dds_return_loan(parts, buf.data(), n);
+  std::vector<Endpoint> out;
+  for (const auto& [reader, writer] : {std::pair{pubs, true}, std::pair{subs, false}}) {
+    std::fill(buf.begin(), buf.end(), nullptr);
+    n = dds::Check(dds_read(reader, buf.data(), info.data(), kMax, kMax), "read endpoints");
+    for (int i = 0; i < n; ++i) {
+      if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE) continue;
+      const auto* s = static_cast<const dds_builtintopic_endpoint_t*>(buf[i]);
+      if (GuidKey(s->participant_key) == GuidKey(self)) continue;
+      Endpoint e;
+      e.writer = writer;
+      e.topic = s->topic_name ? s->topic_name : "";
+      e.type = s->type_name ? s->type_name : "";
+      const auto it = names.find(GuidKey(s->participant_key));
+      e.participant = it != names.end() ? it->second : "?";
+      if (s->qos) QosText(s->qos, e);
+      out.push_back(e);
+    }
+    dds_return_loan(reader, buf.data(), n);
+  }
+  dds_delete(parts);
+  dds_delete(pubs);
+  dds_delete(subs);
+  return out;
+}
+
+// ---- printing the project's types ----------------------------------------------------------------
+
+struct Printer {
+  std::ostringstream out;
+  bool full = false;
+  template <typename T>
+  void Seq(const char* name, const T* data, uint32_t n) {
+    out << name << ": [";
+    const uint32_t shown = full ? n : std::min<uint32_t>(n, 8);
+    for (uint32_t i = 0; i < shown; ++i) out << (i ? ", " : "") << +data[i];
+    if (shown < n) out << ", ... (" << n << " values)";
+    out << "]\n";
+  }
+  template <typename S>
+  void Seq(const char* name, const S& s) {
+    Seq(name, s._buffer, s._length);
+  }
+  template <typename T>
+  void Field(const char* name, const T& v) {
+    out << name << ": " << +v << "\n";
+  }
+  void Field(const char* name, bool v) { out << name << ": " << (v ? "true" : "false") << "\n"; }
+  void Field(const char* name, const char* v) { out << name << ": '" << (v ? v : "") << "'\n"; }
+};
+
+void Print(Printer& p, const msg::WorldState& m) {
+  p.Field("episode", m.episode);
+  p.Field("step", m.step);
+  p.Field("test", m.test);
+  p.Field("reward", m.reward);
+  p.Field("episode_return", m.episode_return);
+  p.out << "entities:\n";
+  for (uint32_t i = 0; i < m.entities._length; ++i) {
+    const msg::Entity& e = m.entities._buffer[i];
+    p.out << "- {kind: " << +e.kind << ", x: " << e.x << ", y: " << e.y << ", vx: " << e.vx
+          << ", vy: " << e.vy << ", radius: " << e.radius << "}\n";
+  }
+}
+void Print(Printer& p, const msg::Observation& m) {
+  p.Field("episode", m.episode);
+  p.Field("step", m.step);
+  p.Field("test", m.test);
+  p.Field("agent", m.agent);
+  p.Seq("own_velocity", m.own_velocity, 2);
+  p.Seq("own_position", m.own_position);
+  p.out << "others:\n";
+  for (uint32_t i = 0; i < m.others._length; ++i) {
+    const msg::ObservedEntity& e = m.others._buffer[i];
+    p.out << "- {kind: " << +e.kind << ", x: " << e.x << ", y: " << e.y << ", vx: " << e.vx
+          << ", vy: " << e.vy << "}\n";
+  }
+  p.Seq("flat", m.flat);
+}
+void Print(Printer& p, const msg::Action& m) {
+  p.Field("agent", m.agent);
+  p.Field("episode", m.episode);
+  p.Field("step", m.step);
+  p.Field("policy_version", m.policy_version);
+  p.Seq("force", m.force, 2);
+}
+void Print(Printer& p, const msg::Transition& m) {
+  p.Field("episode", m.episode);
+  p.Field("step", m.step);
+  p.Field("last", m.last);
+  p.Seq("state", m.state);
+  p.Seq("entity_pos", m.entity_pos);
+  p.Seq("entity_vel", m.entity_vel);
+  p.Seq("own_vel", m.own_vel);
+  p.Seq("own_pos", m.own_pos);
+  p.Seq("flat", m.flat);
+  p.Seq("actions", m.actions);
+  p.Field("reward", m.reward);
+  p.Field("terminal", m.terminal);
+  p.Seq("versions", m.versions);
+  p.Seq("missed", m.missed);
+}
+void Print(Printer& p, const msg::PolicyWeights& m) {
+  p.Field("version", m.version);
+  p.Field("architecture", m.architecture);
+  p.Field("chunk", m.chunk);
+  p.Field("num_chunks", m.num_chunks);
+  p.Field("total_size", m.total_size);
+  p.Seq("data", m.data);
+}
+void Print(Printer& p, const msg::NodeStatus& m) {
+  p.Field("node", m.node);
+  p.Field("state", m.state);
+  p.Field("policy_version", m.policy_version);
+  p.Field("episode", m.episode);
+  p.Field("env_steps", m.env_steps);
+  p.Field("received", m.received);
+  p.Field("rejected", m.rejected);
+  p.Field("missed", m.missed);
+  p.Field("gradient_steps", m.gradient_steps);
+  p.Field("uptime", m.uptime);
+}
+void Print(Printer& p, const msg::EpisodeSummary& m) {
+  p.Field("episode", m.episode);
+  p.Field("test", m.test);
+  p.Field("episode_return", m.episode_return);
+  p.Field("env_steps", m.env_steps);
+  p.Field("missed_actions", m.missed_actions);
+}
+void Print(Printer& p, const msg::Evaluation& m) {
+  p.Field("env_steps", m.env_steps);
+  p.Field("episodes", m.episodes);
+  p.Field("mean", m.mean);
+  p.Field("std", m.std);
+  p.Seq("returns", m.returns);
+}
+
+struct KnownType {
+  const dds_topic_descriptor_t* descriptor;
+  std::function<std::string(const void*, bool)> print;
+};
+
+template <typename T>
+KnownType Known() {
+  return {dds::MsgType<T>::descriptor(), [](const void* sample, bool full) {
+            Printer p;
+            p.full = full;
+            Print(p, *static_cast<const T*>(sample));
+            return p.out.str();
+          }};
+}
+
+const std::map<std::string, KnownType>& KnownTypes() {
+  static const std::map<std::string, KnownType> types = [] {
+    std::map<std::string, KnownType> m;
+    auto add = [&m](KnownType k) { m.emplace(k.descriptor->m_typename, k); };
+    add(Known<msg::WorldState>());
+    add(Known<msg::Observation>());
+    add(Known<msg::Action>());
+    add(Known<msg::Transition>());
+    add(Known<msg::PolicyWeights>());
+    add(Known<msg::NodeStatus>());
+    add(Known<msg::EpisodeSummary>());
+    add(Known<msg::Evaluation>());
+    return m;
+  }();
+  return types;
+}
+
+// ---- commands ----------------------------------------------------------------------------------
+
+struct Options {
+  std::string topic;
+  double wait = 1.5;       // [s] discovery time
+  double duration = 0;     // [s] hz/bw/echo: stop after this long (0 = until Ctrl-C)
+  int count = 0;           // echo: stop after this many samples (0 = unlimited)
+  int window = 10000;      // hz: samples in the rate window
+  bool full = false;       // echo: every value of long sequences
+  bool verbose = false;    // list: types and endpoint counts
+};
+
+int List(dds::Participant& p, const Options& o) {
+  std::map<std::string, std::pair<std::set<std::string>, std::pair<int, int>>> topics;
+  for (const Endpoint& e : Discover(p, o.wait)) {
+    auto& t = topics[e.topic];
+    t.first.insert(e.type);
+    (e.writer ? t.second.first : t.second.second)++;
+  }
+  for (const auto& [name, t] : topics) {
+    std::string types;
+    for (const auto& ty : t.first) types += (types.empty() ? "" : ", ") + ty;
+    if (o.verbose) {
+      std::printf("%s [%s] %d publisher(s), %d subscriber(s)\n", name.c_str(), types.c_str(),
+                  t.second.first, t.second.second);
+    } else {
+      std::printf("%s [%s]\n", name.c_str(), types.c_str());
+    }
+  }
+  return 0;
+}
+
+int Info(dds::Participant& p, const Options& o) {
+  std::vector<Endpoint> found;
+  for (const Endpoint& e : Discover(p, o.wait)) {
+    if (e.topic == o.topic) found.push_back(e);
+  }
+  if (found.empty()) {
+    std::fprintf(stderr, "topic '%s' not found in the domain (after %.1f s)\n", o.topic.c_str(), o.wait);
+    return 1;
+  }
+  std::printf("Topic: %s\nType: %s\n", o.topic.c_str(), found[0].type.c_str());
+  for (bool writer : {true, false}) {
+    const auto count = std::count_if(found.begin(), found.end(), [&](const Endpoint& e) { return e.writer == writer; });
+    std::printf("%s count: %ld\n", writer ? "Publisher" : "Subscription", static_cast<long>(count));
+    for (const Endpoint& e : found) {
+      if (e.writer != writer) continue;
+      std::printf("  participant: %s\n    QoS: %s, %s, %s\n", e.participant.c_str(), e.reliability.c_str(),
+                  e.durability.c_str(), e.history.c_str());
+    }
+  }
+  return 0;
+}
+
+// A reader on `topic` whose QoS matches what its writers offer (transient-local when they all
+// are, so `echo` of a latched topic shows its last sample).
+dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType** known) {
+  std::vector<Endpoint> writers;
+  for (const Endpoint& e : Discover(p, o.wait)) {
+    if (e.topic == o.topic && e.writer) writers.push_back(e);
+  }
+  if (writers.empty()) {
+    throw std::runtime_error("topic '" + o.topic + "' has no publisher in the domain (after " +
+                             std::to_string(o.wait) + " s); see `rdh_topic list`");
+  }
+  const auto it = KnownTypes().find(writers[0].type);
+  if (it == KnownTypes().end()) {
+    throw std::runtime_error("topic '" + o.topic + "' has type " + writers[0].type +
+                             ", which is not one of rdhnet's (echo, hz and bw read rdhnet_msgs types)");
+  }
+  *known = &it->second;
+  const bool latched = std::all_of(writers.begin(), writers.end(), [](const Endpoint& e) { return e.transient_local && e.reliable; });
+  dds_qos_t* q = dds_create_qos();
+  if (latched) {
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  } else {
+    dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  }
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1000);
+  const dds_entity_t reader = dds::Check(
+      dds_create_reader(p.handle(), p.Topic(it->second.descriptor, o.topic), q, nullptr), "reader on " + o.topic);
+  dds_delete_qos(q);
+  return reader;
+}
+
+bool TimeUp(const Options& o, double start) {
+  return StopRequested() || (o.duration > 0 && MonotonicSeconds() - start >= o.duration);
+}
+
+int Echo(dds::Participant& p, const Options& o) {
+  const KnownType* known = nullptr;
+  const dds_entity_t reader = SubscribeTo(p, o, &known);
+  const double start = MonotonicSeconds();
+  int shown = 0;
+  void* buf[64] = {};
+  dds_sample_info_t info[64];
+  while (!TimeUp(o, start) && (o.count == 0 || shown < o.count)) {
+    const dds_return_t n = dds::Check(dds_take(reader, buf, info, 64, 64), "take");
+    for (int i = 0; i < n && (o.count == 0 || shown < o.count); ++i) {
+      if (!info[i].valid_data) continue;
+      std::printf("%s---\n", known->print(buf[i], o.full).c_str());
+      ++shown;
+    }
+    if (n > 0) dds_return_loan(reader, buf, n);
+    std::fflush(stdout);
+    if (n == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return 0;
+}
+
+// hz and bw: arrival times and serialized sizes of every sample.
+int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
+  const KnownType* known = nullptr;
+  const dds_entity_t reader = SubscribeTo(p, o, &known);
+  std::deque<std::pair<double, uint32_t>> window;  // (arrival time, bytes)
+  const double start = MonotonicSeconds();
+  double last_print = start;
+  ddsi_serdata* buf[64];
+  dds_sample_info_t info[64];
+  while (!TimeUp(o, start)) {
+    const dds_return_t n = dds::Check(dds_takecdr(reader, buf, 64, info, 0), "take");
+    const double now = MonotonicSeconds();
+    for (int i = 0; i < n; ++i) {
+      if (info[i].valid_data) {
+        window.emplace_back(now, ddsi_serdata_size(buf[i]));
+        if (static_cast<int>(window.size()) > o.window) window.pop_front();
+      }
+      ddsi_serdata_unref(buf[i]);
+    }
+    if (now - last_print >= 1.0) {
+      last_print = now;
+      if (window.size() < 2) {
+        std::printf("no new messages\n");
+      } else if (!bandwidth) {
+        const double span = window.back().first - window.front().first;
+        double mn = 1e9, mx = 0, sum = 0, sq = 0;
+        for (size_t i = 1; i < window.size(); ++i) {
+          const double d = window[i].first - window[i - 1].first;
+          mn = std::min(mn, d), mx = std::max(mx, d), sum += d, sq += d * d;
+        }
+        const double k = window.size() - 1, mean = sum / k;
+        std::printf("average rate: %.3f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n",
+                    span > 0 ? k / span : 0.0, mn, mx, std::sqrt(std::max(0.0, sq / k - mean * mean)),
+                    window.size());
+      } else {
+        const double span = window.back().first - window.front().first;
+        double bytes = 0;
+        uint32_t mn = UINT32_MAX, mx = 0;
+        for (const auto& [t, b] : window) bytes += b, mn = std::min(mn, b), mx = std::max(mx, b);
+        std::printf("%.2f KB/s from %zu messages\n\tMessage size mean: %.2f KB min: %.2f KB max: %.2f KB\n",
+                    span > 0 ? bytes / span / 1000.0 : 0.0, window.size(), bytes / window.size() / 1000.0,
+                    mn / 1000.0, mx / 1000.0);
+      }
+      std::fflush(stdout);
+    }
+    if (n == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace rdh::nodes
+
+int main(int argc, char** argv) {
+  using namespace rdh::nodes;
+  CLI::App app{"Inspect the DDS domain like `ros2 topic` (domain: $ROS_DOMAIN_ID, config: $CYCLONEDDS_URI)."};
+  app.require_subcommand(1);
+  Options o;
+  auto* list = app.add_subcommand("list", "every topic in the domain, with its type");
+  list->add_flag("-v,--verbose", o.verbose, "publisher and subscriber counts");
+  auto* info = app.add_subcommand("info", "a topic's type, publishers, subscribers and their QoS");
+  auto* echo = app.add_subcommand("echo", "print a topic's samples");
+  echo->add_option("-n,--count", o.count, "stop after this many samples");
+  echo->add_flag("--full", o.full, "print every value of long sequences");
+  auto* hz = app.add_subcommand("hz", "measure a topic's rate");
+  hz->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
+  auto* bw = app.add_subcommand("bw", "measure a topic's bandwidth");
+  bw->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
+  for (auto* c : {info, echo, hz, bw}) {
+    c->add_option("topic", o.topic, "DDS topic name, e.g. rt/world/state")->required();
+  }
+  for (auto* c : {echo, hz, bw}) c->add_option("--duration", o.duration, "stop after this many seconds");
+  for (auto* c : {list, info, echo, hz, bw}) c->add_option("--wait", o.wait, "discovery time [s]");
+  CLI11_PARSE(app, argc, argv);
+  return RunMain([&] {
+    InstallStopHandlers();
+    dds::Participant p("rdh_topic", dds::DomainFromEnvironment());
+    if (*list) return List(p, o);
+    if (*info) return Info(p, o);
+    if (*echo) return Echo(p, o);
+    if (*hz) return Rate(p, o, false);
+    return Rate(p, o, true);
+  });
+}

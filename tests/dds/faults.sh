@@ -1,0 +1,51 @@
+# The faults a user hits: an agent killed mid-run (noticed within about a second, the run goes on,
+# the restarted agent rejoins with the current weights), the learner killed (restarted with
+# --resume from its checkpoint), malformed weights and actions (rejected, counted, not applied).
+source "$(dirname "$0")/lib.sh"
+cd "$SRC"
+start_train --config config/cn3_comix.yaml "${SMALL[@]}" --set learner.t_max=1000000 \
+  --set learner.eval_interval=100000 --set learner.checkpoint_interval=500 --out "$WORK/run"
+L="$WORK/run/logs"
+check "the system runs" wait_for 60 grep -q "running" "$L/sim.log"
+check "the learner has trained" wait_for 60 test -s "$WORK/run/checkpoint.pt"
+
+# An agent killed with SIGKILL (no goodbye: only the liveliness lease can tell).
+victim=$(pgrep -f "agent_node.*runtime.namespace=$NS.*--agent 1")
+kill -KILL "$victim"
+t0=$(date +%s%N)
+check "the simulator notices the dead agent" wait_for 10 grep -q "agent_1 lost" "$L/sim.log"
+ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+echo "agent death noticed after $ms ms"
+check "noticed within 2.5 s ($ms ms)" test "$ms" -lt 2500
+check "train.sh restarts it and it rejoins" wait_for 30 at_least 2 "$L/sim.log" "agent_1 joined"
+v=$(grep "ready with weights" "$L/agent_1.log" | tail -1 | sed -n 's/.*weights v\([0-9]*\).*/\1/p')
+check "the restarted agent got the current weights (v$v), not the first" test "${v:-0}" -gt 0
+s1=$(status sim env_steps); sleep 2; s2=$(status sim env_steps)
+check "the run goes on ($s1 -> $s2 env steps)" test "$s2" -gt "$s1"
+
+# The learner killed: train.sh restarts it with --resume from its checkpoint.
+kill -KILL "$(pgrep -f "learner_node.*runtime.namespace=$NS")"
+check "the learner is restarted with --resume" wait_for 30 grep -q "^resuming:" "$WORK/train.out"
+check "it continues from its checkpoint" wait_for 30 grep -Eq "ready: .*, [1-9][0-9]* env steps so far" "$L/learner.log"
+g1=$(status learner gradient_steps); sleep 3; g2=$(status learner gradient_steps)
+check "the resumed learner trains on ($g1 -> $g2 gradient steps)" test "$g2" -gt "$g1"
+
+# Malformed weights: garbage (fails the checksum), a chunk that contradicts its header, another
+# network's weights. Each is rejected and counted; the agent keeps its weights.
+arch=$(sed -n 's/^\[agent_0\] \(.*\) on rt\/.*/\1/p' "$L/agent_0.log" | head -1)
+r0=$(status agent_0 rejected)
+"$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000000 --architecture "$arch"
+"$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000001 --architecture "$arch" --bad-size
+"$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000002 --architecture "bogus/1"
+check "agent_0 rejected the three (from $r0)" wait_for 10 bash -c "test \$(\"$TOPIC\" echo rt/$NS/agent_0/status -n 1 | sed -n 's/^rejected: //p') -ge $((r0 + 3))"
+v=$(status agent_0 policy_version)
+check "agent_0 still acts with the learner's weights (v$v)" test "$v" -lt 1000000000
+check "the rejections are logged" grep -q "rejected weights" "$L/agent_0.log"
+
+# A malformed action (NaN force) is rejected by the simulator and counted.
+q0=$(status sim rejected)
+"$FAULT" action "rt/$NS/agent_0/action" --agent 0
+check "the simulator rejected the NaN action" wait_for 10 bash -c "test \$(\"$TOPIC\" echo rt/$NS/sim/status -n 1 | sed -n 's/^rejected: //p') -gt $q0"
+check "and logged it" grep -q "rejected an action" "$L/sim.log"
+kill -INT "$TRAIN"; wait "$TRAIN"
+check "the run still ends cleanly" test -z "$(leftovers)"

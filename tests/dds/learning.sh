@@ -1,0 +1,18 @@
+# Learning over DDS matches the in-process trainer within noise: the same preset, seed and budget
+# as TrainerLearningTest (COMIX on cn3, 10k env steps, tau 0.05) must pass the same bar. The DDS
+# run is not bit-identical to the in-process one: agents draw their exploration noise from their
+# own generators and weights arrive asynchronously (at most runtime.max_episode_lag episodes old).
+source "$(dirname "$0")/lib.sh"
+cd "$SRC"
+"$SRC/launch_scripts/train.sh" --config config/cn3_comix.yaml --set "runtime.namespace=$NS" \
+  --set learner.t_max=10000 --set learner.tau=0.05 --set learner.eval_interval=1000 \
+  --out "$WORK/run" > "$WORK/train.out" 2>&1
+check "train.sh exits 0" test $? = 0
+cut -d, -f1,3 "$WORK/run/log.csv"
+tests=($(tail -n +2 "$WORK/run/log.csv" | cut -d, -f3))
+check "11 evaluations (got ${#tests[@]})" test "${#tests[@]}" = 11
+untrained=${tests[0]}
+trained=$(awk -v a="${tests[8]}" -v b="${tests[9]}" -v c="${tests[10]}" 'BEGIN { print (a + b + c) / 3 }')
+echo "untrained $untrained, trained (mean of the last 3 tests) $trained"
+check "trained beats untrained by 15" awk -v t="$trained" -v u="$untrained" 'BEGIN { exit !(t > u + 15) }'
+check "trained above -95" awk -v t="$trained" 'BEGIN { exit !(t > -95) }'

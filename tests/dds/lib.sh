@@ -1,0 +1,53 @@
+# Sourced by the DDS tests: lib.sh BUILD_DIR SOURCE_DIR. Gives each test a private network
+# namespace with only loopback when it can (root, unshare, ip), and in any case its own domain
+# id and topic namespace, a scratch folder, helpers, and a cleanup that leaves no process behind.
+set -uo pipefail
+BUILD="$1" SRC="$2"
+if [[ -z "${RDH_TEST_NETNS:-}" && "$(id -u)" == 0 ]] && command -v unshare >/dev/null && command -v ip >/dev/null; then
+  if unshare -n true 2>/dev/null; then
+    export RDH_TEST_NETNS=1
+    exec unshare -n bash -c 'ip link set lo up && exec bash "$0" "$@"' "$0" "$@"
+  fi
+fi
+NODES="$BUILD/nodes"
+FAULT="$BUILD/tests/rdh_fault"
+TOPIC="$NODES/rdh_topic"
+export CYCLONEDDS_URI="file://$SRC/config/cyclonedds.xml"
+export ROS_DOMAIN_ID=$(( (RANDOM % 200) + 10 ))
+export RDH_SKIP_SETUP=1
+NS="t$(basename "$0" .sh)_$$"
+WORK="$(mktemp -d)"
+SMALL=(--set "runtime.namespace=$NS" --set learner.batch_size=4 --set learner.eval_episodes=2)
+
+dump() {
+  for f in "$WORK"/*.out "$WORK"/run/logs/*.log; do
+    [[ -f "$f" ]] && { echo "==== $f"; tail -25 "$f"; }
+  done
+}
+fail() { echo "FAIL: $*"; dump; exit 1; }
+check() { local what="$1"; shift; if "$@"; then echo "ok: $what"; else fail "$what"; fi; }
+leftovers() { pgrep -f "runtime.namespace=$NS" || true; }
+cleanup() {
+  pkill -INT -f "runtime.namespace=$NS" 2>/dev/null
+  sleep 1
+  pkill -KILL -f "runtime.namespace=$NS" 2>/dev/null
+  rm -rf "$WORK"
+}
+trap cleanup EXIT
+# wait_for SECONDS COMMAND...: polls the command every 0.1 s; false on timeout.
+wait_for() {
+  local until=$(( $(date +%s%N) + $1 * 1000000000 )); shift
+  while (( $(date +%s%N) < until )); do "$@" && return 0; sleep 0.1; done
+  return 1
+}
+# at_least N FILE PATTERN: the file has at least N lines matching PATTERN (for wait_for).
+at_least() { test "$(grep -c -- "$3" "$2" 2>/dev/null)" -ge "$1"; }
+# A field of a latched status: status NODE FIELD
+status() { "$TOPIC" echo "rt/$NS/$1/status" -n 1 --duration 5 | sed -n "s/^$2: //p" | tr -d "'"; }
+# Starts train.sh in the background with default SIGINT handling (job control).
+start_train() {
+  set -m
+  "$SRC/launch_scripts/train.sh" "$@" > "$WORK/train.out" 2>&1 &
+  TRAIN=$!
+  set +m
+}

@@ -1,0 +1,28 @@
+# rdh_topic on a running system: list shows every topic with its ROS 2 type name; info shows the
+# endpoints and QoS; echo prints a sample; hz measures a known 50 Hz publisher.
+source "$(dirname "$0")/lib.sh"
+cd "$SRC"
+start_train "${SMALL[@]}" --set learner.t_max=1000000 --out "$WORK/run"
+check "the system runs" wait_for 60 grep -q "running" "$WORK/run/logs/sim.log"
+"$TOPIC" list > "$WORK/list.out"
+cat "$WORK/list.out"
+for t in "agent_0/observation Observation_" "agent_2/action Action_" "world/state WorldState_" \
+         "learner/transitions Transition_" "learner/policy_weights PolicyWeights_" \
+         "learner/status NodeStatus_" "sim/evaluation Evaluation_" "sim/episodes EpisodeSummary_"; do
+  set -- $t
+  check "list shows rt/$NS/$1 with its type" grep -qx "rt/$NS/$1 \[rdhnet_msgs::msg::dds_::$2\]" "$WORK/list.out"
+done
+"$TOPIC" info "rt/$NS/learner/policy_weights" > "$WORK/info.out"
+check "info: the learner publishes the weights, latched" grep -q "reliable, transient_local, keep_last 1" "$WORK/info.out"
+check "info: three agents subscribe" grep -q "Subscription count: 3" "$WORK/info.out"
+"$TOPIC" echo "rt/$NS/agent_0/observation" -n 1 > "$WORK/echo.out"
+check "echo prints an observation" grep -q "^agent: 0$" "$WORK/echo.out"
+check "an RDHNet observation carries no absolute position" grep -qx "own_position: \[\]" "$WORK/echo.out"
+"$FAULT" world "rt/$NS/probe" --rate 50 --duration 8 &
+"$TOPIC" hz "rt/$NS/probe" --duration 6 > "$WORK/hz.out"
+cat "$WORK/hz.out"
+rate=$(sed -n 's/^average rate: //p' "$WORK/hz.out" | tail -1)
+check "hz measures the 50 Hz publisher within 10% (got $rate)" awk -v r="$rate" 'BEGIN { exit !(r > 45 && r < 55) }'
+"$TOPIC" hz "rt/$NS/world/state" --duration 3 > "$WORK/hz2.out"
+check "hz measures the world state" grep -q "average rate" "$WORK/hz2.out"
+kill -INT "$TRAIN"; wait "$TRAIN"

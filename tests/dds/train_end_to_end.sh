@@ -1,0 +1,37 @@
+# The real train.sh for a small budget: every transition reaches the learner, the agents end on a
+# newer weights version than the first, the run folder is complete, and nothing is left running.
+# Then a long run stopped with SIGINT: exit 0 within seconds, a checkpoint, no process left.
+source "$(dirname "$0")/lib.sh"
+cd "$SRC"
+"$SRC/launch_scripts/train.sh" "${SMALL[@]}" --set learner.t_max=500 --set learner.eval_interval=250 \
+  --out "$WORK/run" > "$WORK/train.out" 2>&1
+rc=$?
+check "train.sh exits 0 (got $rc)" test "$rc" = 0
+sim_steps=$(sed -n 's/.*done at \([0-9]*\) env steps.*/\1/p' "$WORK/run/logs/sim.log")
+received=$(sed -n 's/.* \([0-9]*\) transitions,.*/\1/p' "$WORK/run/logs/learner.log")
+check "the simulator took 500 steps (got '$sim_steps')" test "$sim_steps" = 500
+check "the learner received every transition ($received of $sim_steps)" test "$received" = "$sim_steps"
+for i in 0 1 2; do
+  v=$(sed -n 's/.*stopped: .* weights v\([0-9]*\),.*/\1/p' "$WORK/run/logs/agent_$i.log")
+  check "agent_$i acted with a newer weights version than v0 (v$v)" test "${v:-0}" -gt 0
+done
+rows=$(($(wc -l < "$WORK/run/log.csv") - 1))
+check "log.csv has the 3 evaluations at 0, 250, 500 steps (got $rows)" test "$rows" = 3
+check "checkpoint written" test -s "$WORK/run/checkpoint.pt"
+check "model written" test -s "$WORK/run/model.rdhw"
+check "config written" test -s "$WORK/run/config.yaml"
+check "no process left after the run" test -z "$(leftovers)"
+
+start_train "${SMALL[@]}" --set learner.t_max=1000000 --set learner.eval_interval=250 --out "$WORK/run2"
+check "the long run evaluates" wait_for 60 grep -q "steps 250/" "$WORK/train.out"
+t0=$(date +%s%N)
+kill -INT "$TRAIN"
+wait "$TRAIN"
+rc=$?
+ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+echo "SIGINT to exit: $ms ms"
+check "SIGINT: train.sh exits 0 (got $rc)" test "$rc" = 0
+check "SIGINT: all stopped within 10 s ($ms ms)" test "$ms" -lt 10000
+check "SIGINT: no process left" test -z "$(leftovers)"
+check "SIGINT: checkpoint left to resume from" test -s "$WORK/run2/checkpoint.pt"
+check "SIGINT: the learner stopped cleanly" grep -q "\[learner\] stopped at" "$WORK/run2/logs/learner.log"
