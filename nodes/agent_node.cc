@@ -135,6 +135,7 @@ void AgentNode::Act(const msg::Observation& o) {
     obs_.others[j].pos = sim::Vec2(x.x, x.y);
     obs_.others[j].vel = sim::Vec2(x.vx, x.vy);
   }
+  const double start = MonotonicSeconds();
   if (o.flat._length) std::copy(o.flat._buffer, o.flat._buffer + o.flat._length, flat_.begin());
   builder_.Set(0, obs_, flat_, options_.agent);
 
@@ -154,6 +155,7 @@ void AgentNode::Act(const msg::Observation& o) {
   m.force[1] = a.data_ptr<float>()[1];
   actions_->Write(m);
   ++acted_;
+  act_seconds_ += MonotonicSeconds() - start;
 }
 
 void AgentNode::TakeObservations() {
@@ -194,9 +196,9 @@ void AgentNode::Run() {
     status_.Tick();
   }
   status_.SetState("stopping");
-  Log(options_.agent, "stopped: %llu actions, weights v%llu, %llu messages rejected",
+  Log(options_.agent, "stopped: %llu actions, weights v%llu, %llu messages rejected, %.3f ms per action",
       static_cast<unsigned long long>(acted_), static_cast<unsigned long long>(version_.value_or(0)),
-      static_cast<unsigned long long>(rejected()));
+      static_cast<unsigned long long>(rejected()), acted_ ? 1e3 * act_seconds_ / acted_ : 0.0);
 }
 
 }  // namespace rdh::nodes

@@ -250,10 +250,13 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
   uint64_t missed_before = missed_;
   const uint32_t limit = static_cast<uint32_t>(env.config().episode_limit);
   for (uint32_t t = 0; t < limit && !StopRequested(); ++t) {
+    const double t0 = MonotonicSeconds();
     for (int i = 0; i < n_; ++i) Live(i);
     for (int i = 0; i < n_; ++i) PublishObservation(env, i, t, test);
     if (!test) FillSlot(env);
+    const double t1 = MonotonicSeconds();
     CollectActions(t);
+    wait_seconds_ += MonotonicSeconds() - t1;
     const sim::StepResult r = env.Step(actions_);
     ret += r.reward;
     if (!test) {
@@ -266,6 +269,8 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
     }
     PublishWorld(env, test, r.reward, ret);
     status_.Tick();
+    step_seconds_ += MonotonicSeconds() - t0;
+    ++timed_steps_;
   }
   if (StopRequested()) return ret;
   if (!test) {
@@ -331,7 +336,15 @@ double SimNode::Run() {
   status_.SetState("running");
   Log("running: %d agents, %s", n_, train ? "training" : "evaluation");
   if (!train) {
+    wait_seconds_ = step_seconds_ = 0;
+    timed_steps_ = 0;
     Evaluate();
+    if (timed_steps_ > 0) {
+      std::printf("%lld steps: %.1f env steps/s; per step %.3f ms, of which %.3f ms waiting for the "
+                  "agents' actions\n",
+                  static_cast<long long>(timed_steps_), timed_steps_ / step_seconds_,
+                  1e3 * step_seconds_ / timed_steps_, 1e3 * wait_seconds_ / timed_steps_);
+    }
   } else {
     const LearnerSection& l = config_.learner;
     while (env_steps_ < l.t_max && !StopRequested()) {

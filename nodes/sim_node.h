@@ -84,6 +84,10 @@ class SimNode {
   int64_t last_train_episode_ = -1;
   uint64_t missed_ = 0, rejected_ = 0, stale_ = 0, received_ = 0;
   double eval_mean_ = 0;
+  // Where a step's time goes (for the closed-loop benchmark): waiting for the agents' actions
+  // (DDS round trip + their inference) and everything else (physics, publishing).
+  double wait_seconds_ = 0, step_seconds_ = 0;
+  int64_t timed_steps_ = 0;
 };
 
 }  // namespace rdh::nodes

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Closed-loop env steps per second over DDS (the simulator and one process per agent, greedy
+# RDHNet, no learner) next to the same policy and world in one process, for cn3 and cn7, and the
+# DDS round trip floor from ddsperf; all in one run on this machine.
+#   bench/dds_bench.sh [EPISODES=40]
+set -uo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$ROOT/launch_scripts/dds_env.sh"
+episodes="${1:-40}"
+export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-77}"
+work="$(mktemp -d)"
+trap 'pkill -INT -f "runtime.namespace=bench_$$" 2>/dev/null; rm -rf "$work"' EXIT
+"$ROOT/launch_scripts/setup.sh" || exit 1
+echo "machine: $(nproc) vCPU, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+for task in cn3 cn7; do
+  ns=(--set "runtime.namespace=bench_$$")
+  # A model file of the preset's network (its values do not change the cost of a step).
+  "$BIN/rdh_train" --config "$ROOT/config/$task.yaml" --set learner.t_max=25 --set learner.eval_episodes=0 \
+    --out "$work/$task" > /dev/null || exit 1
+  cfg="$work/$task/config.yaml" model="$work/$task/model.rdhw"
+  inproc=$("$BIN/rdh_rollout" --config "$cfg" --model "$model" --episodes "$episodes" | tail -1)
+  n=$("$BIN/sim_node" --config "$cfg" --num-agents)
+  pids=()
+  for ((i = 0; i < n; i++)); do
+    "$BIN/agent_node" --config "$cfg" "${ns[@]}" --agent "$i" --model "$model" 2> "$work/agent_${task}_$i.log" &
+    pids+=($!)
+  done
+  dds=$("$BIN/sim_node" --config "$cfg" "${ns[@]}" --evaluate "$episodes" 2>/dev/null | grep "env steps/s")
+  kill -INT "${pids[@]}"; wait "${pids[@]}" 2>/dev/null
+  act=$(sed -n 's/.*, \([0-9.]*\) ms per action/\1/p' "$work"/agent_"$task"_*.log | sort -n | tail -1)
+  echo "$task in-process: $inproc"
+  echo "$task over DDS ($n agent processes): $dds; slowest agent's inference $act ms per action"
+done
+echo "ddsperf round trip, 1 KiB at 100 Hz, reliable (the floor of one lockstep step):"
+ddsperf -D 6 pong > /dev/null 2>&1 &
+pong=$!
+ddsperf -D 5 ping 100Hz size 1k 2>/dev/null | grep -E "min|mean|50%|90%|99%" | tail -3
+wait "$pong" 2>/dev/null
