@@ -64,6 +64,26 @@ void BM_ActingStep(benchmark::State& state, const char* preset) {
   }
 }
 
+// The floor of the COMIX target CEM: only its 64x64 hidden layer, as one matrix product over
+// every candidate it scores (32 episodes x 25 steps x 3 agents x 64 samples x 2 iterations rows),
+// in blocks of 256 observation rows as the learner runs it. Everything else the step does
+// (the first and last layers, ReLUs, sampling, top-k, the online network, backward, Adam) comes
+// on top of this.
+void BM_ComixTargetHiddenLayerFloor(benchmark::State& state) {
+  torch::set_num_threads(1);
+  const int64_t block = 256 * 64;  // candidate rows of one block
+  const int64_t blocks = (32 * 25 * 3 + 255) / 256 * 2;  // x 2 CEM iterations
+  torch::Tensor x = torch::randn({block, 64}), w = torch::randn({64, 64}), b = torch::randn({64});
+  torch::Tensor y = torch::empty({block, 64});
+  for (auto _ : state) {
+    for (int64_t k = 0; k < blocks; ++k) torch::addmm_out(y, b, x, w);
+    benchmark::DoNotOptimize(y.data_ptr<float>());
+  }
+  state.counters["GFLOP/s"] = benchmark::Counter(
+      2e-9 * block * 64 * 64 * blocks, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ComixTargetHiddenLayerFloor)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(BM_GradientStep, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStep, rdhnet_pp3_ref1, "pp3")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStep, comix_cn3, "cn3_comix")->Unit(benchmark::kMillisecond);
