@@ -4,6 +4,7 @@
 // timeout. Nothing here runs on Cyclone's threads: nodes take samples in their own loop.
 #include <dds/dds.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -112,6 +113,7 @@ class Reader {
     void* buf[kBatch] = {};
     dds_sample_info_t info[kBatch];
     for (;;) {
+      std::fill(buf, buf + kBatch, nullptr);  // null: ask Cyclone to loan its own buffers
       const dds_return_t n = dds_take(handle_, buf, info, kBatch, kBatch);
       Check(n, "take " + topic_);
       for (int i = 0; i < n; ++i) {

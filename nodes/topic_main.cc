@@ -73,6 +73,7 @@ std::vector<Endpoint> Discover(dds::Participant& p, double wait) {
   std::vector<void*> buf(kMax, nullptr);
   std::vector<dds_sample_info_t> info(kMax);
   std::map<std::string, std::string> names;  // participant guid -> name
+  std::fill(buf.begin(), buf.end(), nullptr);  // loaned buffers
   dds_return_t n = dds::Check(dds_read(parts, buf.data(), info.data(), kMax, kMax), "read participants");
   for (int i = 0; i < n; ++i) {
     if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE) continue;
@@ -348,6 +349,7 @@ int Echo(dds::Participant& p, const Options& o) {
   void* buf[64] = {};
   dds_sample_info_t info[64];
   while (!TimeUp(o, start) && (o.count == 0 || shown < o.count)) {
+    std::fill(std::begin(buf), std::end(buf), nullptr);  // loaned buffers
     const dds_return_t n = dds::Check(dds_take(reader, buf, info, 64, 64), "take");
     for (int i = 0; i < n && (o.count == 0 || shown < o.count); ++i) {
       if (!info[i].valid_data) continue;
