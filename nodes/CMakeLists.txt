@@ -3,6 +3,7 @@
 add_library(rdh_nodes STATIC
   agent_factory.cc
   agent_node.cc
+  checkpoint.cc
   cli.cc
   dds.cc
   learner_node.cc

@@ -13,12 +13,6 @@
 namespace rdh::nodes {
 namespace {
 
-void Log(int agent, const char* fmt, auto... args) {
-  std::fprintf(stderr, "[agent_%d] ", agent);
-  std::fprintf(stderr, fmt, args...);
-  std::fprintf(stderr, "\n");
-}
-
 PolicyLayout LayoutOf(const RunConfig& c) { return MakePolicyLayout(sim::Env(c.env)); }
 
 }  // namespace
@@ -74,7 +68,7 @@ bool AgentNode::Install(uint64_t version, const std::vector<uint8_t>& blob) {
     policy::LoadWeights(*spare_, architecture_, blob);  // verifies everything before writing
   } catch (const policy::WeightsError& e) {
     assembler_.Reject(e.what());
-    Log(options_.agent, "rejected weights v%llu: %s", static_cast<unsigned long long>(version), e.what());
+    NodeLog(Topics::Agent(options_.agent), "rejected weights v%llu: %s", static_cast<unsigned long long>(version), e.what());
     return false;
   }
   std::swap(net_, spare_);  // between steps: the next observation sees the new network whole
@@ -94,7 +88,7 @@ void AgentNode::TakeWeights() {
     if (auto done = assembler_.Add(m, latest ? latest->version : version_)) latest = std::move(done);
   });
   if (assembler_.rejected() > rejected_before && !assembler_.last_error().empty()) {
-    Log(options_.agent, "rejected weights: %s", assembler_.last_error().c_str());
+    NodeLog(Topics::Agent(options_.agent), "rejected weights: %s", assembler_.last_error().c_str());
   }
   if (!latest || !Install(latest->version, latest->blob)) {
     if (assembler_.rejected() > rejected_before) UpdateStatus();
@@ -102,7 +96,7 @@ void AgentNode::TakeWeights() {
   }
   if (!actions_) {
     actions_.emplace(participant_, topics_.Action(options_.agent), dds::Profile::kLockstep);
-    Log(options_.agent, "ready with weights v%llu", static_cast<unsigned long long>(*version_));
+    NodeLog(Topics::Agent(options_.agent), "ready with weights v%llu", static_cast<unsigned long long>(*version_));
   }
   status_.SetState("ready");
   UpdateStatus();
@@ -120,7 +114,7 @@ void AgentNode::Act(const msg::Observation& o) {
   if (o.agent != static_cast<uint32_t>(options_.agent) || o.others._length != e || !flat_ok ||
       !pos_ok || !finite) {
     ++rejected_;
-    Log(options_.agent, "rejected an observation (agent %u, %u entities, %u flat values)", o.agent,
+    NodeLog(Topics::Agent(options_.agent), "rejected an observation (agent %u, %u entities, %u flat values)", o.agent,
         o.others._length, o.flat._length);
     UpdateStatus();
     return;
@@ -187,7 +181,7 @@ void AgentNode::UpdateStatus() {
 }
 
 void AgentNode::Run() {
-  Log(options_.agent, "%s on %s; %s", architecture_.c_str(), topics_.Observation(options_.agent).c_str(),
+  NodeLog(Topics::Agent(options_.agent), "%s on %s; %s", architecture_.c_str(), topics_.Observation(options_.agent).c_str(),
       version_ ? "model file loaded" : "waiting for weights");
   while (!StopRequested()) {
     waitset_.Wait(std::chrono::milliseconds(100));
@@ -196,7 +190,7 @@ void AgentNode::Run() {
     status_.Tick();
   }
   status_.SetState("stopping");
-  Log(options_.agent, "stopped: %llu actions, weights v%llu, %llu messages rejected, %.3f ms per action",
+  NodeLog(Topics::Agent(options_.agent), "stopped: %llu actions, weights v%llu, %llu messages rejected, %.3f ms per action",
       static_cast<unsigned long long>(acted_), static_cast<unsigned long long>(version_.value_or(0)),
       static_cast<unsigned long long>(rejected()), acted_ ? 1e3 * act_seconds_ / acted_ : 0.0);
 }

@@ -8,16 +8,11 @@
 #include <thread>
 
 #include "nodes/agent_factory.h"
+#include "nodes/checkpoint.h"
 #include "policy/weights.h"
 
 namespace rdh::nodes {
 namespace {
-
-void Log(const char* fmt, auto... args) {
-  std::fprintf(stderr, "[learner] ");
-  std::fprintf(stderr, fmt, args...);
-  std::fprintf(stderr, "\n");
-}
 
 bool AllFinite(const dds_sequence_float& s) {
   for (uint32_t i = 0; i < s._length; ++i) {
@@ -143,7 +138,7 @@ void LearnerNode::TakeTransitions() {
     std::string why;
     if (!Valid(m, &why)) {
       ++rejected_;
-      Log("rejected a transition (episode %u step %u): %s", m.episode, m.step, why.c_str());
+      NodeLog("learner", "rejected a transition (episode %u step %u): %s", m.episode, m.step, why.c_str());
       return;
     }
     Store(m);
@@ -156,7 +151,7 @@ void LearnerNode::TakeTransitions() {
     for (auto it = partial_.begin(); it != partial_.end();) {
       if (it->first + 2 < newest) {
         ++dropped_;
-        Log("dropped episode %u: %d of %d slots arrived", it->first, it->second.have,
+        NodeLog("learner", "dropped episode %u: %d of %d slots arrived", it->first, it->second.have,
             spec_.episode_limit + 1);
         it = partial_.erase(it);
       } else {
@@ -224,36 +219,26 @@ void LearnerNode::SaveCheckpoint() {
   a.write("learner_node.counters", torch::tensor({env_steps_, episodes_, next_checkpoint_}));
   a.write("learner_node.wall", torch::tensor({wall_offset_ + MonotonicSeconds() - start_},
                                              torch::TensorOptions().dtype(torch::kFloat64)));
-  std::ostringstream bytes;
-  a.save_to(bytes);
-  WriteFileAtomically(folder_.checkpoint(), bytes.str());
+  WriteArchive(folder_.checkpoint(), a);
 }
 
 void LearnerNode::LoadCheckpoint() {
-  if (!std::filesystem::exists(folder_.checkpoint())) {
-    throw std::runtime_error(folder_.checkpoint().string() + ": no checkpoint to resume from");
-  }
   torch::serialize::InputArchive a;
-  a.load_from(folder_.checkpoint().string());
+  ReadArchive(folder_.checkpoint(), a);
   comix_.Load(a);
   buffer_.Load(a);
-  torch::Tensor t;
-  a.read("learner_node.counters", t);
+  const torch::Tensor t = ReadTensor(a, "learner_node.counters");
   env_steps_ = t[0].item<int64_t>();
   episodes_ = t[1].item<int64_t>();
   next_checkpoint_ = t[2].item<int64_t>();
-  torch::Tensor w;
-  a.read("learner_node.wall", w);
-  wall_offset_ = w[0].item<double>();
+  wall_offset_ = ReadTensor(a, "learner_node.wall")[0].item<double>();
 }
 
 void LearnerNode::Finish() {
   SaveCheckpoint();
-  const std::vector<uint8_t> model =
-      policy::SaveWeights(comix_.utility(), comix_.utility().Architecture());
-  WriteFileAtomically(folder_.model(), std::string(model.begin(), model.end()));
+  WriteModel(folder_.model(), comix_.utility());
   progress_.Done();
-  Log("%s at %lld env steps: %llu transitions, %lld gradient steps, %llu weight versions published, "
+  NodeLog("learner", "%s at %lld env steps: %llu transitions, %lld gradient steps, %llu weight versions published, "
       "%llu rejected, %llu episodes dropped",
       StopRequested() ? "stopped" : "done", static_cast<long long>(env_steps_),
       static_cast<unsigned long long>(slots_), static_cast<long long>(comix_.gradient_steps()),
@@ -269,7 +254,7 @@ void LearnerNode::Run() {
   Publish();  // the initial (or resumed) weights, latched for agents that join later
   UpdateStatus();
   status_.SetState("ready");
-  Log("ready: %s, %lld env steps so far, weights v%lld on %s", comix_.utility().Architecture().c_str(),
+  NodeLog("learner", "ready: %s, %lld env steps so far, weights v%lld on %s", comix_.utility().Architecture().c_str(),
       static_cast<long long>(env_steps_), static_cast<long long>(comix_.gradient_steps()),
       topics_.Weights().c_str());
   double done_at = -1;

@@ -3,6 +3,7 @@
 // chunked weights stream (publisher and the reassembly that rejects anything malformed).
 #include <atomic>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <string>
@@ -31,6 +32,14 @@ void InstallStopHandlers();
 const std::atomic<bool>& StopRequested();
 
 double MonotonicSeconds();
+
+// One line on stderr, "[node] message" (printf format).
+template <typename... Args>
+void NodeLog(const std::string& node, const char* fmt, Args... args) {
+  std::fprintf(stderr, "[%s] ", node.c_str());
+  std::fprintf(stderr, fmt, args...);
+  std::fprintf(stderr, "\n");
+}
 
 // A node's heartbeat on rt/<ns>/<node>/status: Publish() on every change, Tick() at most 1 Hz.
 class StatusPublisher {

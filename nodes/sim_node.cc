@@ -9,12 +9,6 @@ namespace {
 
 constexpr auto kSlice = std::chrono::milliseconds(50);
 
-void Log(const char* fmt, auto... args) {
-  std::fprintf(stderr, "[sim] ");
-  std::fprintf(stderr, fmt, args...);
-  std::fprintf(stderr, "\n");
-}
-
 }  // namespace
 
 SimNode::SimNode(const RunConfig& config, const SimNodeOptions& options)
@@ -53,7 +47,7 @@ SimNode::SimNode(const RunConfig& config, const SimNodeOptions& options)
   own_pos_.resize(size_t(n_) * 2);
   flat_.resize(size_t(n_) * env_.flat_obs_dim());
   slot_actions_.resize(size_t(n_) * 2);
-  flat_scratch_.resize(env_.flat_obs_dim());
+  entities_.resize(env_.num_entities());
   status_.Publish();
 }
 
@@ -63,7 +57,7 @@ bool SimNode::Live(int i) {
   AgentLink& a = agents_[i];
   const bool live = a.action.AliveWriters() > 0 && a.observation.Matched() > 0;
   if (live != a.live) {
-    Log("%s %s", Topics::Agent(i).c_str(), live ? "joined" : "lost (its steps get a zero force)");
+    NodeLog("sim", "%s %s", Topics::Agent(i).c_str(), live ? "joined" : "lost (its steps get a zero force)");
     a.live = live;
   }
   return live;
@@ -77,7 +71,7 @@ bool SimNode::WaitForAgents() {
     if (live == n_) return true;
     if (StopRequested()) return false;
     if (MonotonicSeconds() - last_log > 5.0) {
-      Log("waiting for agents: %d of %d ready", live, n_);
+      NodeLog("sim", "waiting for agents: %d of %d ready", live, n_);
       last_log = MonotonicSeconds();
     }
     status_.Tick();
@@ -102,7 +96,7 @@ bool SimNode::WaitForLearner(bool at_start) {
     if (alive && (at_start || caught_up)) return true;
     if (StopRequested()) return false;
     if (MonotonicSeconds() - last_log > 5.0) {
-      Log("waiting for the learner (%s)", alive ? "training" : "not running");
+      NodeLog("sim", "waiting for the learner (%s)", alive ? "training" : "not running");
       last_log = MonotonicSeconds();
     }
     status_.Tick();
@@ -111,9 +105,30 @@ bool SimNode::WaitForLearner(bool at_start) {
   }
 }
 
-void SimNode::PublishObservation(sim::Env& env, int agent, uint32_t step, bool test) {
-  env.Observe(agent, &obs_scratch_);
-  env.FlatObservation(agent, flat_scratch_);
+void SimNode::ObserveAgent(sim::Env& env, int i) {
+  const size_t e = env.num_entities() - 1, d = env.flat_obs_dim();
+  env.Observe(i, &obs_scratch_);
+  env.FlatObservation(i, std::span<float>(flat_.data() + i * d, d));
+  for (size_t j = 0; j < e; ++j) {
+    const sim::ObservedEntity& o = obs_scratch_.others[j];
+    const size_t k = (i * e + j) * 2;
+    entity_pos_[k] = static_cast<float>(o.pos.x());
+    entity_pos_[k + 1] = static_cast<float>(o.pos.y());
+    entity_vel_[k] = static_cast<float>(o.vel.x());
+    entity_vel_[k + 1] = static_cast<float>(o.vel.y());
+  }
+  own_vel_[2 * i] = static_cast<float>(obs_scratch_.own_vel.x());
+  own_vel_[2 * i + 1] = static_cast<float>(obs_scratch_.own_vel.y());
+  own_pos_[2 * i] = static_cast<float>(obs_scratch_.own_pos.x());
+  own_pos_[2 * i + 1] = static_cast<float>(obs_scratch_.own_pos.y());
+}
+
+void SimNode::ObserveAll(sim::Env& env) {
+  env.State(state_);
+  for (int i = 0; i < n_; ++i) ObserveAgent(env, i);
+}
+
+void SimNode::PublishObservation(int agent, uint32_t step, bool test) {
   others_.resize(obs_scratch_.others.size());
   for (size_t j = 0; j < others_.size(); ++j) {
     const sim::ObservedEntity& o = obs_scratch_.others[j];
@@ -121,43 +136,22 @@ void SimNode::PublishObservation(sim::Env& env, int agent, uint32_t step, bool t
                   static_cast<float>(o.pos.y()), static_cast<float>(o.vel.x()),
                   static_cast<float>(o.vel.y())};
   }
-  float own_pos[2] = {static_cast<float>(obs_scratch_.own_pos.x()),
-                      static_cast<float>(obs_scratch_.own_pos.y())};
   msg::Observation m{};
   m.episode = episode_;
   m.step = step;
   m.test = test;
   m.agent = static_cast<uint32_t>(agent);
-  m.own_velocity[0] = static_cast<float>(obs_scratch_.own_vel.x());
-  m.own_velocity[1] = static_cast<float>(obs_scratch_.own_vel.y());
+  m.own_velocity[0] = own_vel_[2 * agent];
+  m.own_velocity[1] = own_vel_[2 * agent + 1];
   dds::Borrow(m.others, others_);
   if (send_absolute_) {
-    m.own_position._buffer = own_pos;
+    const size_t d = env_.flat_obs_dim();
+    m.own_position._buffer = own_pos_.data() + 2 * agent;
     m.own_position._length = m.own_position._maximum = 2;
-    dds::Borrow(m.flat, flat_scratch_);
+    m.flat._buffer = flat_.data() + agent * d;
+    m.flat._length = m.flat._maximum = static_cast<uint32_t>(d);
   }
   agents_[agent].observation.Write(m);
-}
-
-void SimNode::FillSlot(sim::Env& env) {
-  env.State(state_);
-  const size_t e = env.num_entities() - 1, d = env.flat_obs_dim();
-  for (int i = 0; i < n_; ++i) {
-    env.Observe(i, &obs_scratch_);
-    env.FlatObservation(i, std::span<float>(flat_.data() + i * d, d));
-    for (size_t j = 0; j < e; ++j) {
-      const sim::ObservedEntity& o = obs_scratch_.others[j];
-      const size_t k = (i * e + j) * 2;
-      entity_pos_[k] = static_cast<float>(o.pos.x());
-      entity_pos_[k + 1] = static_cast<float>(o.pos.y());
-      entity_vel_[k] = static_cast<float>(o.vel.x());
-      entity_vel_[k + 1] = static_cast<float>(o.vel.y());
-    }
-    own_vel_[2 * i] = static_cast<float>(obs_scratch_.own_vel.x());
-    own_vel_[2 * i + 1] = static_cast<float>(obs_scratch_.own_vel.y());
-    own_pos_[2 * i] = static_cast<float>(obs_scratch_.own_pos.x());
-    own_pos_[2 * i + 1] = static_cast<float>(obs_scratch_.own_pos.y());
-  }
 }
 
 void SimNode::PublishSlot(uint32_t step, bool last, double reward, bool terminal) {
@@ -192,7 +186,7 @@ void SimNode::CollectActions(uint32_t step) {
         if (a.agent != static_cast<uint32_t>(i) || !std::isfinite(a.force[0]) ||
             !std::isfinite(a.force[1])) {
           ++rejected_;
-          Log("rejected an action on %s (agent %u, force %g %g)", agents_[i].action.topic().c_str(),
+          NodeLog("sim", "rejected an action on %s (agent %u, force %g %g)", agents_[i].action.topic().c_str(),
               a.agent, a.force[0], a.force[1]);
           return;
         }
@@ -220,18 +214,17 @@ void SimNode::CollectActions(uint32_t step) {
       versions_[i] = 0;
       ++missed_;
       if (agents_[i].live) {
-        Log("%s missed the deadline of episode %u step %u", Topics::Agent(i).c_str(), episode_, step);
+        NodeLog("sim", "%s missed the deadline of episode %u step %u", Topics::Agent(i).c_str(), episode_, step);
       }
     }
   }
 }
 
 void SimNode::PublishWorld(const sim::Env& env, bool test, double reward, double ret) {
-  std::vector<msg::Entity> entities(env.num_entities());
   const sim::World& w = env.world();
   for (int k = 0; k < env.num_entities(); ++k) {
     const sim::EntityState& st = w.state(k);
-    entities[k] = {static_cast<uint8_t>(w.def(k).kind), st.pos.x(), st.pos.y(),
+    entities_[k] = {static_cast<uint8_t>(w.def(k).kind), st.pos.x(), st.pos.y(),
                    st.vel.x(),  st.vel.y(),  w.def(k).radius};
   }
   msg::WorldState m{};
@@ -240,7 +233,7 @@ void SimNode::PublishWorld(const sim::Env& env, bool test, double reward, double
   m.test = test;
   m.reward = reward;
   m.episode_return = ret;
-  dds::Borrow(m.entities, entities);
+  dds::Borrow(m.entities, entities_);
   world_.Write(m);
 }
 
@@ -252,8 +245,12 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
   for (uint32_t t = 0; t < limit && !StopRequested(); ++t) {
     const double t0 = MonotonicSeconds();
     for (int i = 0; i < n_; ++i) Live(i);
-    for (int i = 0; i < n_; ++i) PublishObservation(env, i, t, test);
-    if (!test) FillSlot(env);
+    // Each agent is observed once: its observation message and its rows of the transition.
+    env.State(state_);
+    for (int i = 0; i < n_; ++i) {
+      ObserveAgent(env, i);
+      PublishObservation(i, t, test);
+    }
     const double t1 = MonotonicSeconds();
     CollectActions(t);
     wait_seconds_ += MonotonicSeconds() - t1;
@@ -274,7 +271,7 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
   }
   if (StopRequested()) return ret;
   if (!test) {
-    FillSlot(env);
+    ObserveAll(env);
     PublishSlot(limit, true, 0.0, false);
     last_train_episode_ = episode_;
     ++train_episodes_;
@@ -328,13 +325,13 @@ double SimNode::Run() {
     if (learner_.env_steps > 0) {  // a resumed learner: continue its count
       env_steps_ = static_cast<int64_t>(learner_.env_steps);
       train_episodes_ = env_steps_ / config_.env.episode_limit;
-      Log("continuing the learner's run at %lld env steps", static_cast<long long>(env_steps_));
+      NodeLog("sim", "continuing the learner's run at %lld env steps", static_cast<long long>(env_steps_));
     }
     const int64_t interval = config_.learner.eval_interval;
     next_eval_ = (env_steps_ + interval - 1) / interval * interval;
   }
   status_.SetState("running");
-  Log("running: %d agents, %s", n_, train ? "training" : "evaluation");
+  NodeLog("sim", "running: %d agents, %s", n_, train ? "training" : "evaluation");
   if (!train) {
     wait_seconds_ = step_seconds_ = 0;
     timed_steps_ = 0;
@@ -368,7 +365,7 @@ double SimNode::Run() {
       std::this_thread::sleep_for(kSlice);
     }
   }
-  Log("%s at %lld env steps; %llu missed actions, %llu rejected", StopRequested() ? "stopped" : "done",
+  NodeLog("sim", "%s at %lld env steps; %llu missed actions, %llu rejected", StopRequested() ? "stopped" : "done",
       static_cast<long long>(env_steps_), static_cast<unsigned long long>(missed_),
       static_cast<unsigned long long>(rejected_));
   return train ? NAN : eval_mean_;

@@ -41,9 +41,13 @@ class SimNode {
   bool WaitForLearner(bool at_start);
   // One episode; returns its return. Training episodes publish transitions.
   double RunEpisode(sim::Env& env, bool test);
-  void PublishObservation(sim::Env& env, int agent, uint32_t step, bool test);
+  // Observes one agent into the transition slot's rows (and obs_scratch_); ObserveAll also takes
+  // the state, for the slot after the last action.
+  void ObserveAgent(sim::Env& env, int agent);
+  void ObserveAll(sim::Env& env);
+  // Publishes the agent's observation from what ObserveAgent just filled.
+  void PublishObservation(int agent, uint32_t step, bool test);
   void CollectActions(uint32_t step);
-  void FillSlot(sim::Env& env);
   void PublishSlot(uint32_t step, bool last, double reward, bool terminal);
   void PublishWorld(const sim::Env& env, bool test, double reward, double ret);
   void Evaluate();
@@ -75,8 +79,8 @@ class SimNode {
   std::vector<uint64_t> versions_;
   std::vector<uint8_t> missed_now_;
   sim::Observation obs_scratch_;
-  std::vector<float> flat_scratch_;
   std::vector<msg::ObservedEntity> others_;
+  std::vector<msg::Entity> entities_;
   // The transition slot being built (observations of every agent before the action).
   std::vector<float> state_, entity_pos_, entity_vel_, own_vel_, own_pos_, flat_, slot_actions_;
 

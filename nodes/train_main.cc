@@ -4,7 +4,6 @@
 #include <atomic>
 #include <cmath>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -13,15 +12,9 @@
 #include "nodes/progress.h"
 #include "nodes/main_guard.h"
 #include "nodes/run_config.h"
+#include "nodes/runtime.h"
 #include "nodes/trainer.h"
 #include "policy/allocator.h"
-
-namespace {
-
-std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop.store(true); }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   rdh::policy::KeepTensorMemoryInProcess();
@@ -35,8 +28,8 @@ int main(int argc, char** argv) {
     const std::string& out = args.out;
     const bool resume = !args.resume.empty();
 
-    std::signal(SIGINT, OnSignal);
-    std::signal(SIGTERM, OnSignal);
+    rdh::nodes::InstallStopHandlers();
+    const std::atomic<bool>& stop = rdh::nodes::StopRequested();
     rdh::nodes::Trainer trainer(config, out, resume);
     std::printf("%s: %s %s on %s with %d agents, %lld env steps -> %s\n",
                 resume ? "resuming" : "training", config.learner.algorithm.c_str(),
@@ -46,10 +39,10 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     rdh::nodes::Progress progress(trainer.env_steps(), config.learner.t_max);
     trainer.Run(
-        g_stop, [&](const rdh::nodes::LogRow& row) { progress.Row(row); },
+        stop, [&](const rdh::nodes::LogRow& row) { progress.Row(row); },
         [&](int64_t steps) { progress.Tick(steps); });
     progress.Done();
-    std::printf("%s at %lld env steps; run folder %s\n", g_stop ? "stopped" : "finished",
+    std::printf("%s at %lld env steps; run folder %s\n", stop ? "stopped" : "finished",
                 static_cast<long long>(trainer.env_steps()), out.c_str());
     return 0;
   });

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "nodes/agent_factory.h"
+#include "nodes/checkpoint.h"
 #include "policy/weights.h"
 
 namespace rdh::nodes {
@@ -150,9 +151,7 @@ void Trainer::Run(const std::atomic<bool>& stop, const std::function<void(const 
     next_eval_ = env_steps_ + l.eval_interval;
   }
   SaveCheckpoint();
-  const std::vector<uint8_t> model =
-      policy::SaveWeights(comix_.utility(), comix_.utility().Architecture());
-  WriteFileAtomically(folder_.model(), std::string(model.begin(), model.end()));
+  WriteModel(folder_.model(), comix_.utility());
   wall_offset_ += Now();
 }
 
@@ -169,25 +168,15 @@ void Trainer::SaveCheckpoint() {
   a.write("trainer.sums", torch::tensor({rows_.return_sum, rows_.loss_sum, rows_.q_sum,
                                          rows_.grad_sum, wall_offset_ + Now()},
                                         torch::TensorOptions().dtype(torch::kFloat64)));
-  std::ostringstream bytes;
-  a.save_to(bytes);
-  WriteFileAtomically(folder_.checkpoint(), bytes.str());
+  WriteArchive(folder_.checkpoint(), a);
 }
 
 void Trainer::LoadCheckpoint() {
-  if (!std::filesystem::exists(folder_.checkpoint())) {
-    throw std::runtime_error(folder_.checkpoint().string() + ": no checkpoint to resume from");
-  }
   torch::serialize::InputArchive a;
-  a.load_from(folder_.checkpoint().string());
+  ReadArchive(folder_.checkpoint(), a);
   comix_.Load(a);
   buffer_.Load(a);
-  // A fresh tensor per read: reading into a defined tensor would try to resize its storage.
-  auto read = [&a](const char* key) {
-    torch::Tensor t;
-    a.read(key, t);
-    return t;
-  };
+  auto read = [&a](const char* key) { return ReadTensor(a, key); };
   SetRng(env_.rng(), read("trainer.env_rng"));
   SetRng(eval_env_.rng(), read("trainer.eval_env_rng"));
   acting_.generator().set_state(read("trainer.acting_rng"));
