@@ -1,5 +1,7 @@
 # Replay, mixers and the training algorithms: links the policy library only.
 add_library(rdh_learner STATIC
+  algorithm.cc
+  actor_critic.cc
   comix.cc
   mixer.cc
   replay_buffer.cc

@@ -15,25 +15,6 @@ void Need(bool ok, const char* what, double got) {
   }
 }
 
-void WriteModule(torch::serialize::OutputArchive& a, const std::string& prefix,
-                 const torch::nn::Module& m) {
-  for (const auto& p : m.named_parameters(true)) a.write(prefix + p.key(), p.value());
-  for (const auto& b : m.named_buffers(true)) a.write(prefix + b.key(), b.value(), true);
-}
-
-void ReadModule(torch::serialize::InputArchive& a, const std::string& prefix, torch::nn::Module& m) {
-  torch::NoGradGuard no_grad;
-  for (auto& p : m.named_parameters(true)) {
-    torch::Tensor t;
-    a.read(prefix + p.key(), t);
-    if (t.sizes() != p.value().sizes()) {
-      throw std::invalid_argument("checkpoint " + prefix + p.key() + " has shape " +
-                                  c10::str(t.sizes()) + ", the network " + c10::str(p.value().sizes()));
-    }
-    p.value().copy_(t);
-  }
-}
-
 }  // namespace
 
 void ComixConfig::Validate() const {
@@ -47,25 +28,14 @@ void ComixConfig::Validate() const {
   cem.Validate();
 }
 
-void CopyWeights(const torch::nn::Module& from, torch::nn::Module& to) {
-  torch::NoGradGuard no_grad;
-  const auto src = from.named_parameters(true);
-  for (auto& p : to.named_parameters(true)) p.value().copy_(src[p.key()]);
-  const auto src_b = from.named_buffers(true);
-  for (auto& b : to.named_buffers(true)) b.value().copy_(src_b[b.key()]);
-}
-
-void SoftUpdate(const torch::nn::Module& from, torch::nn::Module& to, double tau) {
-  torch::NoGradGuard no_grad;
-  const auto src = from.named_parameters(true);
-  for (auto& p : to.named_parameters(true)) p.value().mul_(1.0 - tau).add_(src[p.key()], tau);
-}
-
 Comix::Comix(const ComixConfig& config, const UtilityFactory& make_utility, int num_agents,
              int state_dim, uint64_t seed)
-    : config_(config), num_agents_(num_agents), cem_(config.cem, seed) {
+    : config_(config),
+      num_agents_(num_agents),
+      utility_(make_utility()),
+      cem_(config.cem, seed),
+      policy_(utility_, config.nearest_frame) {
   config_.Validate();
-  utility_ = make_utility();
   target_utility_ = make_utility();
   mixer_ = MakeMixer(config_.mixer, num_agents, state_dim, config_.mixer_embed);
   target_mixer_ = MakeMixer(config_.mixer, num_agents, state_dim, config_.mixer_embed);
@@ -164,11 +134,7 @@ void Comix::Load(torch::serialize::InputArchive& archive) {
   torch::serialize::InputArchive opt;
   archive.read("optimizer", opt);
   optimizer_->load(opt);
-  auto read = [&archive](const std::string& key) {  // a fresh tensor per read
-    torch::Tensor t;
-    archive.read(key, t);
-    return t;
-  };
+  auto read = [&archive](const std::string& key) { return ReadFresh(archive, key); };
   steps_ = read("learner.steps")[0].item<int64_t>();
   cem_.generator().set_state(read("learner.cem_rng"));
   if (auto* g = utility_->random_generator()) g->set_state(read("utility.rng"));

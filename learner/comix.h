@@ -7,17 +7,13 @@
 #include <functional>
 #include <memory>
 
+#include "learner/algorithm.h"
 #include "learner/mixer.h"
 #include "learner/replay_buffer.h"
 #include "policy/cem.h"
 #include "policy/utility.h"
 
 namespace rdh::learner {
-
-enum class TargetUpdate {
-  kSoft,  // Polyak: target <- (1 - tau) target + tau online after every gradient step (authors)
-  kHard,  // copy every target_update_interval gradient steps (the paper's "every 200")
-};
 
 struct ComixConfig {
   double lr = 0.01;           // Adam learning rate, > 0
@@ -34,21 +30,15 @@ struct ComixConfig {
   void Validate() const;      // throws std::invalid_argument
 };
 
-struct TrainStats {
-  double loss = 0;       // masked mean squared TD error
-  double mean_q = 0;     // masked mean of Qtot(s_t, a_t)
-  double grad_norm = 0;  // global gradient norm before clipping
-};
-
 using UtilityFactory = std::function<std::shared_ptr<policy::UtilityNet>()>;
 
-class Comix {
+class Comix : public Algorithm {
  public:
   Comix(const ComixConfig& config, const UtilityFactory& make_utility, int num_agents,
         int state_dim, uint64_t seed);
 
   // One gradient step on a batch; then the target update.
-  TrainStats Train(const EpisodeBatch& batch);
+  TrainStats Train(const EpisodeBatch& batch) override;
   // y_t = r_t + gamma * (1 - terminal_t) * Qtot_target(s_{t+1}, a*_{t+1}) [B, T], a* by CEM on the
   // target utility.
   torch::Tensor Targets(const EpisodeBatch& batch);
@@ -58,11 +48,12 @@ class Comix {
   policy::UtilityNet& target_utility() { return *target_utility_; }
   MixerImpl& mixer() { return *mixer_; }
   MixerImpl& target_mixer() { return *target_mixer_; }
-  int64_t gradient_steps() const { return steps_; }
+  policy::AgentPolicy& policy() override { return policy_; }
+  int64_t gradient_steps() const override { return steps_; }
   const ComixConfig& config() const { return config_; }
 
-  void Save(torch::serialize::OutputArchive& archive) const;
-  void Load(torch::serialize::InputArchive& archive);
+  void Save(torch::serialize::OutputArchive& archive) const override;
+  void Load(torch::serialize::InputArchive& archive) override;
 
  private:
   static constexpr int64_t kTargetBlockRows = 256;  // rows per CEM block of the targets
@@ -74,12 +65,8 @@ class Comix {
   std::vector<torch::Tensor> params_;
   std::unique_ptr<torch::optim::Adam> optimizer_;
   policy::Cem cem_;
+  policy::AgentPolicy policy_;
   int64_t steps_ = 0;
 };
-
-// Copies every parameter and buffer of `from` into `to` (same architecture).
-void CopyWeights(const torch::nn::Module& from, torch::nn::Module& to);
-// to <- (1 - tau) to + tau from.
-void SoftUpdate(const torch::nn::Module& from, torch::nn::Module& to, double tau);
 
 }  // namespace rdh::learner

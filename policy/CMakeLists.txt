@@ -1,5 +1,6 @@
 # RDHNet, the baseline networks and CEM: LibTorch + Eigen, no sim headers.
 add_library(rdh_policy STATIC
+  agent_policy.cc
   allocator.cc
   cem.cc
   hpn.cc
