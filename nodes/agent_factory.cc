@@ -41,6 +41,28 @@ learner::UtilityFactory SeededUtilityFactory(const RunConfig& c, const PolicyLay
   return MakeUtilityFactory(c.policy, layout, c.seed);
 }
 
+policy::PolicyFactory MakePolicyFactory(const RunConfig& c, const PolicyLayout& layout) {
+  if (c.learner.actor_critic_algorithm()) {
+    const policy::ActorConfig a =
+        learner::AgentActorConfig(c.learner.actor_critic, layout.num_agents, layout.flat_dim);
+    return [a] { return std::make_shared<policy::AgentPolicy>(policy::Actor(a)); };
+  }
+  const learner::UtilityFactory make = MakeUtilityFactory(c.policy, layout, c.seed);
+  const bool nearest = c.policy.nearest_frame;
+  return [make, nearest] { return std::make_shared<policy::AgentPolicy>(make(), nearest); };
+}
+
+std::unique_ptr<learner::Algorithm> MakeAlgorithm(const RunConfig& c, const PolicyLayout& layout,
+                                                  const sim::Env& env) {
+  if (c.learner.actor_critic_algorithm()) {
+    torch::manual_seed(c.seed);  // initial weights
+    return std::make_unique<learner::ActorCritic>(c.learner.actor_critic, env.num_agents(),
+                                                  env.flat_obs_dim(), env.state_dim());
+  }
+  return std::make_unique<learner::Comix>(c.learner.comix, SeededUtilityFactory(c, layout),
+                                          env.num_agents(), env.state_dim(), c.seed + 2);
+}
+
 learner::EpisodeSpec EpisodeSpecOf(const sim::Env& env) {
   learner::EpisodeSpec s;
   s.num_agents = env.num_agents();

@@ -1,5 +1,8 @@
 #pragma once
 // Builds the configured agent network for a task.
+#include <memory>
+
+#include "learner/actor_critic.h"
 #include "learner/comix.h"
 #include "learner/replay_buffer.h"
 #include "nodes/policy_input.h"
@@ -14,6 +17,14 @@ learner::UtilityFactory MakeUtilityFactory(const PolicySection& policy, const Po
 // The run's factory with torch's generator seeded from config.seed first, so the in-process
 // trainer and the DDS learner start from the same initial weights.
 learner::UtilityFactory SeededUtilityFactory(const RunConfig& config, const PolicyLayout& layout);
+
+// The policy an agent process runs for this configuration: the utility (with CEM) or the actor.
+policy::PolicyFactory MakePolicyFactory(const RunConfig& config, const PolicyLayout& layout);
+
+// The configured algorithm (learner.algorithm), torch's generator seeded from config.seed first:
+// the in-process trainer and the DDS learner start from the same weights.
+std::unique_ptr<learner::Algorithm> MakeAlgorithm(const RunConfig& config, const PolicyLayout& layout,
+                                                  const sim::Env& env);
 
 // The replay layout of a task.
 learner::EpisodeSpec EpisodeSpecOf(const sim::Env& env);

@@ -35,14 +35,16 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
                       std::to_string(layout_.num_agents - 1));
   }
   torch::set_num_threads(1);
-  const learner::UtilityFactory make = MakeUtilityFactory(config.policy, layout_, config.seed);
+  const policy::PolicyFactory make = MakePolicyFactory(config, layout_);
   net_ = make();
   spare_ = make();
   architecture_ = net_->Architecture();
   assembler_ = WeightsAssembler(architecture_);
   for (auto* n : {net_.get(), spare_.get()}) {
-    n->eval();
-    if (auto* g = n->random_generator()) g->set_current_seed(config.seed * 7919 + options.agent);
+    n->module().eval();
+    if (policy::UtilityNet* u = n->utility()) {
+      if (auto* g = u->random_generator()) g->set_current_seed(config.seed * 7919 + options.agent);
+    }
   }
   flat_.assign(layout_.flat_dim, 0.0f);
   waitset_.Attach(observations_.handle());
@@ -53,7 +55,7 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
     if (!in) throw ConfigError(options.model.string() + ": cannot open the model file");
     const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     try {
-      policy::LoadWeights(*net_, architecture_, blob);
+      policy::LoadWeights(net_->module(), architecture_, blob);
     } catch (const policy::WeightsError& e) {
       throw ConfigError(options.model.string() + ": " + e.what());
     }
@@ -65,7 +67,7 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
 
 bool AgentNode::Install(uint64_t version, const std::vector<uint8_t>& blob) {
   try {
-    policy::LoadWeights(*spare_, architecture_, blob);  // verifies everything before writing
+    policy::LoadWeights(spare_->module(), architecture_, blob);  // verifies everything before writing
   } catch (const policy::WeightsError& e) {
     assembler_.Reject(e.what());
     NodeLog(Topics::Agent(options_.agent), "rejected weights v%llu: %s", static_cast<unsigned long long>(version), e.what());
@@ -134,10 +136,7 @@ void AgentNode::Act(const msg::Observation& o) {
   builder_.Set(0, obs_, flat_, options_.agent);
 
   torch::NoGradGuard no_grad;
-  const policy::ObsBatch batch = builder_.Batch(1);
-  const torch::Tensor frame =
-      config_.policy.nearest_frame ? policy::NearestEntityFrame(batch) : torch::Tensor();
-  torch::Tensor a = cem_.Greedy(*net_, batch, frame).actions;
+  torch::Tensor a = net_->Greedy(builder_.Batch(1), cem_);
   if (!o.test) a = cem_.Explore(a);
   a = a.contiguous();
   msg::Action m{};

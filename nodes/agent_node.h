@@ -1,6 +1,7 @@
 #pragma once
 // One agent's policy process. It reads only its own observation topic and the weights topic, runs
-// the configured utility network with CEM (plus exploration noise in training episodes), and
+// the configured policy (a utility with CEM, or an actor) plus exploration noise in training
+// episodes, and
 // publishes its force. Weights of another version (a restarted learner may publish an older
 // one) are reassembled, validated and loaded into a spare network,
 // then swapped in between two steps; anything malformed is rejected and counted, and the agent
@@ -13,7 +14,7 @@
 #include "nodes/run_config.h"
 #include "nodes/runtime.h"
 #include "policy/cem.h"
-#include "policy/utility.h"
+#include "policy/agent_policy.h"
 
 namespace rdh::nodes {
 
@@ -42,7 +43,7 @@ class AgentNode {
   Topics topics_;
   PolicyLayout layout_;
   ObsBatchBuilder builder_;
-  std::shared_ptr<policy::UtilityNet> net_, spare_;
+  std::shared_ptr<policy::AgentPolicy> net_, spare_;
   std::string architecture_;
   policy::Cem cem_;
   dds::Participant participant_;

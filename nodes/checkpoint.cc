@@ -29,8 +29,8 @@ torch::Tensor ReadTensor(torch::serialize::InputArchive& archive, const std::str
   return t;
 }
 
-void WriteModel(const std::filesystem::path& path, const policy::UtilityNet& net) {
-  const std::vector<uint8_t> blob = policy::SaveWeights(net, net.Architecture());
+void WriteModel(const std::filesystem::path& path, const policy::AgentPolicy& policy) {
+  const std::vector<uint8_t> blob = policy::SaveWeights(policy.module(), policy.Architecture());
   WriteFileAtomically(path, std::string(blob.begin(), blob.end()));
 }
 

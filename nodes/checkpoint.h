@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "policy/utility.h"
+#include "policy/agent_policy.h"
 
 namespace rdh::nodes {
 
@@ -16,6 +16,6 @@ void ReadArchive(const std::filesystem::path& path, torch::serialize::InputArchi
 // A fresh tensor per read: reading into a defined tensor would try to resize its storage.
 torch::Tensor ReadTensor(torch::serialize::InputArchive& archive, const std::string& key);
 // The network as a weights blob (policy/weights.h), written atomically.
-void WriteModel(const std::filesystem::path& path, const policy::UtilityNet& net);
+void WriteModel(const std::filesystem::path& path, const policy::AgentPolicy& policy);
 
 }  // namespace rdh::nodes

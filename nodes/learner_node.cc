@@ -34,8 +34,7 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
       layout_(MakePolicyLayout(env_)),
       spec_(EpisodeSpecOf(env_)),
       buffer_(spec_, config.learner.buffer_size, config.seed + 1),
-      comix_(config.learner.comix, SeededUtilityFactory(config, layout_), env_.num_agents(),
-             env_.state_dim(), config.seed + 2),
+      algorithm_(MakeAlgorithm(config, layout_, env_)),
       folder_(out, resume),
       participant_("learner", dds::DomainFromEnvironment()),
       transitions_(participant_, topics_.Transitions(), dds::Profile::kLossless),
@@ -170,9 +169,9 @@ void LearnerNode::Learn(uint32_t episode, learner::EpisodeBatch& data) {
   rows_.AddEpisode(data.reward.sum().item<double>(), t);
   const LearnerSection& l = config_.learner;
   if (buffer_.size() >= l.batch_size) {
-    const learner::TrainStats s = comix_.Train(buffer_.Sample(l.batch_size));
+    const learner::TrainStats s = algorithm_->Train(buffer_.Sample(l.batch_size));
     rows_.AddUpdate(s.loss, s.mean_q, s.grad_norm);
-    if (comix_.gradient_steps() % config_.runtime.weights_interval == 0) Publish();
+    if (algorithm_->gradient_steps() % config_.runtime.weights_interval == 0) Publish();
   }
   if (env_steps_ >= next_checkpoint_) {
     SaveCheckpoint();
@@ -184,9 +183,9 @@ void LearnerNode::Learn(uint32_t episode, learner::EpisodeBatch& data) {
 
 void LearnerNode::Publish() {
   const std::vector<uint8_t> blob =
-      policy::SaveWeights(comix_.utility(), comix_.utility().Architecture());
-  PublishWeights(weights_, static_cast<uint64_t>(comix_.gradient_steps()),
-                 comix_.utility().Architecture(), blob);
+      policy::SaveWeights(algorithm_->policy().module(), algorithm_->policy().Architecture());
+  PublishWeights(weights_, static_cast<uint64_t>(algorithm_->gradient_steps()),
+                 algorithm_->policy().Architecture(), blob);
   ++published_;
 }
 
@@ -202,19 +201,19 @@ void LearnerNode::TakeEvaluations() {
 
 void LearnerNode::UpdateStatus() {
   msg::NodeStatus& s = status_.status();
-  s.policy_version = static_cast<uint64_t>(comix_.gradient_steps());
+  s.policy_version = static_cast<uint64_t>(algorithm_->gradient_steps());
   s.episode = last_episode_;
   s.env_steps = static_cast<uint64_t>(env_steps_);
   s.received = slots_;
   s.rejected = rejected_;
   s.missed = dropped_;
-  s.gradient_steps = static_cast<uint64_t>(comix_.gradient_steps());
+  s.gradient_steps = static_cast<uint64_t>(algorithm_->gradient_steps());
   status_.Publish();
 }
 
 void LearnerNode::SaveCheckpoint() {
   torch::serialize::OutputArchive a;
-  comix_.Save(a);
+  algorithm_->Save(a);
   buffer_.Save(a);
   a.write("learner_node.counters", torch::tensor({env_steps_, episodes_, next_checkpoint_}));
   a.write("learner_node.wall", torch::tensor({wall_offset_ + MonotonicSeconds() - start_},
@@ -225,7 +224,7 @@ void LearnerNode::SaveCheckpoint() {
 void LearnerNode::LoadCheckpoint() {
   torch::serialize::InputArchive a;
   ReadArchive(folder_.checkpoint(), a);
-  comix_.Load(a);
+  algorithm_->Load(a);
   buffer_.Load(a);
   const torch::Tensor t = ReadTensor(a, "learner_node.counters");
   env_steps_ = t[0].item<int64_t>();
@@ -236,12 +235,12 @@ void LearnerNode::LoadCheckpoint() {
 
 void LearnerNode::Finish() {
   SaveCheckpoint();
-  WriteModel(folder_.model(), comix_.utility());
+  WriteModel(folder_.model(), algorithm_->policy());
   progress_.Done();
   NodeLog("learner", "%s at %lld env steps: %llu transitions, %lld gradient steps, %llu weight versions published, "
       "%llu rejected, %llu episodes dropped",
       StopRequested() ? "stopped" : "done", static_cast<long long>(env_steps_),
-      static_cast<unsigned long long>(slots_), static_cast<long long>(comix_.gradient_steps()),
+      static_cast<unsigned long long>(slots_), static_cast<long long>(algorithm_->gradient_steps()),
       static_cast<unsigned long long>(published_), static_cast<unsigned long long>(rejected_),
       static_cast<unsigned long long>(dropped_));
   UpdateStatus();
@@ -254,8 +253,8 @@ void LearnerNode::Run() {
   Publish();  // the initial (or resumed) weights, latched for agents that join later
   UpdateStatus();
   status_.SetState("ready");
-  NodeLog("learner", "ready: %s, %lld env steps so far, weights v%lld on %s", comix_.utility().Architecture().c_str(),
-      static_cast<long long>(env_steps_), static_cast<long long>(comix_.gradient_steps()),
+  NodeLog("learner", "ready: %s, %lld env steps so far, weights v%lld on %s", algorithm_->policy().Architecture().c_str(),
+      static_cast<long long>(env_steps_), static_cast<long long>(algorithm_->gradient_steps()),
       topics_.Weights().c_str());
   double done_at = -1;
   while (!StopRequested()) {

@@ -8,7 +8,9 @@
 #include <map>
 #include <optional>
 
-#include "learner/comix.h"
+#include <memory>
+
+#include "learner/algorithm.h"
 #include "learner/replay_buffer.h"
 #include "nodes/policy_input.h"
 #include "nodes/progress.h"
@@ -50,7 +52,7 @@ class LearnerNode {
   PolicyLayout layout_;
   learner::EpisodeSpec spec_;
   learner::ReplayBuffer buffer_;
-  learner::Comix comix_;
+  std::unique_ptr<learner::Algorithm> algorithm_;
   RunFolder folder_;
   dds::Participant participant_;
   dds::Reader<msg::Transition> transitions_;

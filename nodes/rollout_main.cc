@@ -10,7 +10,7 @@
 #include <iterator>
 #include <vector>
 
-#include "nodes/agent_factory.h"
+#include "nodes/evaluation.h"
 #include "nodes/main_guard.h"
 #include "nodes/policy_input.h"
 #include "nodes/run_config.h"
@@ -45,15 +45,11 @@ int main(int argc, char** argv) {
     // The trained network, acting as the in-process trainer's greedy evaluation does.
     const rdh::nodes::PolicyLayout layout = rdh::nodes::MakePolicyLayout(env);
     rdh::nodes::ObsBatchBuilder builder(layout, env.num_agents());
-    std::shared_ptr<rdh::policy::UtilityNet> net;
+    std::shared_ptr<rdh::policy::AgentPolicy> net;
     rdh::policy::Cem cem(config.policy.cem, config.seed + 3);
     if (!model.empty()) {
       torch::set_num_threads(1);
-      net = rdh::nodes::MakeUtilityFactory(config.policy, layout, config.seed)();
-      std::ifstream in(model, std::ios::binary);
-      if (!in) throw rdh::nodes::ConfigError(model + ": cannot open the model file");
-      const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      rdh::policy::LoadWeights(*net, net->Architecture(), blob);
+      net = rdh::nodes::LoadRunPolicy(config, model);
       policy = "greedy model";
     }
     std::printf("%s: %s, %d agents, %d entities, %d-step episodes, %s policy\n",
@@ -68,10 +64,7 @@ int main(int argc, char** argv) {
         if (net) {
           torch::NoGradGuard no_grad;
           for (int i = 0; i < env.num_agents(); ++i) builder.Set(i, env, i);
-          const rdh::policy::ObsBatch batch = builder.Batch(env.num_agents());
-          const torch::Tensor frame =
-              config.policy.nearest_frame ? rdh::policy::NearestEntityFrame(batch) : torch::Tensor();
-          const torch::Tensor a = cem.Greedy(*net, batch, frame).actions.contiguous();
+          const torch::Tensor a = net->Greedy(builder.Batch(env.num_agents()), cem).contiguous();
           for (int i = 0; i < env.num_agents(); ++i) {
             actions[i] = rdh::sim::Vec2(a.data_ptr<float>()[2 * i], a.data_ptr<float>()[2 * i + 1]);
           }

@@ -45,6 +45,7 @@ sim::EnvConfig ReadSim(YamlSection s, uint64_t seed) {
   c.episode_limit = static_cast<int>(s.Int("episode_limit", c.episode_limit, 1, 100000));
   const std::string frame = s.Choice("frame", "world", {"world", "body"});
   c.frame = frame == "world" ? sim::ObservationFrame::kWorld : sim::ObservationFrame::kBody;
+  c.rotate_world = s.Bool("rotate_world", c.rotate_world);
   YamlSection p = s.Child("physics");
   c.physics.dt = p.Real("dt", c.physics.dt, 1e-6, 10.0);
   c.physics.damping = p.Real("damping", c.physics.damping, 0.0, 1.0, true);
@@ -86,7 +87,7 @@ PolicySection ReadPolicy(YamlSection s) {
 
 LearnerSection ReadLearner(YamlSection s) {
   LearnerSection l;
-  l.algorithm = s.Choice("algorithm", l.algorithm, {"comix", "covdn"});
+  l.algorithm = s.Choice("algorithm", l.algorithm, {"comix", "covdn", "facmac", "maddpg", "iddpg"});
   auto& c = l.comix;
   c.mixer = l.algorithm == "covdn" ? learner::MixerKind::kVdn : learner::MixerKind::kQmix;
   l.batch_size = static_cast<int>(s.Int("batch_size", l.batch_size, 1, 100000));
@@ -106,6 +107,20 @@ LearnerSection ReadLearner(YamlSection s) {
   c.target_update_interval =
       static_cast<int>(s.Int("target_update_interval", c.target_update_interval, 1, 100000000));
   c.mixer_embed = static_cast<int>(s.Int("mixer_embed", c.mixer_embed, 1, 4096));
+  auto& ac = l.actor_critic;
+  ac.kind = l.algorithm == "maddpg"  ? learner::ActorCriticKind::kMaddpg
+            : l.algorithm == "iddpg" ? learner::ActorCriticKind::kIddpg
+                                     : learner::ActorCriticKind::kFacmac;
+  ac.actor_lr = c.lr;
+  ac.critic_lr = s.Real("critic_lr", ac.critic_lr, 1e-12, 10.0);
+  ac.action_reg = s.Real("action_reg", ac.action_reg, 0.0, 1e6);
+  ac.adam_eps = c.adam_eps;
+  ac.gamma = c.gamma;
+  ac.grad_clip = c.grad_clip;
+  ac.target_update = c.target_update;
+  ac.tau = c.tau;
+  ac.target_update_interval = c.target_update_interval;
+  ac.mixer_embed = c.mixer_embed;
   l.t_max = s.Int("t_max", l.t_max, 1, int64_t{1} << 40);
   l.eval_interval = s.Int("eval_interval", l.eval_interval, 1, int64_t{1} << 40);
   l.eval_episodes = static_cast<int>(s.Int("eval_episodes", l.eval_episodes, 0, 100000));
@@ -131,6 +146,10 @@ RuntimeSection ReadRuntime(YamlSection s) {
 }
 
 }  // namespace
+
+bool LearnerSection::actor_critic_algorithm() const {
+  return algorithm == "facmac" || algorithm == "maddpg" || algorithm == "iddpg";
+}
 
 std::string_view NetworkKindName(NetworkKind k) {
   switch (k) {
@@ -161,6 +180,11 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
   c.runtime = ReadRuntime(top.Child("runtime"));
   c.learner.comix.cem = c.policy.cem;
   c.learner.comix.nearest_frame = c.policy.nearest_frame;
+  if (c.learner.actor_critic_algorithm() && c.policy.network != NetworkKind::kMlp) {
+    throw ConfigError(source + ": policy.network must be mlp for learner.algorithm " +
+                      c.learner.algorithm + " (its actor is the MLP of SPEC 5), got " +
+                      std::string(NetworkKindName(c.policy.network)));
+  }
   top.RejectUnknownKeys();
   try {
     c.env.Validate();
@@ -203,6 +227,7 @@ std::string ToYaml(const RunConfig& c) {
   }
   out << YAML::Key << "episode_limit" << YAML::Value << c.env.episode_limit;
   out << YAML::Key << "frame" << YAML::Value << std::string(sim::ObservationFrameName(c.env.frame));
+  out << YAML::Key << "rotate_world" << YAML::Value << c.env.rotate_world;
   out << YAML::Key << "physics" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "dt" << YAML::Value << c.env.physics.dt;
   out << YAML::Key << "damping" << YAML::Value << c.env.physics.damping;
@@ -238,6 +263,8 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "tau" << YAML::Value << l.comix.tau;
   out << YAML::Key << "target_update_interval" << YAML::Value << l.comix.target_update_interval;
   out << YAML::Key << "mixer_embed" << YAML::Value << l.comix.mixer_embed;
+  out << YAML::Key << "critic_lr" << YAML::Value << l.actor_critic.critic_lr;
+  out << YAML::Key << "action_reg" << YAML::Value << l.actor_critic.action_reg;
   out << YAML::Key << "t_max" << YAML::Value << l.t_max;
   out << YAML::Key << "eval_interval" << YAML::Value << l.eval_interval;
   out << YAML::Key << "eval_episodes" << YAML::Value << l.eval_episodes;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "learner/actor_critic.h"
 #include "learner/comix.h"
 #include "nodes/yaml_section.h"
 #include "policy/cem.h"
@@ -27,8 +28,12 @@ struct PolicySection {
 
 // The training algorithm, its schedule and its outputs.
 struct LearnerSection {
-  std::string algorithm = "comix";     // comix (QMIX mixer) | covdn (sum mixer)
+  // comix (QMIX mixer) | covdn (sum mixer): a utility maximised by CEM (policy.network any);
+  // facmac | maddpg | iddpg: a deterministic actor (policy.network: mlp).
+  std::string algorithm = "comix";
   learner::ComixConfig comix;          // optimiser, gamma, targets (mixer set by the algorithm)
+  learner::ActorCriticConfig actor_critic;  // the same shared keys, plus critic_lr and action_reg
+  bool actor_critic_algorithm() const;
   int batch_size = 32;                 // episodes per gradient step
   int buffer_size = 5000;              // episodes kept
   int64_t t_max = 500000;              // env steps of training

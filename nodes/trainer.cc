@@ -39,8 +39,7 @@ Trainer::Trainer(const RunConfig& config, const std::filesystem::path& out, bool
       layout_(MakePolicyLayout(env_)),
       builder_(layout_, env_.num_agents()),
       buffer_(EpisodeSpecOf(env_), config.learner.buffer_size, config.seed + 1),
-      comix_(config.learner.comix, SeededUtilityFactory(config, layout_), env_.num_agents(),
-             env_.state_dim(), config.seed + 2),
+      algorithm_(MakeAlgorithm(config, layout_, env_)),
       acting_(config.policy.cem, config.seed + 3),
       episode_(learner::EpisodeBatch::Zeros(EpisodeSpecOf(env_), 1)),
       folder_(out, resume),
@@ -57,7 +56,7 @@ Trainer::Trainer(const RunConfig& config, const std::filesystem::path& out, bool
 double Trainer::PlayEpisode(sim::Env& env, bool explore, learner::EpisodeBatch* record) {
   torch::NoGradGuard no_grad;
   const int n = env.num_agents();
-  policy::UtilityNet& net = comix_.utility();
+  policy::AgentPolicy& agent_policy = algorithm_->policy();
   env.Reset();
   double ret = 0;
   auto record_obs = [&](int t) {
@@ -74,10 +73,7 @@ double Trainer::PlayEpisode(sim::Env& env, bool explore, learner::EpisodeBatch* 
   for (int t = 0; !env.done(); ++t) {
     for (int i = 0; i < n; ++i) builder_.Set(i, env, i);
     record_obs(t);
-    const policy::ObsBatch obs = builder_.Batch(n);
-    const torch::Tensor frame =
-        config_.policy.nearest_frame ? policy::NearestEntityFrame(obs) : torch::Tensor();
-    torch::Tensor a = acting_.Greedy(net, obs, frame).actions;  // [n, 2]
+    torch::Tensor a = agent_policy.Greedy(builder_.Batch(n), acting_);  // [n, 2]
     if (explore) a = acting_.Explore(a);
     a = a.contiguous();  // keep the storage alive while reading it
     const float* ap = a.data_ptr<float>();
@@ -89,7 +85,7 @@ double Trainer::PlayEpisode(sim::Env& env, bool explore, learner::EpisodeBatch* 
       record->reward[0][t] = r.reward;
       record->terminal[0][t] = r.terminal ? 1.0 : 0.0;
       record->filled[0][t] = 1.0;
-      record->version[0][t] = comix_.gradient_steps();
+      record->version[0][t] = algorithm_->gradient_steps();
     }
   }
   for (int i = 0; i < n; ++i) builder_.Set(i, env, i);
@@ -134,7 +130,7 @@ void Trainer::Run(const std::atomic<bool>& stop, const std::function<void(const 
     ++episodes_;
     rows_.AddEpisode(ret, env_.config().episode_limit);
     if (buffer_.size() >= l.batch_size) {
-      const learner::TrainStats s = comix_.Train(buffer_.Sample(l.batch_size));
+      const learner::TrainStats s = algorithm_->Train(buffer_.Sample(l.batch_size));
       rows_.AddUpdate(s.loss, s.mean_q, s.grad_norm);
     }
     if (env_steps_ >= next_checkpoint_) {
@@ -151,16 +147,18 @@ void Trainer::Run(const std::atomic<bool>& stop, const std::function<void(const 
     next_eval_ = env_steps_ + l.eval_interval;
   }
   SaveCheckpoint();
-  WriteModel(folder_.model(), comix_.utility());
+  WriteModel(folder_.model(), algorithm_->policy());
   wall_offset_ += Now();
 }
 
 void Trainer::SaveCheckpoint() {
   torch::serialize::OutputArchive a;
-  comix_.Save(a);
+  algorithm_->Save(a);
   buffer_.Save(a);
   a.write("trainer.env_rng", RngTensor(env_.rng()));
   a.write("trainer.eval_env_rng", RngTensor(eval_env_.rng()));
+  a.write("trainer.env_frame_rng", RngTensor(env_.frame_rng()));
+  a.write("trainer.eval_env_frame_rng", RngTensor(eval_env_.frame_rng()));
   a.write("trainer.acting_rng", acting_.generator().get_state());
   a.write("trainer.counters",
           torch::tensor({env_steps_, episodes_, next_eval_, next_checkpoint_, rows_.episodes,
@@ -174,11 +172,13 @@ void Trainer::SaveCheckpoint() {
 void Trainer::LoadCheckpoint() {
   torch::serialize::InputArchive a;
   ReadArchive(folder_.checkpoint(), a);
-  comix_.Load(a);
+  algorithm_->Load(a);
   buffer_.Load(a);
   auto read = [&a](const char* key) { return ReadTensor(a, key); };
   SetRng(env_.rng(), read("trainer.env_rng"));
   SetRng(eval_env_.rng(), read("trainer.eval_env_rng"));
+  SetRng(env_.frame_rng(), read("trainer.env_frame_rng"));
+  SetRng(eval_env_.frame_rng(), read("trainer.eval_env_frame_rng"));
   acting_.generator().set_state(read("trainer.acting_rng"));
   torch::Tensor t = read("trainer.counters");
   env_steps_ = t[0].item<int64_t>();

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <functional>
 
-#include "learner/comix.h"
+#include <memory>
+
+#include "learner/algorithm.h"
 #include "learner/replay_buffer.h"
 #include "nodes/policy_input.h"
 #include "nodes/run_config.h"
@@ -33,7 +35,7 @@ class Trainer {
 
   int64_t env_steps() const { return env_steps_; }
   int64_t episodes() const { return episodes_; }
-  learner::Comix& learner() { return comix_; }
+  learner::Algorithm& learner() { return *algorithm_; }
   const RunFolder& folder() const { return folder_; }
   void SaveCheckpoint();
 
@@ -46,8 +48,8 @@ class Trainer {
   PolicyLayout layout_;
   ObsBatchBuilder builder_;
   learner::ReplayBuffer buffer_;
-  learner::Comix comix_;
-  policy::Cem acting_;
+  std::unique_ptr<learner::Algorithm> algorithm_;
+  policy::Cem acting_;  // CEM of a utility policy, and every policy's exploration noise
   learner::EpisodeBatch episode_;
   RunFolder folder_;
   std::vector<float> state_;
