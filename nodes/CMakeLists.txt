@@ -6,6 +6,7 @@ add_library(rdh_nodes STATIC
   checkpoint.cc
   cli.cc
   dds.cc
+  evaluation.cc
   learner_node.cc
   main_guard.cc
   policy_input.cc
@@ -23,6 +24,9 @@ target_precompile_headers(rdh_nodes REUSE_FROM rdh_policy)
 
 add_executable(rdh_rollout rollout_main.cc)
 target_link_libraries(rdh_rollout PRIVATE rdh_nodes CLI11::CLI11)
+
+add_executable(rdh_evaluate evaluate_main.cc)
+target_link_libraries(rdh_evaluate PRIVATE rdh_nodes CLI11::CLI11)
 
 add_executable(rdh_train train_main.cc)
 target_link_libraries(rdh_train PRIVATE rdh_nodes CLI11::CLI11)

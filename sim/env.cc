@@ -1,5 +1,6 @@
 #include "sim/env.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -37,6 +38,7 @@ Env::Env(const EnvConfig& config)
       scenario_(Build(config)),
       world_(config.physics, scenario_->entities()),
       rng_(config.seed),
+      frame_rng_(config.seed ^ 0x6a09e667f3bcc909ULL),
       headings_(scenario_->num_agents(), 0.0),
       forces_(world_.size(), Vec2::Zero()) {
   const int static_entities =
@@ -48,8 +50,16 @@ Env::Env(const EnvConfig& config)
 
 void Env::Reset() {
   scenario_->Reset(world_.states(), rng_);
+  if (config_.rotate_world) {
+    const double angle = frame_rng_.Uniform(0.0, 2.0 * std::numbers::pi);
+    const Eigen::Rotation2Dd turn(angle);
+    for (EntityState& e : world_.states()) {
+      e.pos = turn * e.pos;
+      e.vel = turn * e.vel;
+    }
+  }
   if (config_.frame == ObservationFrame::kBody) {
-    for (double& h : headings_) h = rng_.Uniform(0.0, 2.0 * std::numbers::pi);
+    for (double& h : headings_) h = frame_rng_.Uniform(0.0, 2.0 * std::numbers::pi);
   }
   step_ = 0;
   ++episode_;

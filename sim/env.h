@@ -24,6 +24,8 @@ struct EnvConfig {
   ScenarioParams params;
   int episode_limit = 25;               // [steps] >= 1; reaching it ends the episode, not a terminal
   ObservationFrame frame = ObservationFrame::kWorld;
+  bool rotate_world = false;  // turn each episode's initial world about the origin by a random
+                              // angle (positions and velocities): the rotation generalisation test
   PhysicsConfig physics;
   uint64_t seed = 0;                    // seeds the world's RNG (resets, prey, headings)
 
@@ -91,12 +93,15 @@ class Env {
   const World& world() const { return world_; }
   World& mutable_world() { return world_; }
   Rng& rng() { return rng_; }
+  Rng& frame_rng() { return frame_rng_; }
 
  private:
   EnvConfig config_;
   std::unique_ptr<Scenario> scenario_;
   World world_;
   Rng rng_;
+  Rng frame_rng_;  // world turns and body headings: a stream of their own, so the same seed gives
+                   // the same episodes in every frame (paired rotation evaluations)
   int flat_obs_dim_ = 0;
   int step_ = 0;
   int episode_ = -1;
