@@ -21,7 +21,9 @@ rdh_test_binary(sim_tests
 
 rdh_test_binary(nodes_tests
   SOURCES
+    nodes/evaluation_test.cc
     nodes/policy_input_test.cc
+    nodes/report_test.cc
     nodes/run_config_test.cc
     nodes/runtime_test.cc
     nodes/trainer_test.cc
@@ -35,6 +37,7 @@ rdh_test_binary(policy_tests
   LIBS rdh_policy rdh_nodes)
 rdh_test_binary(learner_tests
   SOURCES
+    learner/actor_critic_test.cc
     learner/comix_test.cc
     learner/mixer_test.cc
     learner/replay_buffer_test.cc
@@ -49,7 +52,7 @@ target_precompile_headers(learner_tests REUSE_FROM rdh_policy)
 # (root + unshare), else its own domain id and topic namespace.
 add_executable(rdh_fault dds/fault_main.cc)
 target_link_libraries(rdh_fault PRIVATE rdh_nodes)
-foreach(t train_end_to_end topic_tools faults learning many_processes)
+foreach(t train_end_to_end topic_tools faults learning many_processes algorithms)
   add_test(NAME Dds.${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Dds.${t} PROPERTIES TIMEOUT 300)

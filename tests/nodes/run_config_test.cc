@@ -62,7 +62,7 @@ TEST(RunConfigTest, RuntimeSectionIsCheckedBeforeAnythingStarts) {
 TEST(RunConfigTest, UnknownKeysAreErrorsListingTheValidOnes) {
   EXPECT_EQ(ErrorOf("sim:\n  num_agent: 3\n"),
             "test.yaml: unknown key 'sim.num_agent' (valid keys of sim: scenario, num_agents, "
-            "num_obstacles, reward, episode_limit, frame, physics)");
+            "num_obstacles, reward, episode_limit, frame, rotate_world, physics)");
   EXPECT_EQ(ErrorOf("simm: {}\n"), "test.yaml: unknown key 'simm' (valid keys: seed, sim, policy, learner, runtime)");
   // num_prey is a predator_prey parameter, not a navigation one.
   EXPECT_NE(ErrorOf("sim:\n  scenario: navigation\n  num_prey: 2\n").find("unknown key 'sim.num_prey'"),
@@ -123,7 +123,7 @@ TEST(RunConfigTest, OverridesApplyOnTopOfTheFile) {
             "--set sim.num_agents: expected key=value (for example sim.num_agents=5)");
   EXPECT_EQ(ErrorOf("{}", {"sim.bogus=1"}),
             "test.yaml: unknown key 'sim.bogus' (valid keys of sim: scenario, num_agents, "
-            "num_obstacles, reward, episode_limit, frame, physics)");
+            "num_obstacles, reward, episode_limit, frame, rotate_world, physics)");
   EXPECT_EQ(ErrorOf("sim:\n  num_agents: 3\n", {"sim.num_agents.x=1"}),
             "--set sim.num_agents.x=1: 'num_agents' is not a section");
 }
@@ -145,7 +145,7 @@ namespace {
 
 TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
   EXPECT_EQ(ErrorOf("learner:\n  algorithm: ppo\n"),
-            "test.yaml: learner.algorithm must be one of {comix, covdn}, got 'ppo'");
+            "test.yaml: learner.algorithm must be one of {comix, covdn, facmac, maddpg, iddpg}, got 'ppo'");
   EXPECT_EQ(ErrorOf("learner:\n  batch_size: 64\n  buffer_size: 32\n"),
             "test.yaml: learner.batch_size must be <= learner.buffer_size (32), got 64");
   EXPECT_EQ(ErrorOf("learner:\n  lr: -0.01\n"),
@@ -157,12 +157,24 @@ TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
   EXPECT_EQ(ErrorOf("policy:\n  cem:\n    samples: 4\n    elites: 6\n"),
             "test.yaml: policy.cem.elites must be <= policy.cem.samples (4), got 6");
   EXPECT_EQ(ErrorOf("learner:\n  gamma: 1.5\n"), "test.yaml: learner.gamma must be in [0, 1], got '1.5'");
+  EXPECT_EQ(ErrorOf("learner:\n  algorithm: facmac\n"),
+            "test.yaml: policy.network must be mlp for learner.algorithm facmac (its actor is the MLP "
+            "of SPEC 5), got rdhnet");
+  EXPECT_EQ(ErrorOf("policy:\n  network: mlp\nlearner:\n  algorithm: iddpg\n  critic_lr: 0\n"),
+            "test.yaml: learner.critic_lr must be in [1e-12, 10], got '0'");
 }
 
 TEST(RunConfigTest, AlgorithmChoosesTheMixer) {
   EXPECT_EQ(ParseRunConfig("learner:\n  algorithm: covdn\n", "t").learner.comix.mixer,
             learner::MixerKind::kVdn);
   EXPECT_EQ(ParseRunConfig("{}", "t").learner.comix.mixer, learner::MixerKind::kQmix);
+  const RunConfig m = ParseRunConfig(
+      "policy:\n  network: mlp\nlearner:\n  algorithm: maddpg\n  lr: 0.005\n  critic_lr: 0.02\n", "t");
+  EXPECT_TRUE(m.learner.actor_critic_algorithm());
+  EXPECT_EQ(m.learner.actor_critic.kind, learner::ActorCriticKind::kMaddpg);
+  EXPECT_DOUBLE_EQ(m.learner.actor_critic.actor_lr, 0.005);
+  EXPECT_DOUBLE_EQ(m.learner.actor_critic.critic_lr, 0.02);
+  EXPECT_FALSE(ParseRunConfig("{}", "t").learner.actor_critic_algorithm());
 }
 
 }  // namespace

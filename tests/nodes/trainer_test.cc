@@ -42,9 +42,14 @@ std::filesystem::path Fresh(const std::string& name) {
   return dir;
 }
 
-RunConfig Small(const std::string& network, int64_t t_max) {
+// `what`: a network (rdhnet, mlp, hpn: trained by COMIX) or an actor-critic algorithm (facmac,
+// maddpg, iddpg: an MLP actor).
+RunConfig Small(const std::string& what, int64_t t_max) {
+  const bool actor_critic = what == "facmac" || what == "maddpg" || what == "iddpg";
   return LoadRunConfig(RDH_SOURCE_DIR "/config/cn3.yaml",
-                       {"policy.network=" + network, "learner.t_max=" + std::to_string(t_max),
+                       {"policy.network=" + std::string(actor_critic ? "mlp" : what),
+                        "learner.algorithm=" + std::string(actor_critic ? what : "comix"),
+                        "learner.t_max=" + std::to_string(t_max),
                         "learner.batch_size=4", "learner.buffer_size=50",
                         "learner.eval_interval=100", "learner.eval_episodes=2",
                         "learner.checkpoint_interval=100", "policy.references=random",
@@ -78,7 +83,9 @@ TEST_P(TrainerResumeTest, AResumedRunReproducesTheUninterruptedRun) {
   EXPECT_EQ(a, b);
 }
 
-INSTANTIATE_TEST_SUITE_P(Networks, TrainerResumeTest, ::testing::Values("mlp", "rdhnet"));
+// Every algorithm of Table 1 and the ablation trains in-process, and resumes exactly.
+INSTANTIATE_TEST_SUITE_P(Algorithms, TrainerResumeTest,
+                         ::testing::Values("mlp", "rdhnet", "hpn", "facmac", "maddpg", "iddpg"));
 
 TEST(TrainerTest, WritesTheRunFolder) {
   std::atomic<bool> stop{false};
