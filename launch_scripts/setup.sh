@@ -9,6 +9,7 @@ BUILD_DIR="${RDH_BUILD_DIR:-$ROOT/build}"
 JOBS="${RDH_JOBS:-2}"
 
 # libopenblas0-openmp: without it LibTorch runs on the reference BLAS, about 30x slower.
+# gnuplot-nox: rdh_report's learning-curve PNGs.
 PACKAGES=(
   build-essential cmake
   cyclonedds-dev cyclonedds-tools
@@ -17,6 +18,7 @@ PACKAGES=(
   libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev
+  gnuplot-nox
 )
 
 missing=()

@@ -11,6 +11,7 @@ add_library(rdh_nodes STATIC
   main_guard.cc
   policy_input.cc
   progress.cc
+  report.cc
   run_config.cc
   run_folder.cc
   runtime.cc
@@ -27,6 +28,9 @@ target_link_libraries(rdh_rollout PRIVATE rdh_nodes CLI11::CLI11)
 
 add_executable(rdh_evaluate evaluate_main.cc)
 target_link_libraries(rdh_evaluate PRIVATE rdh_nodes CLI11::CLI11)
+
+add_executable(rdh_report report_main.cc)
+target_link_libraries(rdh_report PRIVATE rdh_nodes CLI11::CLI11)
 
 add_executable(rdh_train train_main.cc)
 target_link_libraries(rdh_train PRIVATE rdh_nodes CLI11::CLI11)

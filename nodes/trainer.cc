@@ -139,7 +139,8 @@ void Trainer::Run(const std::atomic<bool>& stop, const std::function<void(const 
     }
     if (on_episode) on_episode(env_steps_);
   }
-  if (env_steps_ >= l.t_max && env_steps_ >= next_eval_) {  // the final test at t_max
+  // The final test at t_max, also off the evaluation schedule (the last row holds the result).
+  if (env_steps_ >= l.t_max && next_eval_ - l.eval_interval < env_steps_) {
     const auto [mean, std] = Evaluate(l.eval_episodes);
     const LogRow row = MakeRow(mean, std);
     folder_.Append(row);

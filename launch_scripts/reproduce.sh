@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# Reruns the paper's comparison (Table 1 and the PI-only ablation) in-process: every chosen
+# task x algorithm x seed, each in its own run folder, then the rotation evaluation of each trained
+# model and the report (markdown tables + PNG curves).
+#   ./launch_scripts/reproduce.sh [--tasks "cn3 pp3"] [--algs "rdhnet comix ..."] [--seeds "0 1 2"]
+#                                 [--steps N | --paper] [--jobs 1|2] [--out DIR]
+#                                 [--eval-episodes N] [--set key=value ...]
+# Defaults: cn3 and pp3, all seven algorithms (rdhnet comix covdn facmac maddpg iddpg hpn), seeds
+# 0 1 2, 10000 env steps per run, two runs at a time, results/reproduce. --paper trains 500000 env
+# steps per run (the authors' usual budget). Resumable: a run that reached the budget is not redone,
+# a stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C stops every run
+# with a checkpoint.
+set -uo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
+tasks="cn3 pp3" algs="rdhnet comix covdn facmac maddpg iddpg hpn" seeds="0 1 2"
+steps=10000 jobs=2 out="$ROOT/results/reproduce" eval_episodes=50 sets=()
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+while (($#)); do
+  case "$1" in
+    --tasks) tasks="$2"; shift 2 ;;
+    --algs) algs="$2"; shift 2 ;;
+    --seeds) seeds="$2"; shift 2 ;;
+    --steps) steps="$2"; shift 2 ;;
+    --paper) steps=500000; shift ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --eval-episodes) eval_episodes="$2"; shift 2 ;;
+    --set) sets+=(--set "$2"); shift 2 ;;
+    -h|--help) usage ;;
+    *) echo "reproduce.sh: unknown argument '$1'" >&2; usage ;;
+  esac
+done
+[[ "$steps" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce.sh: --steps must be a positive integer, got '$steps'" >&2; exit 2; }
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce.sh: --jobs must be a positive integer, got '$jobs'" >&2; exit 2; }
+[[ "$eval_episodes" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce.sh: --eval-episodes must be a positive integer" >&2; exit 2; }
+for s in $seeds; do
+  [[ "$s" =~ ^[0-9]+$ ]] || { echo "reproduce.sh: seeds must be non-negative integers, got '$s'" >&2; exit 2; }
+done
+
+preset() {  # task alg -> the preset file (rdhnet is the task's own preset)
+  if [[ "$2" == rdhnet ]]; then echo "$ROOT/config/$1.yaml"; else echo "$ROOT/config/$1_$2.yaml"; fi
+}
+# Every preset must exist before anything starts.
+runs=()
+for t in $tasks; do
+  for a in $algs; do
+    p="$(preset "$t" "$a")"
+    [[ -f "$p" ]] || { echo "reproduce.sh: no preset $p for task '$t' and algorithm '$a'" >&2; exit 2; }
+    for s in $seeds; do runs+=("$t $a $s"); done
+  done
+done
+((${#runs[@]})) || { echo "reproduce.sh: nothing to run (empty --tasks, --algs or --seeds)" >&2; exit 2; }
+
+[[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
+mkdir -p "$out"
+# Fail on a bad --set before any run starts.
+first=(${runs[0]})
+"$BIN/rdh_train" --config "$(preset "${first[0]}" "${first[1]}")" "${sets[@]}" --set learner.t_max=1 \
+  --out "$out/.check" >/dev/null 2>"$out/.check.log" || { cat "$out/.check.log" >&2; exit 2; }
+rm -rf "$out/.check" "$out/.check.log"
+
+export OMP_NUM_THREADS=1
+stopping=0
+trap 'stopping=1; pkill -INT -P $$ rdh_train 2>/dev/null; pkill -INT -P $$ rdh_evaluate 2>/dev/null' INT TERM
+
+run_one() {  # task alg seed
+  local t="$1" a="$2" s="$3" dir="$out/$1_$2/seed$3"
+  if [[ -f "$dir/done" && "$(cat "$dir/done")" -ge "$steps" ]]; then
+    echo "skip  $t $a seed $s (done: $(cat "$dir/done") env steps)"
+    return 0
+  fi
+  local start=$SECONDS rc
+  if [[ -f "$dir/checkpoint.pt" ]]; then
+    "$BIN/rdh_train" --resume "$dir" --set learner.t_max="$steps" >>"$dir/train.log" 2>&1
+  else
+    rm -rf "$dir" && mkdir -p "$dir"
+    "$BIN/rdh_train" --config "$(preset "$t" "$a")" --seed "$s" --out "$dir" "${sets[@]}" \
+      --set learner.t_max="$steps" >"$dir/train.log" 2>&1
+  fi
+  rc=$?
+  if ((rc == 0)) && grep -q '^finished' "$dir/train.log"; then
+    "$BIN/rdh_evaluate" "$dir" --episodes "$eval_episodes" >"$dir/rotation.log" 2>&1 || rc=$?
+  else
+    ((rc == 0)) && rc=130  # stopped before the budget
+  fi
+  if ((rc == 0)); then
+    echo "$steps" >"$dir/done"
+    local final
+    final="$(tail -n 1 "$dir/log.csv" | cut -d, -f3)"
+    echo "done  $t $a seed $s: final test return $final, $((SECONDS - start)) s"
+  else
+    echo "FAIL  $t $a seed $s (exit $rc; log $dir/train.log)" >&2
+  fi
+  return $rc
+}
+
+echo "reproduce: ${#runs[@]} runs of $steps env steps, $jobs at a time -> $out"
+failed=0 running=0
+for r in "${runs[@]}"; do
+  ((stopping)) && break
+  while ((running >= jobs)); do
+    wait -n || failed=$((failed + 1))
+    running=$((running - 1))
+  done
+  run_one $r &
+  running=$((running + 1))
+done
+while ((running > 0)); do
+  wait -n || failed=$((failed + 1))
+  running=$((running - 1))
+done
+((stopping)) && { echo "reproduce: stopped; rerun the same command to continue" >&2; exit 130; }
+"$BIN/rdh_report" --out "$out/report" --budget "$steps" "$out" || exit 1
+echo "reproduce: report in $out/report/report.md"
+((failed == 0)) || { echo "reproduce: $failed run(s) failed" >&2; exit 1; }
