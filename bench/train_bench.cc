@@ -1,11 +1,10 @@
-// Training throughput, one thread, one process: one COMIX gradient step (32 episodes x 25 steps,
-// CEM targets included) and one acting step (every agent's greedy CEM action, batched), for the
-// presets the issue names. Steady env steps/s = 25 / (25 * acting + gradient step).
+// Training throughput, one thread, one process: one gradient step of the preset's algorithm (32
+// episodes x 25 steps; COMIX: CEM targets included; actor-critic: critic and actor step) and one
+// acting step (every agent's greedy action, CEM or actor, batched). Steady env steps/s = 25 / (25 * acting + gradient step).
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
 
-#include "learner/comix.h"
 #include "nodes/agent_factory.h"
 #include "nodes/run_config.h"
 
@@ -45,22 +44,20 @@ learner::EpisodeBatch RandomBatch(const learner::EpisodeSpec& spec, int episodes
 
 void BM_GradientStep(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);
-  learner::Comix comix(s.config.learner.comix,
-                       nodes::MakeUtilityFactory(s.config.policy, s.layout, 0), s.spec.num_agents,
-                       s.spec.state_dim, 1);
+  auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
   const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
-  for (auto _ : state) benchmark::DoNotOptimize(comix.Train(batch).loss);
+  for (auto _ : state) benchmark::DoNotOptimize(algorithm->Train(batch).loss);
 }
 
 void BM_ActingStep(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);
-  auto net = nodes::MakeUtilityFactory(s.config.policy, s.layout, 0)();
+  auto policy = nodes::MakePolicyFactory(s.config, s.layout)();
   nodes::ObsBatchBuilder builder(s.layout, s.env->num_agents());
   policy::Cem cem(s.config.policy.cem, 1);
   torch::NoGradGuard no_grad;
   for (auto _ : state) {
     for (int i = 0; i < s.env->num_agents(); ++i) builder.Set(i, *s.env, i);
-    benchmark::DoNotOptimize(cem.Explore(cem.Greedy(*net, builder.Batch(s.env->num_agents())).actions));
+    benchmark::DoNotOptimize(cem.Explore(policy->Greedy(builder.Batch(s.env->num_agents()), cem)));
   }
 }
 
@@ -88,9 +85,16 @@ BENCHMARK_CAPTURE(BM_GradientStep, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMil
 BENCHMARK_CAPTURE(BM_GradientStep, rdhnet_pp3_ref1, "pp3")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStep, comix_cn3, "cn3_comix")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStep, comix_pp3, "pp3_comix")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStep, hpn_cn3, "cn3_hpn")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStep, facmac_cn3, "cn3_facmac")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStep, maddpg_cn3, "cn3_maddpg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStep, iddpg_cn3, "cn3_iddpg")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStep, facmac_pp3, "pp3_facmac")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_pp3_ref1, "pp3")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ActingStep, comix_cn3, "cn3_comix")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ActingStep, comix_pp3, "pp3_comix")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, hpn_cn3, "cn3_hpn")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, actor_cn3, "cn3_facmac")->Unit(benchmark::kMicrosecond);
 
 }  // namespace

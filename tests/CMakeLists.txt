@@ -57,3 +57,8 @@ foreach(t train_end_to_end topic_tools faults learning many_processes algorithms
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Dds.${t} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The launch scripts that are not DDS.
+add_test(NAME Scripts.reproduce
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/reproduce.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Scripts.reproduce PROPERTIES TIMEOUT 300)

@@ -1,0 +1,43 @@
+# reproduce.sh end to end on a tiny budget: runs every task x algorithm x seed two at a time,
+# writes the report with its PNGs, skips finished runs when rerun, resumes them to a larger
+# budget, and refuses a bad preset or --set before starting anything.
+set -uo pipefail
+BUILD="$1" SRC="$2"
+export RDH_SKIP_SETUP=1 RDH_BUILD_DIR="$BUILD"
+WORK="$(mktemp -d)"
+trap 'rm -rf "$WORK"' EXIT
+fail() { echo "FAIL: $*"; tail -20 "$WORK"/*.out 2>/dev/null; exit 1; }
+check() { local what="$1"; shift; if "$@"; then echo "ok: $what"; else fail "$what"; fi; }
+SMALL=(--tasks cn3 --algs "comix iddpg" --seeds "0 1" --jobs 2 --eval-episodes 2 --out "$WORK/out"
+       --set learner.batch_size=2 --set learner.eval_interval=50 --set learner.eval_episodes=2)
+R="$SRC/launch_scripts/reproduce.sh"
+
+"$R" "${SMALL[@]}" --steps 100 > "$WORK/first.out" 2>&1
+check "first pass exits 0" test $? = 0
+check "four runs done" test "$(grep -c '^done ' "$WORK/first.out")" = 4
+for d in cn3_comix/seed0 cn3_comix/seed1 cn3_iddpg/seed0 cn3_iddpg/seed1; do
+  check "$d: model, log, rotation table, budget marker" test -s "$WORK/out/$d/model.rdhw" -a \
+    -s "$WORK/out/$d/log.csv" -a -s "$WORK/out/$d/rotation.tsv" -a "$(cat "$WORK/out/$d/done")" = 100
+  check "$d: the last evaluation is at the budget" test "$(tail -n 1 "$WORK/out/$d/log.csv" | cut -d, -f1)" = 100
+done
+check "the seeds differ" test "$(tail -n 1 "$WORK/out/cn3_comix/seed0/log.csv" | cut -d, -f3)" != \
+  "$(tail -n 1 "$WORK/out/cn3_comix/seed1/log.csv" | cut -d, -f3)"
+check "report with both algorithms of cn3" grep -q "^| cn3 | .*(n=2).*(n=2)" "$WORK/out/report/report.md"
+check "curve PNG" bash -c "head -c 8 '$WORK/out/report/curves_cn3.png' | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
+
+"$R" "${SMALL[@]}" --steps 100 > "$WORK/second.out" 2>&1
+check "second pass exits 0" test $? = 0
+check "second pass skips all four" test "$(grep -c '^skip ' "$WORK/second.out")" = 4
+
+"$R" "${SMALL[@]}" --steps 150 > "$WORK/third.out" 2>&1
+check "larger budget exits 0" test $? = 0
+check "the runs resume from their checkpoints" grep -q "^resuming" "$WORK/out/cn3_iddpg/seed1/train.log"
+check "and reach the new budget" test "$(tail -n 1 "$WORK/out/cn3_iddpg/seed1/log.csv" | cut -d, -f1)" = 150
+
+"$R" --tasks cn3 --algs bogus --out "$WORK/bad" > "$WORK/bad.out" 2>&1
+check "an unknown algorithm is refused (exit 2)" test $? = 2
+check "naming the missing preset" grep -q "no preset .*cn3_bogus.yaml" "$WORK/bad.out"
+"$R" --tasks cn3 --algs comix --seeds 0 --set learner.gamma=7 --out "$WORK/bad2" > "$WORK/bad2.out" 2>&1
+check "a bad --set is refused (exit 2)" test $? = 2
+check "naming the key" grep -q "learner.gamma" "$WORK/bad2.out"
+check "before any run started" test ! -e "$WORK/bad2/cn3_comix"
