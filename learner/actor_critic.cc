@@ -6,18 +6,6 @@
 #include <stdexcept>
 
 namespace rdh::learner {
-namespace {
-
-void Need(bool ok, const char* what, double got) {
-  if (!ok) {
-    std::ostringstream s;
-    s << what << ", got " << got;
-    throw std::invalid_argument(s.str());
-  }
-}
-
-}  // namespace
-
 policy::ActorConfig AgentActorConfig(const ActorCriticConfig& c, int num_agents, int obs_dim,
                                      int action_dim) {
   c.Validate();

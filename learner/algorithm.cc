@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <sstream>
 #include <stdexcept>
 
 namespace rdh::learner {
@@ -43,6 +44,14 @@ torch::Tensor ReadFresh(torch::serialize::InputArchive& a, const std::string& ke
   torch::Tensor t;
   a.read(key, t);
   return t;
+}
+
+void Need(bool ok, const char* what, double got) {
+  if (!ok) {
+    std::ostringstream s;
+    s << what << ", got " << got;
+    throw std::invalid_argument(s.str());
+  }
 }
 
 torch::Tensor MaskedMean(const torch::Tensor& x, const torch::Tensor& mask) {

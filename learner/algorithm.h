@@ -51,6 +51,8 @@ void ReadModule(torch::serialize::InputArchive& archive, const std::string& pref
                 torch::nn::Module& module);
 // A fresh tensor per read (reading into a defined tensor would resize its storage).
 torch::Tensor ReadFresh(torch::serialize::InputArchive& archive, const std::string& key);
+// Config validation: throws std::invalid_argument("<what>, got <value>") unless `ok`.
+void Need(bool ok, const char* what, double got);
 // Masked mean of `x` over the cells where `mask` (same shape or broadcastable) is 1.
 torch::Tensor MaskedMean(const torch::Tensor& x, const torch::Tensor& mask);
 

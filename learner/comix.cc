@@ -5,18 +5,6 @@
 #include <stdexcept>
 
 namespace rdh::learner {
-namespace {
-
-void Need(bool ok, const char* what, double got) {
-  if (!ok) {
-    std::ostringstream s;
-    s << what << ", got " << got;
-    throw std::invalid_argument(s.str());
-  }
-}
-
-}  // namespace
-
 void ComixConfig::Validate() const {
   Need(lr > 0, "ComixConfig.lr must be > 0", lr);
   Need(adam_eps > 0, "ComixConfig.adam_eps must be > 0", adam_eps);
