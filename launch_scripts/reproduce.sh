@@ -62,7 +62,14 @@ rm -rf "$out/.check" "$out/.check.log"
 
 export OMP_NUM_THREADS=1
 stopping=0
-trap 'stopping=1; pkill -INT -P $$ rdh_train 2>/dev/null; pkill -INT -P $$ rdh_evaluate 2>/dev/null' INT TERM
+# Ctrl-C reaches every process of the terminal's group; a signal sent to this script alone is
+# passed on to the runs (each stops after its episode with a checkpoint).
+forward() {
+  stopping=1
+  local j
+  for j in $(jobs -p); do pkill -INT -P "$j" 2>/dev/null; done
+}
+trap forward INT TERM
 
 run_one() {  # task alg seed
   local t="$1" a="$2" s="$3" dir="$out/$1_$2/seed$3"
@@ -89,6 +96,8 @@ run_one() {  # task alg seed
     local final
     final="$(tail -n 1 "$dir/log.csv" | cut -d, -f3)"
     echo "done  $t $a seed $s: final test return $final, $((SECONDS - start)) s"
+  elif ((rc == 130)); then
+    echo "stop  $t $a seed $s at $(sed -n 's/^stopped at \([0-9]*\) env steps.*/\1/p' "$dir/train.log" | tail -n 1) env steps (checkpoint kept)" >&2
   else
     echo "FAIL  $t $a seed $s (exit $rc; log $dir/train.log)" >&2
   fi
@@ -110,7 +119,11 @@ while ((running > 0)); do
   wait -n || failed=$((failed + 1))
   running=$((running - 1))
 done
-((stopping)) && { echo "reproduce: stopped; rerun the same command to continue" >&2; exit 130; }
+if ((stopping)); then
+  while [[ -n "$(jobs -pr)" ]]; do wait; done  # every run ends with its checkpoint
+  echo "reproduce: stopped; rerun the same command to continue" >&2
+  exit 130
+fi
 "$BIN/rdh_report" --out "$out/report" --budget "$steps" "$out" || exit 1
 echo "reproduce: report in $out/report/report.md"
 ((failed == 0)) || { echo "reproduce: $failed run(s) failed" >&2; exit 1; }

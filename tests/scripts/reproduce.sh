@@ -41,3 +41,18 @@ check "naming the missing preset" grep -q "no preset .*cn3_bogus.yaml" "$WORK/ba
 check "a bad --set is refused (exit 2)" test $? = 2
 check "naming the key" grep -q "learner.gamma" "$WORK/bad2.out"
 check "before any run started" test ! -e "$WORK/bad2/cn3_comix"
+
+# A signal stops every run with a checkpoint, and the script exits 130 once they have.
+set -m
+"$R" --tasks cn3 --algs comix --seeds "0 1" --steps 1000000 --out "$WORK/long" > "$WORK/long.out" 2>&1 &
+pid=$!
+set +m
+for _ in $(seq 100); do grep -qs "^training" "$WORK/long/cn3_comix/seed1/train.log" && break; sleep 0.2; done
+sleep 2
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+check "stopped: exit 130 (got $rc)" test "$rc" = 130
+check "both runs report their stop" test "$(grep -c '^stop  cn3 comix seed [01] at [0-9]* env steps' "$WORK/long.out")" = 2
+check "and keep a checkpoint" test -s "$WORK/long/cn3_comix/seed0/checkpoint.pt" -a -s "$WORK/long/cn3_comix/seed1/checkpoint.pt"
+check "no run left" test -z "$(pgrep -f "$WORK/long" || true)"
