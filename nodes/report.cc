@@ -345,7 +345,8 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
     for (const auto& a : algs) {
       for (const RunRecord* r : cell_runs(t, a)) {
         md << "| " << t << " | " << a << " | " << r->seed << " | " << Fixed(r->final_return) << " | "
-           << r->env_steps << " | " << Fixed(r->wall_time, 0) << " | " << r->dir.filename().string()
+           << r->env_steps << " | " << Fixed(r->wall_time, 0) << " | "
+           << (r->dir.parent_path().filename() / r->dir.filename()).string()
            << " |\n";
       }
     }
