@@ -1,11 +1,10 @@
 #pragma once
 // One agent's policy process. It reads only its own observation topic and the weights topic, runs
 // the configured policy (a utility with CEM, or an actor) plus exploration noise in training
-// episodes, and
-// publishes its force. Weights of another version (a restarted learner may publish an older
-// one) are reassembled, validated and loaded into a spare network,
-// then swapped in between two steps; anything malformed is rejected and counted, and the agent
-// keeps acting with its last good weights (also when the learner is gone).
+// episodes, and publishes its force. Weights of another version (a restarted learner may publish
+// an older one) are reassembled, validated and loaded into a spare network, then swapped in
+// between two steps; anything malformed is rejected and counted, and the agent keeps acting with
+// its last good weights (also when the learner is gone).
 #include <filesystem>
 #include <memory>
 #include <optional>

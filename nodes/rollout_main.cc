@@ -6,8 +6,6 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 #include "nodes/evaluation.h"
@@ -16,7 +14,6 @@
 #include "nodes/run_config.h"
 #include "policy/allocator.h"
 #include "policy/cem.h"
-#include "policy/weights.h"
 #include "sim/env.h"
 #include "sim/scripted_policy.h"
 
