@@ -56,6 +56,7 @@ done
 mkdir -p "$out"
 # Fail on a bad --set before any run starts.
 first=(${runs[0]})
+rm -rf "$out/.check"
 "$BIN/rdh_train" --config "$(preset "${first[0]}" "${first[1]}")" "${sets[@]}" --set learner.t_max=1 \
   --out "$out/.check" >/dev/null 2>"$out/.check.log" || { cat "$out/.check.log" >&2; exit 2; }
 rm -rf "$out/.check" "$out/.check.log"
@@ -86,7 +87,8 @@ run_one() {  # task alg seed
       --set learner.t_max="$steps" >"$dir/train.log" 2>&1
   fi
   rc=$?
-  if ((rc == 0)) && grep -q '^finished' "$dir/train.log"; then
+  # The log gathers every session of the run: its last word decides.
+  if ((rc == 0)) && grep -E '^(finished|stopped) at' "$dir/train.log" | tail -n 1 | grep -q '^finished'; then
     "$BIN/rdh_evaluate" "$dir" --episodes "$eval_episodes" >"$dir/rotation.log" 2>&1 || rc=$?
   else
     ((rc == 0)) && rc=130  # stopped before the budget
