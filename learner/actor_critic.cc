@@ -157,7 +157,7 @@ torch::Tensor ActorCritic::ActorLoss(const EpisodeBatch& batch) {
     q = Value(/*target=*/false, now, mu, s, b, t);  // [b, t] (FACMAC) or [b, t, n] (IDDPG)
     if (q.dim() == 3) mask = mask.unsqueeze(2);
   }
-  const torch::Tensor reg = MaskedMean(mu.pow(2).sum(-1).view({b, t, n}), batch.filled.unsqueeze(2));
+  const torch::Tensor reg = MaskedMean(mu.pow(2).mean(-1).view({b, t, n}), batch.filled.unsqueeze(2));
   return -MaskedMean(q, mask) + config_.action_reg * reg;
 }
 

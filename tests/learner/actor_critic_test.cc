@@ -165,13 +165,13 @@ TEST(ActorCriticTest, IddpgActorGradientIsThatOfEachAgentsOwnCritic) {
   EXPECT_EQ(ac->central_critic(), nullptr);
   const EpisodeBatch b = RandomBatch(5);
   const torch::Tensor g = ActorGradient(*ac, b);
-  // By hand: -masked mean over (b, t, agent) of Q_i(o_i, mu(o_i)) + reg * mean |mu|^2.
+  // By hand: -masked mean over (b, t, agent) of Q_i(o_i, mu(o_i)) + reg * mean of mu^2 (SPEC 5).
   ac->actor().zero_grad();
   const policy::ObsBatch obs = b.Observations(0, kSteps);
   const torch::Tensor mu = ac->actor().forward(obs);
   const torch::Tensor q = ac->agent_critic()->Forward(obs, mu).view({4, kSteps, kAgents});
   const torch::Tensor mask = b.filled.unsqueeze(2).expand_as(q);
-  const torch::Tensor reg = (mu.pow(2).sum(-1).view({4, kSteps, kAgents}) * mask).sum() / mask.sum();
+  const torch::Tensor reg = (mu.pow(2).mean(-1).view({4, kSteps, kAgents}) * mask).sum() / mask.sum();
   (-(q * mask).sum() / mask.sum() + ac->config().action_reg * reg).backward();
   std::vector<torch::Tensor> h;
   for (const auto& p : ac->actor().parameters()) h.push_back(p.grad().flatten());
