@@ -8,6 +8,7 @@
 
 #include "nodes/agent_factory.h"
 #include "nodes/checkpoint.h"
+#include "nodes/evaluation.h"
 #include "policy/weights.h"
 
 namespace rdh::nodes {
@@ -97,7 +98,7 @@ std::pair<double, double> Trainer::Evaluate(int episodes) {
   if (episodes <= 0) return {NAN, NAN};
   double sum = 0, sq = 0;
   for (int e = 0; e < episodes; ++e) {
-    const double r = PlayEpisode(eval_env_, /*explore=*/false, nullptr);
+    const double r = GreedyEpisode(eval_env_, algorithm_->policy(), acting_, builder_);
     sum += r;
     sq += r * r;
   }
