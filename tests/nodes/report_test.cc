@@ -55,8 +55,11 @@ void ExpectPng(const fs::path& p, uint32_t width, uint32_t height) {
   EXPECT_EQ(be32(20), height) << p;
 }
 
+// Each test its own folder: ctest runs the tests of this file in parallel.
 fs::path Fixture() {
-  const fs::path root = fs::temp_directory_path() / "rdh_report_test";
+  const fs::path root = fs::temp_directory_path() /
+                        ("rdh_report_test_" +
+                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::remove_all(root);
   Run(root / "runs", "cn3_comix", 0, -150, -40);
   Run(root / "runs", "cn3_comix", 1, -160, -42);
