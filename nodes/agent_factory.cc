@@ -16,6 +16,13 @@ learner::UtilityFactory MakeUtilityFactory(const PolicySection& p, const PolicyL
       c.entity_classes = layout.entity_classes;
       c.references = p.references;
       c.num_references = p.num_references;
+      c.static_velocity = p.static_velocity;
+      for (size_t k = 0; k < layout.class_kinds.size(); ++k) {
+        const sim::EntityKind kind = layout.class_kinds[k];
+        if (kind == sim::EntityKind::kLandmark || kind == sim::EntityKind::kObstacle) {
+          c.static_classes.push_back(static_cast<int>(k));
+        }
+      }
       c.authors_compat = p.authors_compat;
       c.seed = seed;
       return [c] { return std::make_shared<policy::RdhNetImpl>(c); };

@@ -66,6 +66,11 @@ PolicySection ReadPolicy(YamlSection s) {
                  : refs == "nearest" ? policy::ReferenceMode::kNearest
                                      : policy::ReferenceMode::kRandom;
   p.num_references = static_cast<int>(s.Int("num_references", p.num_references, 1, 1000));
+  p.static_velocity =
+      s.Choice("static_velocity", std::string(policy::StaticVelocityName(p.static_velocity)),
+               {"zero", "relative"}) == "zero"
+          ? policy::StaticVelocity::kZero
+          : policy::StaticVelocity::kRelative;
   p.authors_compat = s.Bool("authors_compat", p.authors_compat);
   YamlSection c = s.Child("cem");
   p.cem.samples = static_cast<int>(c.Int("samples", p.cem.samples, 2, 100000));
@@ -239,6 +244,8 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "network" << YAML::Value << std::string(NetworkKindName(p.network));
   out << YAML::Key << "references" << YAML::Value << std::string(policy::ReferenceModeName(p.references));
   out << YAML::Key << "num_references" << YAML::Value << p.num_references;
+  out << YAML::Key << "static_velocity" << YAML::Value
+      << std::string(policy::StaticVelocityName(p.static_velocity));
   out << YAML::Key << "authors_compat" << YAML::Value << p.authors_compat;
   out << YAML::Key << "cem" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "samples" << YAML::Value << p.cem.samples;

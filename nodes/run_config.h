@@ -21,6 +21,9 @@ struct PolicySection {
   NetworkKind network = NetworkKind::kRdhNet;
   policy::ReferenceMode references = policy::ReferenceMode::kRandom;  // RDHNet
   int num_references = 3;       // K for nearest / random (RDHNet)
+  // RDHNet: velocity of landmarks and obstacles in the pair features, 0 or relative to the agent
+  // (-own_vel, the authors' input). See the README, "Inputs".
+  policy::StaticVelocity static_velocity = policy::StaticVelocity::kZero;
   bool authors_compat = false;  // RDHNet: the authors' raw relative velocity and action ReLU
   policy::CemConfig cem;        // acting and the learner's targets
   bool nearest_frame = false;   // CEM draws candidates in the nearest entity's frame

@@ -21,6 +21,14 @@ std::string_view ReferenceModeName(ReferenceMode m) {
   return "unknown";
 }
 
+std::string_view StaticVelocityName(StaticVelocity v) {
+  switch (v) {
+    case StaticVelocity::kZero: return "zero";
+    case StaticVelocity::kRelative: return "relative";
+  }
+  return "unknown";
+}
+
 int RdhNetConfig::num_classes() const {
   int n = 0;
   for (int c : entity_classes) n = std::max(n, c + 1);
@@ -34,6 +42,10 @@ void RdhNetConfig::Validate() const {
     Require(i == 0 || entity_classes[i] >= entity_classes[i - 1],
             "RdhNetConfig.entity_classes must be grouped in ascending class order",
             entity_classes[i]);
+  }
+  for (int c : static_classes) {
+    Require(c >= 0 && c < num_classes(),
+            "RdhNetConfig.static_classes must name classes of entity_classes", c);
   }
   Require(rbf_count >= 1, "RdhNetConfig.rbf_count must be >= 1", rbf_count);
   Require(rbf_max >= 0, "RdhNetConfig.rbf_max must be >= 0", rbf_max);
@@ -66,6 +78,14 @@ RdhNetImpl::RdhNetImpl(RdhNetConfig config)
   merge_weight_ = register_parameter("merge_weight", torch::ones({config_.heads, config_.embed}));
   head1_ = register_module("head1", torch::nn::Linear(config_.embed + 3, config_.head_hidden));
   head2_ = register_module("head2", torch::nn::Linear(config_.head_hidden, 1));
+  if (config_.static_velocity == StaticVelocity::kRelative) {
+    std::vector<float> is_static(config_.entity_classes.size(), 0.0f);
+    for (size_t j = 0; j < is_static.size(); ++j) {
+      for (int c : config_.static_classes) is_static[j] += config_.entity_classes[j] == c ? 1 : 0;
+    }
+    // Derived from the config, so not a buffer: blobs and checkpoints keep their format.
+    static_mask_ = torch::tensor(is_static).view({static_cast<int64_t>(is_static.size()), 1});
+  }
 }
 
 std::string RdhNetImpl::Architecture() const {
@@ -78,6 +98,10 @@ std::string RdhNetImpl::Architecture() const {
     << " hyper=" << config_.hyper_hidden << " embed=" << config_.embed << "x" << config_.heads
     << " head=" << config_.head_hidden << " refs=" << ReferenceModeName(config_.references);
   if (config_.references != ReferenceMode::kAll) s << ":" << config_.num_references;
+  // Zero, the original input, adds nothing: blobs written before the option existed still load.
+  if (config_.static_velocity != StaticVelocity::kZero) {
+    s << " static_vel=" << StaticVelocityName(config_.static_velocity);
+  }
   s << (config_.authors_compat ? " compat" : "");
   return s.str();
 }
@@ -103,6 +127,17 @@ torch::Tensor RdhNetImpl::References(const ObsBatch& obs) {
   throw std::logic_error("unknown reference mode");
 }
 
+torch::Tensor RdhNetImpl::EntityVelocity(const ObsBatch& obs) const {
+  if (config_.static_velocity == StaticVelocity::kZero) return obs.entity_vel;
+  Require(obs.own_vel.defined() && obs.own_vel.dim() == 2 &&
+              obs.own_vel.size(0) == obs.entity_vel.size(0) && obs.own_vel.size(1) == 2,
+          "ObsBatch.own_vel must be [B, 2] for static_velocity relative",
+          obs.own_vel.defined() ? obs.own_vel.sizes() : torch::IntArrayRef{});
+  // v_j - own_vel for the static entities: a landmark moves towards an agent flying away from it.
+  const torch::Tensor mask = static_mask_.to(obs.entity_vel.dtype());  // [E, 1]
+  return obs.entity_vel - mask * obs.own_vel.unsqueeze(1);            // [B, E, 2]
+}
+
 RdhNetImpl::Geometry RdhNetImpl::Prepare(const ObsBatch& obs, const torch::Tensor& refs) const {
   Require(obs.entity_pos.dim() == 3 && obs.entity_pos.size(2) == 2,
           "ObsBatch.entity_pos must be [B, E, 2]", obs.entity_pos.sizes());
@@ -113,7 +148,7 @@ RdhNetImpl::Geometry RdhNetImpl::Prepare(const ObsBatch& obs, const torch::Tenso
           "ObsBatch.entity_vel must have the shape of entity_pos", obs.entity_vel.sizes());
   const double eps = config_.eps;
   const torch::Tensor& pos = obs.entity_pos;  // [B, E, 2]
-  const torch::Tensor& vel = obs.entity_vel;  // [B, E, 2]
+  const torch::Tensor vel = EntityVelocity(obs);  // [B, E, 2]
   // Directions as unit vectors built from coordinates (no atan2): theta_j, alpha_j.
   const torch::Tensor dist = pos.norm(2, -1);                      // [B, E]
   const torch::Tensor dir = pos / (dist + eps).unsqueeze(-1);     // [B, E, 2]
@@ -158,6 +193,10 @@ RdhNetImpl::Geometry RdhNetImpl::Prepare(const ObsBatch& obs, const torch::Tenso
     g.ref_weight = torch::full({pos.size(0), k}, 1.0 / static_cast<double>(k), pos.options());
   }
   return g;
+}
+
+torch::Tensor RdhNetImpl::PairFeatures(const ObsBatch& obs, const torch::Tensor& refs) const {
+  return Prepare(obs, refs).pair;
 }
 
 torch::Tensor RdhNetImpl::ObservationPart(const torch::Tensor& merged) const {

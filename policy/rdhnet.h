@@ -19,6 +19,13 @@ enum class ReferenceMode {
 };
 std::string_view ReferenceModeName(ReferenceMode m);
 
+// The velocity a static entity (landmark, obstacle) contributes to the pair features.
+enum class StaticVelocity {
+  kZero,      // its own velocity, 0: the agent's own motion never reaches the network
+  kRelative,  // its velocity relative to the agent, 0 - own_vel (the authors' `_build_input`)
+};
+std::string_view StaticVelocityName(StaticVelocity v);
+
 struct RdhNetConfig {
   std::vector<int> entity_classes;  // class of each observed entity [E]; one hypernet per class,
                                     // entities of a class contiguous (e.g. {0,0,1,1,1} for cn3)
@@ -31,6 +38,8 @@ struct RdhNetConfig {
   int head_hidden = 64;             // hidden width of the action head
   ReferenceMode references = ReferenceMode::kAll;
   int num_references = 3;           // K for kNearest / kRandom (clamped to E)
+  std::vector<int> static_classes;  // classes whose entities never move (landmarks, obstacles)
+  StaticVelocity static_velocity = StaticVelocity::kZero;  // what those entities' velocity is
   bool authors_compat = false;      // the authors' two quirks: raw (unrotated) relative velocity,
                                     // and a ReLU over the head's whole input (clips sin/cos at 0)
   double eps = 1e-6;                // [m] added to norms before dividing (zero vectors -> 0)
@@ -56,6 +65,15 @@ class RdhNetImpl : public UtilityNet {
   // references.
   torch::Tensor ForwardPerCandidate(const ObsBatch& obs, const torch::Tensor& actions);
 
+  // The pair features f(k, j) of `obs` [B, E] for the references `refs` [B, K] int64 ->
+  // [B, K, E, F]: the RBFs of d_j, sin/cos(theta_j - theta_k), sin/cos(alpha_j - theta_k), and
+  // v_j - v_k in k's frame (paper section 4.1). The input of the hypernetworks.
+  torch::Tensor PairFeatures(const ObsBatch& obs, const torch::Tensor& refs) const;
+
+  // The velocity every entity contributes [B, E, 2]: the observed one, or for static classes in
+  // kRelative mode the velocity relative to the agent (entity_vel - own_vel).
+  torch::Tensor EntityVelocity(const ObsBatch& obs) const;
+
   // The reference entities Encode would pick for `obs` [B, E] -> [B, K] int64 (draws for kRandom).
   torch::Tensor References(const ObsBatch& obs);
   const RdhNetConfig& config() const { return config_; }
@@ -70,6 +88,7 @@ class RdhNetImpl : public UtilityNet {
 
   RdhNetConfig config_;
   std::vector<std::pair<int64_t, int64_t>> class_ranges_;  // [begin, end) per class
+  torch::Tensor static_mask_;  // [E, 1] float, 1 for entities of a static class (kRelative only)
   std::vector<ClassHypernet> hypernets_;  // per class: F -> hyper_hidden -> (F+1) x heads*embed
   torch::Tensor merge_weight_;        // [heads, embed], initialised to 1
   torch::nn::Linear head1_{nullptr};  // Linear(embed + 3, head_hidden)

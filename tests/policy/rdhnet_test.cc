@@ -19,14 +19,32 @@ using rdh::testing::Transformed;
 
 constexpr int kWorldsPerTask = 25;
 
-RdhNet MakeNet(const sim::Env& env, ReferenceMode refs, int k, bool compat = false) {
+// The classes of `layout` whose entities never move (landmarks, obstacles).
+std::vector<int> StaticClasses(const nodes::PolicyLayout& layout) {
+  std::vector<int> out;
+  for (size_t c = 0; c < layout.class_kinds.size(); ++c) {
+    const sim::EntityKind k = layout.class_kinds[c];
+    if (k == sim::EntityKind::kLandmark || k == sim::EntityKind::kObstacle) {
+      out.push_back(static_cast<int>(c));
+    }
+  }
+  return out;
+}
+
+RdhNet MakeNet(const sim::Env& env, ReferenceMode refs, int k, bool compat = false,
+               StaticVelocity static_velocity = StaticVelocity::kZero) {
+  const nodes::PolicyLayout layout = nodes::MakePolicyLayout(env);
   RdhNetConfig c;
-  c.entity_classes = nodes::MakePolicyLayout(env).entity_classes;
+  c.entity_classes = layout.entity_classes;
+  c.static_classes = StaticClasses(layout);
+  c.static_velocity = static_velocity;
   c.references = refs;
   c.num_references = k;
   c.authors_compat = compat;
   return RdhNet(c);
 }
+
+constexpr StaticVelocity kStaticVelocities[] = {StaticVelocity::kZero, StaticVelocity::kRelative};
 
 torch::Tensor RandomActions(int64_t rows, uint64_t seed) {
   torch::manual_seed(seed);
@@ -65,13 +83,14 @@ const RefCase kRefCases[] = {{"all", ReferenceMode::kAll, 0},
 
 // The largest relative change of Q over random worlds of every task when the world (and the
 // action) is rotated by a random angle and translated.
-double WorstRotationChange(const RefCase& r, bool compat) {
+double WorstRotationChange(const RefCase& r, bool compat,
+                           StaticVelocity static_velocity = StaticVelocity::kZero) {
   double worst = 0;
   sim::Rng angles(123);
   for (const auto& task : Tasks()) {
     for (int w = 0; w < kWorldsPerTask; ++w) {
       const sim::Env env = RandomWorld(task.scenario, task.agents, 1000 + w);
-      RdhNet net = MakeNet(env, r.mode, std::max(r.k, 1), compat);
+      RdhNet net = MakeNet(env, r.mode, std::max(r.k, 1), compat, static_velocity);
       const double angle = angles.Uniform(0, 2 * std::numbers::pi);
       const sim::Vec2 shift(angles.Uniform(-3, 3), angles.Uniform(-3, 3));
       const sim::Env turned = Transformed(env, angle, shift);
@@ -84,8 +103,11 @@ double WorstRotationChange(const RefCase& r, bool compat) {
 }
 
 TEST(RdhNetTest, RotationAndTranslationLeaveQUnchangedForEveryReferenceChoice) {
-  for (const RefCase& r : kRefCases) {
-    EXPECT_LT(WorstRotationChange(r, /*compat=*/false), 1e-5) << r.name;
+  for (const StaticVelocity v : kStaticVelocities) {
+    for (const RefCase& r : kRefCases) {
+      EXPECT_LT(WorstRotationChange(r, /*compat=*/false, v), 1e-5)
+          << r.name << " static_velocity " << StaticVelocityName(v);
+    }
   }
 }
 
@@ -96,15 +118,145 @@ TEST(RdhNetTest, AuthorsCompatModeIsNotExactlyRotationInvariant) {
 
 TEST(RdhNetTest, InvarianceIsExactInDoublePrecision) {
   const sim::Env env = RandomWorld("predator_prey", 3, 77);
-  RdhNet net = MakeNet(env, ReferenceMode::kAll, 1);
+  for (const StaticVelocity v : kStaticVelocities) {
+    RdhNet net = MakeNet(env, ReferenceMode::kAll, 1, /*compat=*/false, v);
+    net->to(torch::kFloat64);
+    torch::NoGradGuard no_grad;
+    const double angle = 2.2;
+    const torch::Tensor a = RandomActions(3, 1).to(torch::kFloat64);
+    const torch::Tensor q = net->Forward(AllAgents(env, torch::kFloat64), a);
+    const torch::Tensor qr =
+        net->Forward(AllAgents(Transformed(env, angle, sim::Vec2(1, 2)), torch::kFloat64),
+                     RotateActions(a, angle));
+    EXPECT_LT(MaxRelativeDiff(q, qr), 1e-12) << StaticVelocityName(v);
+  }
+}
+
+// One agent observing an ally at (1, 0) moving with (0, 0.5) and a landmark at (0, 2); the agent
+// itself moves with (0.3, -0.4). Classes: 0 = ally, 1 = landmark (static).
+ObsBatch HandBuiltObservation() {
+  const auto f64 = torch::TensorOptions().dtype(torch::kFloat64);
+  ObsBatch b;
+  b.entity_pos = torch::tensor({1.0, 0.0, 0.0, 2.0}, f64).view({1, 2, 2});
+  b.entity_vel = torch::tensor({0.0, 0.5, 0.0, 0.0}, f64).view({1, 2, 2});
+  b.own_vel = torch::tensor({0.3, -0.4}, f64).view({1, 2});
+  b.own_pos = torch::zeros({1, 2}, f64);
+  return b;
+}
+
+RdhNet HandBuiltNet(StaticVelocity v, ReferenceMode refs = ReferenceMode::kAll, bool compat = false) {
+  RdhNetConfig c;
+  c.entity_classes = {0, 1};
+  c.static_classes = {1};
+  c.static_velocity = v;
+  c.references = refs;
+  c.num_references = 1;
+  c.authors_compat = compat;
+  c.eps = 1e-12;
+  RdhNet net(c);
   net->to(torch::kFloat64);
+  return net;
+}
+
+TEST(RdhNetTest, PairFeaturesOfAHandBuiltWorldEqualHandComputedValues) {
+  // f(k, j) = [RBF_0, RBF_5, RBF_10 of d_j, sin, cos(theta_j - theta_k), sin, cos(alpha_j -
+  // theta_k), (v_j - v_k) turned by -theta_k]; the landmark's velocity is -own_vel = (-0.3, 0.4)
+  // in the authors' input (direction (-0.6, 0.8)) and 0 in the zero input.
+  auto rbf = [](double d) {
+    return std::vector<double>{std::exp(-0.02 * d * d), std::exp(-0.02 * (d - 5) * (d - 5)),
+                               std::exp(-0.02 * (d - 10) * (d - 10))};
+  };
+  auto row = [&](double d, std::vector<double> rest) {
+    std::vector<double> r = rbf(d);
+    r.insert(r.end(), rest.begin(), rest.end());
+    return r;
+  };
+  // Reference k = 0 (the ally, theta_k = 0) and k = 1 (the landmark, theta_k = pi/2: a vector
+  // (x, y) in its frame is (y, -x)).
+  const std::vector<std::vector<double>> relative = {
+      row(1, {0, 1, 1, 0, 0, 0}),            // k=0, j=0: the pair j = k; alpha_0 = pi/2
+      row(2, {1, 0, 0.8, -0.6, -0.3, -0.1}),  // k=0, j=1: v_1 - v_0 = (-0.3, -0.1)
+      row(1, {-1, 0, 0, 1, 0.1, -0.3}),      // k=1, j=0: v_0 - v_1 = (0.3, 0.1) -> (0.1, -0.3)
+      row(2, {0, 1, 0.6, 0.8, 0, 0}),         // k=1, j=1: alpha_1 - pi/2 has sin 0.6, cos 0.8
+  };
+  const std::vector<std::vector<double>> zero = {
+      row(1, {0, 1, 1, 0, 0, 0}),
+      row(2, {1, 0, 0, 0, 0, -0.5}),  // a zero velocity has no direction: sin = cos = 0
+      row(1, {-1, 0, 0, 1, 0.5, 0}),  // v_0 - 0 = (0, 0.5) -> (0.5, 0)
+      row(2, {0, 1, 0, 0, 0, 0}),
+  };
+  const ObsBatch obs = HandBuiltObservation();
+  const torch::Tensor refs = torch::tensor({int64_t{0}, int64_t{1}}).view({1, 2});
+  for (const auto& [mode, expected] : {std::pair{StaticVelocity::kRelative, relative},
+                                       std::pair{StaticVelocity::kZero, zero}}) {
+    RdhNet net = HandBuiltNet(mode);
+    const torch::Tensor f = net->PairFeatures(obs, refs);  // [1, K=2, E=2, 9]
+    ASSERT_EQ(f.sizes(), (torch::IntArrayRef{1, 2, 2, 9}));
+    for (int k = 0; k < 2; ++k) {
+      for (int j = 0; j < 2; ++j) {
+        for (int x = 0; x < 9; ++x) {
+          EXPECT_NEAR(f[0][k][j][x].item<double>(), expected[2 * k + j][x], 1e-9)
+              << StaticVelocityName(mode) << " k=" << k << " j=" << j << " feature " << x;
+        }
+      }
+    }
+  }
+}
+
+TEST(RdhNetTest, QDependsOnTheAgentsOwnVelocityOnlyWithTheRelativeInput) {
+  // The same relative world seen by an agent at rest and by one moving: with the authors' input
+  // the landmarks move relative to the agent and Q changes; with the zero input nothing that Q
+  // reads depends on the agent's own velocity.
+  const sim::Env env = RandomWorld("navigation", 3, 31);
+  const torch::Tensor a = RandomActions(3, 4);
+  ObsBatch resting = AllAgents(env);
+  resting.own_vel = torch::zeros_like(resting.own_vel);
+  ObsBatch moving = resting;
+  moving.own_vel = torch::tensor({0.8f, -0.2f, -0.5f, 0.4f, 0.1f, 0.9f}).view({3, 2});
   torch::NoGradGuard no_grad;
-  const double angle = 2.2;
-  const torch::Tensor a = RandomActions(3, 1).to(torch::kFloat64);
-  const torch::Tensor q = net->Forward(AllAgents(env, torch::kFloat64), a);
-  const torch::Tensor qr = net->Forward(
-      AllAgents(Transformed(env, angle, sim::Vec2(1, 2)), torch::kFloat64), RotateActions(a, angle));
-  EXPECT_LT(MaxRelativeDiff(q, qr), 1e-12);
+  for (const StaticVelocity v : kStaticVelocities) {
+    torch::manual_seed(3);
+    RdhNet net = MakeNet(env, ReferenceMode::kAll, 1, /*compat=*/false, v);
+    const double change = MaxRelativeDiff(net->Forward(resting, a), net->Forward(moving, a));
+    if (v == StaticVelocity::kRelative) {
+      EXPECT_GT(change, 1e-3) << "Q ignores the agent's own velocity";
+    } else {
+      EXPECT_EQ(change, 0.0) << "the zero input reads the agent's own velocity";
+    }
+  }
+}
+
+TEST(RdhNetTest, QDependsOnTheDirectionOfTheCandidateAction) {
+  // Eight actions of the same length in eight directions get eight different utilities. The
+  // authors' ReLU over the head's input clips sin and cos of the action's angle at 0, so every
+  // direction in the quadrant where both are negative (angles in (pi, 3 pi / 2) from the
+  // reference, here the ally on the x axis) gets the same utility.
+  const ObsBatch obs = HandBuiltObservation();
+  torch::NoGradGuard no_grad;
+  auto utilities = [&](bool compat, const std::vector<double>& angles) {
+    torch::manual_seed(11);
+    RdhNet net = HandBuiltNet(StaticVelocity::kRelative, ReferenceMode::kNearest, compat);
+    std::vector<double> a;
+    for (double t : angles) a.insert(a.end(), {0.7 * std::cos(t), 0.7 * std::sin(t)});
+    const torch::Tensor q = net->Evaluate(
+        net->Encode(obs),
+        torch::tensor(a, torch::TensorOptions().dtype(torch::kFloat64)).view({1, -1, 2}));
+    return std::vector<double>(q.data_ptr<double>(), q.data_ptr<double>() + q.numel());
+  };
+  std::vector<double> compass;
+  for (int d = 0; d < 8; ++d) compass.push_back(d * std::numbers::pi / 4 + 0.1);
+  const std::vector<double> q = utilities(false, compass);
+  for (size_t i = 0; i < q.size(); ++i) {
+    for (size_t j = i + 1; j < q.size(); ++j) {
+      EXPECT_GT(std::abs(q[i] - q[j]), 1e-9) << "directions " << i << " and " << j;
+    }
+  }
+  const std::vector<double> clipped = {3.4, 3.9, 4.5};  // all in (pi, 3 pi / 2)
+  const std::vector<double> qc = utilities(true, clipped);
+  EXPECT_DOUBLE_EQ(qc[0], qc[1]);
+  EXPECT_DOUBLE_EQ(qc[0], qc[2]);
+  const std::vector<double> qn = utilities(false, clipped);
+  EXPECT_GT(std::abs(qn[0] - qn[1]), 1e-9);
 }
 
 TEST(RdhNetTest, TranslationAloneLeavesQUnchanged) {
