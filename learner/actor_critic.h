@@ -1,5 +1,5 @@
 #pragma once
-// The actor-critic baselines of the paper (SPEC section 5), all with one deterministic actor
+// The actor-critic baselines of the paper (paper section 5.1; README "Algorithms and presets"), all with one deterministic actor
 // mu(o_i) shared by the agents (tanh output, one-hot agent id) and Gaussian exploration:
 //   FACMAC: per-agent critics Q_i(o_i, a_i) mixed by QMIX with one-layer hypernetworks; the actor
 //           loss is -Qtot(s, mu(o_1), ..., mu(o_n)), its gradient flows through the mixer.

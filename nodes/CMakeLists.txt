@@ -7,6 +7,7 @@ add_library(rdh_nodes STATIC
   cli.cc
   dds.cc
   evaluation.cc
+  input_error.cc
   learner_node.cc
   main_guard.cc
   policy_input.cc

@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "nodes/agent_factory.h"
+#include "nodes/checkpoint.h"
 #include "policy/weights.h"
 
 namespace rdh::nodes {
@@ -51,14 +52,7 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
   waitset_.Attach(weights_.handle());
   status_.SetState("waiting_for_weights");
   if (!options.model.empty()) {
-    std::ifstream in(options.model, std::ios::binary);
-    if (!in) throw ConfigError(options.model.string() + ": cannot open the model file");
-    const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    try {
-      policy::LoadWeights(net_->module(), architecture_, blob);
-    } catch (const policy::WeightsError& e) {
-      throw ConfigError(options.model.string() + ": " + e.what());
-    }
+    LoadModel(options.model, *net_);
     version_ = 0;
     actions_.emplace(participant_, topics_.Action(options_.agent), dds::Profile::kLockstep);
     status_.SetState("ready");

@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   std::string model;
   app.add_option("--agent", options.agent, "agent index (0-based)")->required()->check(CLI::NonNegativeNumber);
   app.add_option("--model", model, "act with this model file (model.rdhw) instead of the learner's weights");
-  CLI11_PARSE(app, argc, argv);
+  rdh::nodes::AddVerboseFlag(app);
+  RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {
     const rdh::nodes::RunConfig config = rdh::nodes::ResolveRun(args);
     options.model = model;

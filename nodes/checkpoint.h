@@ -4,18 +4,28 @@
 #include <torch/serialize/archive.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "policy/agent_policy.h"
 
 namespace rdh::nodes {
 
+// The checkpoint format this build writes (its key "checkpoint.format"; absent = 1) and reads.
+inline constexpr int64_t kCheckpointFormat = 1;
+
 void WriteArchive(const std::filesystem::path& path, torch::serialize::OutputArchive& archive);
-// Throws std::runtime_error naming the file when there is no checkpoint to resume from.
-void ReadArchive(const std::filesystem::path& path, torch::serialize::InputArchive& archive);
+// Reads the checkpoint at `path` and hands it to `load`. Every failure, there or in `load`, is one
+// RunFolderError naming the file and the reason: no checkpoint, empty, not a checkpoint,
+// truncated or damaged, from a newer format, or written for another network or algorithm.
+void LoadCheckpointFile(const std::filesystem::path& path,
+                        const std::function<void(torch::serialize::InputArchive&)>& load);
 // A fresh tensor per read: reading into a defined tensor would try to resize its storage.
 torch::Tensor ReadTensor(torch::serialize::InputArchive& archive, const std::string& key);
 // The network as a weights blob (policy/weights.h), written atomically.
 void WriteModel(const std::filesystem::path& path, const policy::AgentPolicy& policy);
+// Loads the weights blob at `path` into `policy` (a model.rdhw, or any blob file); RunFolderError
+// naming the file and the reason (missing, truncated, another network, ...) leaves it untouched.
+void LoadModel(const std::filesystem::path& path, policy::AgentPolicy& policy);
 
 }  // namespace rdh::nodes

@@ -36,8 +36,18 @@ RunConfig ResolveRun(RunArgs& a) {
     if (!a.config.empty() || !a.out.empty() || a.seed >= 0) {
       throw ConfigError("--resume takes the run's own config.yaml: drop --config, --out and --seed (use --set to change a value)");
     }
-    a.config = (std::filesystem::path(a.resume) / "config.yaml").string();
+    RequireDirectory(a.resume, "--resume");
+    const std::filesystem::path config = std::filesystem::path(a.resume) / "config.yaml";
+    if (!std::filesystem::exists(config)) {
+      throw RunFolderError("--resume " + a.resume + ": not a run folder (it has no config.yaml)");
+    }
+    a.config = config.string();
     a.out = a.resume;
+  } else if (!a.config.empty()) {
+    RequireReadableFile(a.config, "--config");
+  }
+  if (!a.out.empty() && std::filesystem::exists(a.out) && !std::filesystem::is_directory(a.out)) {
+    throw ConfigError("--out " + a.out + ": is a file, not a folder");
   }
   if (a.seed >= 0) a.overrides.push_back("seed=" + std::to_string(a.seed));
   RunConfig config = LoadRunConfig(a.config, a.overrides);

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   app.add_option("run", run, "run folder (config.yaml and model.rdhw)")->required()->check(CLI::ExistingDirectory);
   app.add_option("--episodes", episodes, "episodes per condition")->check(CLI::PositiveNumber);
   app.add_option("--out", out, "table file (default RUN/rotation.tsv; '-' = print only)");
-  CLI11_PARSE(app, argc, argv);
+  rdh::nodes::AddVerboseFlag(app);
+  RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {
     torch::set_num_threads(1);
     const std::filesystem::path dir(run);

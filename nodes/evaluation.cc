@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "nodes/agent_factory.h"
+#include "nodes/checkpoint.h"
 #include "policy/weights.h"
 #include "nodes/yaml_section.h"
 
@@ -71,14 +72,7 @@ std::shared_ptr<policy::AgentPolicy> LoadRunPolicy(const RunConfig& config,
                                                    const std::filesystem::path& model) {
   const sim::Env env(config.env);
   auto net = MakePolicyFactory(config, MakePolicyLayout(env))();
-  std::ifstream in(model, std::ios::binary);
-  if (!in) throw ConfigError(model.string() + ": cannot open the model file");
-  const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  try {
-    policy::LoadWeights(net->module(), net->Architecture(), blob);
-  } catch (const policy::WeightsError& e) {
-    throw ConfigError(model.string() + ": " + e.what());
-  }
+  LoadModel(model, *net);
   net->module().eval();
   return net;
 }

@@ -37,7 +37,7 @@ struct ConditionResult {
 std::vector<ConditionResult> EvaluateRotations(const RunConfig& config, policy::AgentPolicy& policy,
                                                int episodes);
 
-// The policy of a run folder (config.yaml + model.rdhw); throws ConfigError naming the file.
+// The policy of a run folder (config.yaml + model.rdhw); throws RunFolderError naming the file.
 std::shared_ptr<policy::AgentPolicy> LoadRunPolicy(const RunConfig& config,
                                                    const std::filesystem::path& model);
 

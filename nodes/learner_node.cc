@@ -222,15 +222,15 @@ void LearnerNode::SaveCheckpoint() {
 }
 
 void LearnerNode::LoadCheckpoint() {
-  torch::serialize::InputArchive a;
-  ReadArchive(folder_.checkpoint(), a);
-  algorithm_->Load(a);
-  buffer_.Load(a);
-  const torch::Tensor t = ReadTensor(a, "learner_node.counters");
-  env_steps_ = t[0].item<int64_t>();
-  episodes_ = t[1].item<int64_t>();
-  next_checkpoint_ = t[2].item<int64_t>();
-  wall_offset_ = ReadTensor(a, "learner_node.wall")[0].item<double>();
+  LoadCheckpointFile(folder_.checkpoint(), [this](torch::serialize::InputArchive& a) {
+    algorithm_->Load(a);
+    buffer_.Load(a);
+    const torch::Tensor t = ReadTensor(a, "learner_node.counters");
+    env_steps_ = t[0].item<int64_t>();
+    episodes_ = t[1].item<int64_t>();
+    next_checkpoint_ = t[2].item<int64_t>();
+    wall_offset_ = ReadTensor(a, "learner_node.wall")[0].item<double>();
+  });
 }
 
 void LearnerNode::Finish() {

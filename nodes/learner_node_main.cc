@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   CLI::App app{"The central learner over DDS: trains on the simulator's transitions, publishes weights, writes a run folder."};
   rdh::nodes::RunArgs args;
   rdh::nodes::AddRunOptions(app, args, /*run_folder=*/true);
-  CLI11_PARSE(app, argc, argv);
+  rdh::nodes::AddVerboseFlag(app);
+  RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {
     const rdh::nodes::RunConfig config = rdh::nodes::ResolveRun(args);
     rdh::nodes::InstallStopHandlers();

@@ -29,7 +29,7 @@ double Number(const std::string& text, const fs::path& file, int line, const std
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size()) {
-    throw std::runtime_error(file.string() + ":" + std::to_string(line) + ": column " + column +
+    throw RunFolderError(file.string() + ":" + std::to_string(line) + ": column " + column +
                              " is not a number: '" + text + "'");
   }
   return v;
@@ -169,13 +169,13 @@ RunRecord ReadRun(const fs::path& dir) {
   r.t_max = c.learner.t_max;
   const fs::path log = dir / "log.csv";
   std::ifstream in(log);
-  if (!in) throw std::runtime_error(log.string() + ": cannot open the run's log");
+  if (!in) throw RunFolderError(log.string() + ": cannot open the run's log");
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(log.string() + ": empty log");
+  if (!std::getline(in, line)) throw RunFolderError(log.string() + ": empty log");
   const std::vector<std::string> header = Split(line, ',');
   auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw std::runtime_error(log.string() + ": no column " + name);
+    if (it == header.end()) throw RunFolderError(log.string() + ": no column " + name);
     return static_cast<size_t>(it - header.begin());
   };
   const size_t c_steps = column("env_steps"), c_test = column("test_return_mean"),
@@ -184,7 +184,7 @@ RunRecord ReadRun(const fs::path& dir) {
     if (line.empty()) continue;
     const std::vector<std::string> cells = Split(line, ',');
     if (cells.size() != header.size()) {
-      throw std::runtime_error(log.string() + ":" + std::to_string(n) + ": " +
+      throw RunFolderError(log.string() + ":" + std::to_string(n) + ": " +
                                std::to_string(cells.size()) + " columns, the header has " +
                                std::to_string(header.size()));
     }
@@ -193,7 +193,7 @@ RunRecord ReadRun(const fs::path& dir) {
     r.wall_time = Number(cells[c_wall], log, n, "wall_time");
     if (std::isfinite(test)) r.curve.emplace_back(static_cast<int64_t>(steps), test);
   }
-  if (r.curve.empty()) throw std::runtime_error(log.string() + ": no evaluation row");
+  if (r.curve.empty()) throw RunFolderError(log.string() + ": no evaluation row");
   r.env_steps = r.curve.back().first;
   r.final_return = r.curve.back().second;
   const fs::path rot = dir / "rotation.tsv";
@@ -202,7 +202,7 @@ RunRecord ReadRun(const fs::path& dir) {
     std::getline(t, line);  // header
     for (int n = 2; std::getline(t, line); ++n) {
       const std::vector<std::string> cells = Split(line, '\t');
-      if (cells.size() < 3) throw std::runtime_error(rot.string() + ":" + std::to_string(n) + ": too few columns");
+      if (cells.size() < 3) throw RunFolderError(rot.string() + ":" + std::to_string(n) + ": too few columns");
       r.rotation[cells[0]] = Number(cells[2], rot, n, "mean");
     }
   }
@@ -212,7 +212,7 @@ RunRecord ReadRun(const fs::path& dir) {
 std::vector<RunRecord> FindRuns(const std::vector<fs::path>& paths) {
   std::set<fs::path> dirs;
   for (const fs::path& p : paths) {
-    if (!fs::exists(p)) throw std::runtime_error(p.string() + ": no such run folder");
+    if (!fs::exists(p)) throw RunFolderError(p.string() + ": no such run folder");
     auto consider = [&](const fs::path& d) {
       if (fs::exists(d / "config.yaml") && fs::exists(d / "log.csv")) dirs.insert(d);
     };

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "nodes/input_error.h"
 #include "nodes/main_guard.h"
 #include "nodes/report.h"
 
@@ -18,13 +19,14 @@ int main(int argc, char** argv) {
   app.add_option("--budget", options.budget, "env steps per run to name in the report (default: the runs' own)");
   bool no_plots = false;
   app.add_flag("--no-plots", no_plots, "tables only (no gnuplot)");
-  CLI11_PARSE(app, argc, argv);
+  rdh::nodes::AddVerboseFlag(app);
+  RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {
     options.out = out;
     options.plots = !no_plots;
     std::vector<std::filesystem::path> p(paths.begin(), paths.end());
     const auto runs = rdh::nodes::FindRuns(p);
-    if (runs.empty()) throw std::runtime_error("no run folders (config.yaml + log.csv) under the given paths");
+    if (runs.empty()) throw rdh::nodes::RunFolderError("no run folders (config.yaml + log.csv) under the given paths");
     const std::string md = rdh::nodes::WriteReport(runs, options);
     std::fputs(md.c_str(), stdout);
     std::fprintf(stderr, "rdh_report: %zu runs -> %s/report.md\n", runs.size(), out.c_str());

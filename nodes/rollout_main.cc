@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   app.add_option("--policy", policy, "scripted or random")->check(CLI::IsMember({"scripted", "random"}));
   std::string model;
   app.add_option("--model", model, "act greedily with this model file (model.rdhw of a run; its config.yaml as --config)");
-  CLI11_PARSE(app, argc, argv);
+  rdh::nodes::AddVerboseFlag(app);
+  RDH_PARSE(app, argc, argv);
 
   return rdh::nodes::RunMain([&] {
     const rdh::nodes::RunConfig config = rdh::nodes::LoadRunConfig(config_path, overrides);

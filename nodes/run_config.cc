@@ -174,6 +174,12 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
     throw ConfigError(source + ": not valid YAML (line " + std::to_string(e.mark.line + 1) +
                       "): " + e.msg);
   }
+  RejectDuplicateKeys(yaml_text, source);
+  if (root.IsNull()) {
+    // An empty preset would train on every default without a word: say so instead.
+    throw ConfigError(source + ": the configuration is empty; give a preset (config/*.yaml), or "
+                      "write {} to train on every default");
+  }
   ApplyOverrides(root, overrides);
   YamlSection top(root, source, "");
   RunConfig c;
@@ -187,7 +193,7 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
   c.learner.comix.nearest_frame = c.policy.nearest_frame;
   if (c.learner.actor_critic_algorithm() && c.policy.network != NetworkKind::kMlp) {
     throw ConfigError(source + ": policy.network must be mlp for learner.algorithm " +
-                      c.learner.algorithm + " (its actor is the MLP of SPEC 5), got " +
+                      c.learner.algorithm + " (its actor is an MLP, README \"Algorithms and presets\"), got " +
                       std::string(NetworkKindName(c.policy.network)));
   }
   top.RejectUnknownKeys();
@@ -201,8 +207,9 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
 }
 
 RunConfig LoadRunConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  RequireReadableFile(path, "configuration file");
   std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the configuration file");
+  if (!in) throw ConfigError("configuration file " + path + ": cannot be opened");
   std::stringstream text;
   text << in.rdbuf();
   return ParseRunConfig(text.str(), path, overrides);

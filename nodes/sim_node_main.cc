@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bool print_agents = false;
   app.add_flag("--num-agents", print_agents, "print the task's number of agents and exit (for scripts)");
-  CLI11_PARSE(app, argc, argv);
+  RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {
     const rdh::nodes::RunConfig config = rdh::nodes::ResolveRun(args);
     if (print_agents) {

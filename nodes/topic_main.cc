@@ -436,7 +436,7 @@ int main(int argc, char** argv) {
   }
   for (auto* c : {echo, hz, bw}) c->add_option("--duration", o.duration, "stop after this many seconds");
   for (auto* c : {list, info, echo, hz, bw}) c->add_option("--wait", o.wait, "discovery time [s]");
-  CLI11_PARSE(app, argc, argv);
+  RDH_PARSE(app, argc, argv);
   return RunMain([&] {
     InstallStopHandlers();
     dds::Participant p("rdh_topic", dds::DomainFromEnvironment());

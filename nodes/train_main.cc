@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   CLI::App app{"Train in one process (no DDS): simulator, agents and learner; writes a run folder."};
   rdh::nodes::RunArgs args;
   rdh::nodes::AddRunOptions(app, args, /*run_folder=*/true);
-  CLI11_PARSE(app, argc, argv);
+  rdh::nodes::AddVerboseFlag(app);
+  RDH_PARSE(app, argc, argv);
 
   return rdh::nodes::RunMain([&] {
     const rdh::nodes::RunConfig config = rdh::nodes::ResolveRun(args);

@@ -172,30 +172,30 @@ void Trainer::SaveCheckpoint() {
 }
 
 void Trainer::LoadCheckpoint() {
-  torch::serialize::InputArchive a;
-  ReadArchive(folder_.checkpoint(), a);
-  algorithm_->Load(a);
-  buffer_.Load(a);
-  auto read = [&a](const char* key) { return ReadTensor(a, key); };
-  SetRng(env_.rng(), read("trainer.env_rng"));
-  SetRng(eval_env_.rng(), read("trainer.eval_env_rng"));
-  SetRng(env_.frame_rng(), read("trainer.env_frame_rng"));
-  SetRng(eval_env_.frame_rng(), read("trainer.eval_env_frame_rng"));
-  acting_.generator().set_state(read("trainer.acting_rng"));
-  torch::Tensor t = read("trainer.counters");
-  env_steps_ = t[0].item<int64_t>();
-  episodes_ = t[1].item<int64_t>();
-  next_eval_ = t[2].item<int64_t>();
-  next_checkpoint_ = t[3].item<int64_t>();
-  rows_.episodes = t[4].item<int64_t>();
-  rows_.updates = t[5].item<int64_t>();
-  rows_.env_steps = t[6].item<int64_t>();
-  t = read("trainer.sums");
-  rows_.return_sum = t[0].item<double>();
-  rows_.loss_sum = t[1].item<double>();
-  rows_.q_sum = t[2].item<double>();
-  rows_.grad_sum = t[3].item<double>();
-  wall_offset_ = t[4].item<double>();
+  LoadCheckpointFile(folder_.checkpoint(), [this](torch::serialize::InputArchive& a) {
+    algorithm_->Load(a);
+    buffer_.Load(a);
+    auto read = [&a](const char* key) { return ReadTensor(a, key); };
+    SetRng(env_.rng(), read("trainer.env_rng"));
+    SetRng(eval_env_.rng(), read("trainer.eval_env_rng"));
+    SetRng(env_.frame_rng(), read("trainer.env_frame_rng"));
+    SetRng(eval_env_.frame_rng(), read("trainer.eval_env_frame_rng"));
+    acting_.generator().set_state(read("trainer.acting_rng"));
+    torch::Tensor t = read("trainer.counters");
+    env_steps_ = t[0].item<int64_t>();
+    episodes_ = t[1].item<int64_t>();
+    next_eval_ = t[2].item<int64_t>();
+    next_checkpoint_ = t[3].item<int64_t>();
+    rows_.episodes = t[4].item<int64_t>();
+    rows_.updates = t[5].item<int64_t>();
+    rows_.env_steps = t[6].item<int64_t>();
+    t = read("trainer.sums");
+    rows_.return_sum = t[0].item<double>();
+    rows_.loss_sum = t[1].item<double>();
+    rows_.q_sum = t[2].item<double>();
+    rows_.grad_sum = t[3].item<double>();
+    wall_offset_ = t[4].item<double>();
+  });
 }
 
 }  // namespace rdh::nodes

@@ -1,7 +1,11 @@
 #include "nodes/yaml_section.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace rdh::nodes {
@@ -20,7 +24,92 @@ std::string Num(double v) {
   return s.str();
 }
 
+// Follows the parser's events with a stack of open collections; in a mapping every other node is
+// a key, and a scalar key seen before in the same mapping is a duplicate.
+class DuplicateKeyFinder : public YAML::EventHandler {
+ public:
+  explicit DuplicateKeyFinder(std::string file) : file_(std::move(file)) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override { Node(nullptr, {}); }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { Node(nullptr, {}); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    Node(&value, mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Open(false, mark);
+  }
+  void OnSequenceEnd() override { stack_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Open(true, mark);
+  }
+  void OnMapEnd() override { stack_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool is_map = false;
+    bool at_key = true;                // a mapping's next node is a key
+    std::string path;                  // key path of this collection ("" at the top)
+    std::string last_key;              // the key whose value is being read
+    std::map<std::string, int> lines;  // key -> 1-based line of its first occurrence
+  };
+
+  // A node that opens nothing (scalar, null, alias); `key` is null for non-scalars.
+  void Node(const std::string* key, const YAML::Mark& mark) {
+    if (stack_.empty() || !stack_.back().is_map) return;
+    Frame& f = stack_.back();
+    if (f.at_key) {
+      f.last_key = key ? *key : std::string();
+      if (key) {
+        const auto [it, fresh] = f.lines.emplace(*key, mark.line + 1);
+        if (!fresh) {
+          const std::string full = f.path.empty() ? *key : f.path + "." + *key;
+          throw ConfigError(file_ + ": key " + full + " appears twice (lines " +
+                            std::to_string(it->second) + " and " + std::to_string(mark.line + 1) +
+                            "); keep one");
+        }
+      }
+    }
+    f.at_key = !f.at_key;
+  }
+
+  void Open(bool is_map, const YAML::Mark&) {
+    std::string path;
+    if (!stack_.empty()) {
+      Frame& parent = stack_.back();
+      if (parent.is_map) {
+        // A collection as a key has no name; as a value it is the section of the last key.
+        if (!parent.at_key) path = parent.path.empty() ? parent.last_key : parent.path + "." + parent.last_key;
+        parent.at_key = !parent.at_key;
+      } else {
+        path = parent.path + "[]";
+      }
+    }
+    stack_.push_back(Frame{is_map, true, path, {}, {}});
+  }
+
+  std::string file_;
+  std::vector<Frame> stack_;
+};
+
 }  // namespace
+
+void RejectDuplicateKeys(const std::string& yaml_text, const std::string& file) {
+  std::istringstream in(yaml_text);
+  YAML::Parser parser(in);
+  DuplicateKeyFinder finder(file);
+  try {
+    while (parser.HandleNextDocument(finder)) {
+    }
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file + ": not valid YAML (line " + std::to_string(e.mark.line + 1) +
+                      "): " + e.msg);
+  }
+}
 
 YamlSection::YamlSection(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {

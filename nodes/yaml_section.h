@@ -10,13 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "nodes/input_error.h"
+
 namespace rdh::nodes {
 
-// A user mistake in a configuration file or a --set override. Processes exit 2 on it.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+
+// Throws ConfigError naming `file`, the key path and both lines when a mapping anywhere in
+// `yaml_text` holds the same key twice (yaml-cpp would keep one of the two without a word).
+void RejectDuplicateKeys(const std::string& yaml_text, const std::string& file);
 
 class YamlSection {
  public:

@@ -76,6 +76,36 @@ std::map<std::string, torch::Tensor> Tensors(const torch::nn::Module& net) {
   return all;
 }
 
+// Whether `blob` ends before its own structure does (header, architecture, every tensor, the
+// checksum): a cut-short blob, as opposed to one whose bytes changed.
+bool EndsEarly(std::span<const uint8_t> blob) {
+  try {
+    Reader r(blob);
+    r.Take(sizeof(kMagic), "magic");
+    r.Get<uint32_t>("format");
+    r.GetString("architecture");
+    const uint32_t count = r.Get<uint32_t>("tensor count");
+    for (uint32_t i = 0; i < count; ++i) {
+      r.GetString("tensor name");
+      const uint8_t dtype = r.Get<uint8_t>("dtype");
+      const uint32_t ndim = r.Get<uint32_t>("ndim");
+      if (dtype > 1 || ndim > 8) return false;
+      uint64_t numel = 1;
+      for (uint32_t d = 0; d < ndim; ++d) {
+        const int64_t n = r.Get<int64_t>("shape");
+        if (n < 0 || n > (int64_t{1} << 32)) return false;
+        numel *= static_cast<uint64_t>(n);
+      }
+      if (numel > blob.size()) return true;
+      r.Take(static_cast<size_t>(numel) * (dtype == 0 ? 4 : 8), "tensor data");
+    }
+    r.Take(sizeof(uint64_t), "checksum");
+    return false;
+  } catch (const WeightsError&) {
+    return true;
+  }
+}
+
 // Header and checksum; returns a reader positioned after the architecture text.
 Reader Open(std::span<const uint8_t> blob, std::string* architecture) {
   if (blob.size() < sizeof(kMagic) + sizeof(uint64_t)) {
@@ -89,6 +119,10 @@ Reader Open(std::span<const uint8_t> blob, std::string* architecture) {
   uint64_t stored;
   std::memcpy(&stored, blob.data() + body.size(), sizeof stored);
   if (stored != Fnv1a(body)) {
+    if (EndsEarly(blob)) {
+      throw WeightsError("weights blob truncated: " + std::to_string(blob.size()) +
+                         " bytes end before the tensors it declares (cut short?)");
+    }
     throw WeightsError("weights blob corrupted: checksum mismatch (" + std::to_string(blob.size()) +
                        " bytes)");
   }

@@ -21,6 +21,7 @@ rdh_test_binary(sim_tests
 
 rdh_test_binary(nodes_tests
   SOURCES
+    nodes/checkpoint_test.cc
     nodes/evaluation_test.cc
     nodes/policy_input_test.cc
     nodes/report_test.cc
@@ -58,7 +59,9 @@ foreach(t train_end_to_end topic_tools faults learning many_processes algorithms
   set_tests_properties(Dds.${t} PROPERTIES TIMEOUT 300)
 endforeach()
 
-# The launch scripts that are not DDS.
-add_test(NAME Scripts.reproduce
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/reproduce.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Scripts.reproduce PROPERTIES TIMEOUT 300)
+# The launch scripts that are not DDS, and the programs' answers to bad input.
+foreach(t reproduce bad_input)
+  add_test(NAME Scripts.${t}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Scripts.${t} PROPERTIES TIMEOUT 300)
+endforeach()

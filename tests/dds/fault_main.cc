@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   world->add_option("--rate", rate);
   world->add_option("--duration", duration);
   for (auto* c : {w, a, world}) c->add_option("topic", topic)->required();
-  CLI11_PARSE(app, argc, argv);
+  RDH_PARSE(app, argc, argv);
   return RunMain([&] {
     dds::Participant p("rdh_fault", dds::DomainFromEnvironment());
     auto wait_matched = [](const auto& writer) {

@@ -165,7 +165,7 @@ TEST(ActorCriticTest, IddpgActorGradientIsThatOfEachAgentsOwnCritic) {
   EXPECT_EQ(ac->central_critic(), nullptr);
   const EpisodeBatch b = RandomBatch(5);
   const torch::Tensor g = ActorGradient(*ac, b);
-  // By hand: -masked mean over (b, t, agent) of Q_i(o_i, mu(o_i)) + reg * mean of mu^2 (SPEC 5).
+  // By hand: -masked mean over (b, t, agent) of Q_i(o_i, mu(o_i)) + reg * mean of mu^2.
   ac->actor().zero_grad();
   const policy::ObsBatch obs = b.Observations(0, kSteps);
   const torch::Tensor mu = ac->actor().forward(obs);

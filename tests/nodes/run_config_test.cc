@@ -108,8 +108,50 @@ TEST(RunConfigTest, BrokenYamlAndMissingFilesAreReported) {
     LoadRunConfig("/nonexistent/x.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/x.yaml: cannot open the configuration file");
+    EXPECT_STREQ(e.what(), "configuration file /nonexistent/x.yaml: no such file");
   }
+}
+
+// The message of the ConfigError that loading `path` raises ("" if it loads).
+std::string LoadErrorOf(const std::string& path) {
+  try {
+    LoadRunConfig(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunConfigTest, ADirectoryOrASpecialFileIsNotAConfiguration) {
+  EXPECT_EQ(LoadErrorOf(RDH_SOURCE_DIR "/config"),
+            "configuration file " RDH_SOURCE_DIR "/config: is a directory, not a file");
+  EXPECT_EQ(LoadErrorOf("/dev/null"), "configuration file /dev/null: is not a regular file");
+}
+
+TEST(RunConfigTest, AnEmptyConfigurationIsAnErrorUnlessItSaysDefaults) {
+  const std::string expected =
+      "test.yaml: the configuration is empty; give a preset (config/*.yaml), or write {} to train "
+      "on every default";
+  EXPECT_EQ(ErrorOf(""), expected);
+  EXPECT_EQ(ErrorOf("# only a comment\n\n"), expected);
+  EXPECT_EQ(ErrorOf("", {"sim.num_agents=5"}), expected);
+  EXPECT_EQ(ErrorOf("{}"), "");
+}
+
+TEST(RunConfigTest, ADuplicateKeyAtAnyDepthNamesTheKeyAndBothLines) {
+  EXPECT_EQ(ErrorOf("sim:\n  num_agents: 3\n  num_agents: 5\n"),
+            "test.yaml: key sim.num_agents appears twice (lines 2 and 3); keep one");
+  EXPECT_EQ(ErrorOf("seed: 1\nsim:\n  scenario: navigation\nseed: 2\n"),
+            "test.yaml: key seed appears twice (lines 1 and 4); keep one");
+  EXPECT_EQ(ErrorOf("policy:\n  cem:\n    samples: 64\n    elites: 6\n    samples: 32\n"),
+            "test.yaml: key policy.cem.samples appears twice (lines 3 and 5); keep one");
+  // A section given twice is a duplicate too, even when its keys differ.
+  EXPECT_EQ(ErrorOf("sim:\n  num_agents: 3\nlearner:\n  lr: 0.01\nsim:\n  frame: body\n"),
+            "test.yaml: key sim appears twice (lines 1 and 5); keep one");
+  // The same key in two different sections, or in flow style, is fine / caught alike.
+  EXPECT_EQ(ErrorOf("sim:\n  episode_limit: 25\nlearner:\n  t_max: 25\n"), "");
+  EXPECT_EQ(ErrorOf("sim: {num_agents: 3, num_agents: 4}\n"),
+            "test.yaml: key sim.num_agents appears twice (lines 1 and 1); keep one");
 }
 
 TEST(RunConfigTest, OverridesApplyOnTopOfTheFile) {
@@ -158,8 +200,8 @@ TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
             "test.yaml: policy.cem.elites must be <= policy.cem.samples (4), got 6");
   EXPECT_EQ(ErrorOf("learner:\n  gamma: 1.5\n"), "test.yaml: learner.gamma must be in [0, 1], got '1.5'");
   EXPECT_EQ(ErrorOf("learner:\n  algorithm: facmac\n"),
-            "test.yaml: policy.network must be mlp for learner.algorithm facmac (its actor is the MLP "
-            "of SPEC 5), got rdhnet");
+            "test.yaml: policy.network must be mlp for learner.algorithm facmac (its actor is an MLP, "
+            "README \"Algorithms and presets\"), got rdhnet");
   EXPECT_EQ(ErrorOf("policy:\n  network: mlp\nlearner:\n  algorithm: iddpg\n  critic_lr: 0\n"),
             "test.yaml: learner.critic_lr must be in [1e-12, 10], got '0'");
 }

@@ -62,8 +62,13 @@ TEST(WeightsTest, TruncatedAndCorruptedBlobsAreRejectedAndNothingChanges) {
   const std::string arch = b->Architecture();
   EXPECT_EQ(LoadError(*b, arch, std::span(blob).first(5)),
             "weights blob truncated: 5 bytes is shorter than any blob");
-  EXPECT_NE(LoadError(*b, arch, std::span(blob).first(blob.size() / 2)).find("checksum mismatch"),
-            std::string::npos);
+  // Cut short anywhere, even after the last tensor (only the checksum lost): named as truncated.
+  for (size_t keep : {blob.size() / 2, blob.size() - 3, size_t{40}}) {
+    EXPECT_EQ(LoadError(*b, arch, std::span(blob).first(keep)),
+              "weights blob truncated: " + std::to_string(keep) +
+                  " bytes end before the tensors it declares (cut short?)")
+        << keep;
+  }
   auto flipped = blob;
   flipped[blob.size() / 2] ^= 0x40;
   EXPECT_NE(LoadError(*b, arch, flipped).find("weights blob corrupted: checksum mismatch"),
