@@ -196,6 +196,10 @@ RunRecord ReadRun(const fs::path& dir) {
   if (r.curve.empty()) throw RunFolderError(log.string() + ": no evaluation row");
   r.env_steps = r.curve.back().first;
   r.final_return = r.curve.back().second;
+  const size_t last = std::min<size_t>(5, r.curve.size());
+  r.last5_return = 0;
+  for (size_t i = r.curve.size() - last; i < r.curve.size(); ++i) r.last5_return += r.curve[i].second;
+  r.last5_return /= static_cast<double>(last);
   const fs::path rot = dir / "rotation.tsv";
   if (fs::exists(rot)) {
     std::ifstream t(rot);
@@ -269,6 +273,11 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
     for (const RunRecord* r : rs) v.push_back(r->final_return);
     return v;
   };
+  auto last5s = [](const std::vector<const RunRecord*>& rs) {
+    std::vector<double> v;
+    for (const RunRecord* r : rs) v.push_back(r->last5_return);
+    return v;
+  };
 
   std::ostringstream md;
   md << "# Table 1, reproduced\n\n";
@@ -298,6 +307,19 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
       if (!paper.empty()) cell += (cell.empty() ? "" : "<br>") + std::string("(paper ") + paper + ")";
       md << " " << cell << " |";
     }
+    md << "\n";
+  }
+
+  md << "\nMean of the last 5 tests of each run (the running mean the authors' learning curves "
+        "plot; less noisy than one test of 10 episodes), mean ± std over seeds.\n\n";
+  md << "| task |";
+  for (const auto& a : algs) md << " " << a << " |";
+  md << "\n|---|";
+  for (size_t i = 0; i < algs.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& t : tasks) {
+    md << "| " << t << " |";
+    for (const auto& a : algs) md << " " << MeanStdText(last5s(cell_runs(t, a))) << " |";
     md << "\n";
   }
 
@@ -339,13 +361,14 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
     }
   }
 
-  md << "\n## Every run\n\n| task | algorithm | seed | final test return | env steps | wall time [s] | folder |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md << "\n## Every run\n\n| task | algorithm | seed | final test return | mean of last 5 tests | "
+        "env steps | wall time [s] | folder |\n"
+        "|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : tasks) {
     for (const auto& a : algs) {
       for (const RunRecord* r : cell_runs(t, a)) {
         md << "| " << t << " | " << a << " | " << r->seed << " | " << Fixed(r->final_return) << " | "
-           << r->env_steps << " | " << Fixed(r->wall_time, 0) << " | "
+           << Fixed(r->last5_return) << " | " << r->env_steps << " | " << Fixed(r->wall_time, 0) << " | "
            << (r->dir.parent_path().filename() / r->dir.filename()).string()
            << " |\n";
       }

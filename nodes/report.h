@@ -18,19 +18,21 @@ struct RunRecord {
   uint64_t seed = 0;
   int64_t t_max = 0;      // the run's configured budget
   std::vector<std::pair<int64_t, double>> curve;  // (env steps, mean test return) per evaluation
-  double final_return = 0;  // test return of the last evaluation
+  double final_return = 0;  // test return of the last evaluation (one test of 10 episodes)
+  double last5_return = 0;  // mean of the last 5 evaluations (fewer if the run has fewer), the
+                            // running mean the authors' curves plot
   int64_t env_steps = 0;    // of the last evaluation
   double wall_time = 0;     // [s] of the last log row
   std::map<std::string, double> rotation;  // condition -> mean return (rdh_evaluate), if present
 };
 
-// Reads one run folder (config.yaml, log.csv, optional rotation.tsv). Throws std::runtime_error
-// naming the file on anything missing or malformed.
+// Reads one run folder (config.yaml, log.csv, optional rotation.tsv). Throws RunFolderError
+// (ConfigError for config.yaml) naming the file on anything missing or malformed.
 RunRecord ReadRun(const std::filesystem::path& dir);
 // Every run folder (a folder holding config.yaml and log.csv) at or under each path, sorted.
 std::vector<RunRecord> FindRuns(const std::vector<std::filesystem::path>& paths);
 
-// The paper's Table 1 (SPEC 6): mean and std (std < 0: not reported) per task and algorithm.
+// The paper's Table 1 (section 5.2.1): mean and std (std < 0: not reported) per task and algorithm.
 struct PaperCell {
   double mean = 0, std = -1;
 };

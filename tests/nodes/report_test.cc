@@ -95,7 +95,11 @@ TEST(ReportTest, TableOneHoldsMeanAndStdOverSeedsBesideThePaper) {
             std::string::npos)
       << md;
   // Every seed, with its budget and wall time.
-  EXPECT_NE(md.find("| cn3 | COMIX | 1 | -42.00 | 2000 | 30 | runs/cn3_comix_s1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| cn3 | COMIX | 1 | -42.00 | -101.00 | 2000 | 30 | runs/cn3_comix_s1 |"),
+            std::string::npos)
+      << md;
+  // The mean of the last 5 tests (here all 3): RDHNet -87.5 and -93.5, COMIX -95 and -101.
+  EXPECT_NE(md.find("| cn3 | -90.50 ± 4.24 | -98.00 ± 4.24 |  | -97.50 |"), std::string::npos) << md;
   EXPECT_NE(md.find("6 runs, 2000 env steps each"), std::string::npos);
   EXPECT_NE(md.find("total training wall time 3.0 min"), std::string::npos) << md;
   // The ablation row and the rotation row of the one run that has it.
