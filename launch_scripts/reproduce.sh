@@ -4,18 +4,22 @@
 # model and the report (markdown tables + PNG curves).
 #   ./launch_scripts/reproduce.sh [--tasks "cn3 pp3"] [--algs "rdhnet comix ..."] [--seeds "0 1 2"]
 #                                 [--steps N | --paper] [--jobs 1|2] [--out DIR]
-#                                 [--eval-episodes N] [--set key=value ...]
+#                                 [--eval-episodes N] [--set key=value ...] [--list] [--no-report]
 # Defaults: cn3 and pp3, all seven algorithms (rdhnet comix covdn facmac maddpg iddpg hpn), seeds
 # 0 1 2, 10000 env steps per run, two runs at a time, results/reproduce. --paper trains 500000 env
-# steps per run (the authors' usual budget). Resumable: a run that reached the budget is not redone,
-# a stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C stops every run
-# with a checkpoint.
+# steps per run (the authors' usual budget). rdhnet_zero and rdhnet_relative are RDHNet with the
+# given policy.static_velocity input. Resumable: a run that reached the budget is not redone, a
+# stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C stops every run with
+# a checkpoint. --list prints one self-contained command per run (to spread them over machines;
+# run them from the repository root, then rerun without --list, or rdh_report, on the collected
+# folders) and exits; --no-report skips the report at the end.
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
 tasks="cn3 pp3" algs="rdhnet comix covdn facmac maddpg iddpg hpn" seeds="0 1 2"
-steps=10000 jobs=2 out="$ROOT/results/reproduce" eval_episodes=50 sets=()
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+steps=10000 jobs=2 out="$ROOT/results/reproduce" eval_episodes=50 sets=() list=0 report=1
+out_given=""
+usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while (($#)); do
   case "$1" in
     --tasks) tasks="$2"; shift 2 ;;
@@ -24,9 +28,11 @@ while (($#)); do
     --steps) steps="$2"; shift 2 ;;
     --paper) steps=500000; shift ;;
     --jobs) jobs="$2"; shift 2 ;;
-    --out) out="$2"; shift 2 ;;
+    --out) out="$2"; out_given="$2"; shift 2 ;;
     --eval-episodes) eval_episodes="$2"; shift 2 ;;
     --set) sets+=(--set "$2"); shift 2 ;;
+    --list) list=1; shift ;;
+    --no-report) report=0; shift ;;
     -h|--help) usage ;;
     *) echo "reproduce.sh: unknown argument '$1'" >&2; usage ;;
   esac
@@ -38,8 +44,17 @@ for s in $seeds; do
   [[ "$s" =~ ^[0-9]+$ ]] || { echo "reproduce.sh: seeds must be non-negative integers, got '$s'" >&2; exit 2; }
 done
 
-preset() {  # task alg -> the preset file (rdhnet is the task's own preset)
-  if [[ "$2" == rdhnet ]]; then echo "$ROOT/config/$1.yaml"; else echo "$ROOT/config/$1_$2.yaml"; fi
+preset() {  # task alg -> the preset file (rdhnet and its input variants: the task's own preset)
+  case "$2" in
+    rdhnet|rdhnet_zero|rdhnet_relative) echo "$ROOT/config/$1.yaml" ;;
+    *) echo "$ROOT/config/$1_$2.yaml" ;;
+  esac
+}
+variant() {  # alg -> the --set that makes the variant (none for a preset of its own)
+  case "$1" in
+    rdhnet_zero) echo "policy.static_velocity=zero" ;;
+    rdhnet_relative) echo "policy.static_velocity=relative" ;;
+  esac
 }
 # Every preset must exist before anything starts.
 runs=()
@@ -52,14 +67,29 @@ for t in $tasks; do
 done
 ((${#runs[@]})) || { echo "reproduce.sh: nothing to run (empty --tasks, --algs or --seeds)" >&2; exit 2; }
 
+if ((list)); then
+  # One command per run, runnable anywhere the repository is checked out.
+  shown_out="${out_given:-results/reproduce}"
+  for r in "${runs[@]}"; do
+    read -r t a s <<<"$r"
+    cmd=(./launch_scripts/reproduce.sh --tasks "$t" --algs "$a" --seeds "$s" --steps "$steps"
+         --jobs 1 --out "$shown_out" --eval-episodes "$eval_episodes" "${sets[@]}" --no-report)
+    printf '%q ' "${cmd[@]}" | sed 's/ $//'
+    echo
+  done
+  exit 0
+fi
+
 [[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
 mkdir -p "$out"
 # Fail on a bad --set before any run starts.
+# (A folder of this invocation's own: commands from --list may run side by side on one --out.)
 first=(${runs[0]})
-rm -rf "$out/.check"
+check="$out/.check.$$"
+rm -rf "$check"
 "$BIN/rdh_train" --config "$(preset "${first[0]}" "${first[1]}")" "${sets[@]}" --set learner.t_max=1 \
-  --out "$out/.check" >/dev/null 2>"$out/.check.log" || { cat "$out/.check.log" >&2; exit 2; }
-rm -rf "$out/.check" "$out/.check.log"
+  --out "$check" >/dev/null 2>"$check.log" || { cat "$check.log" >&2; rm -rf "$check" "$check.log"; exit 2; }
+rm -rf "$check" "$check.log"
 
 export OMP_NUM_THREADS=1
 stopping=0
@@ -83,8 +113,11 @@ run_one() {  # task alg seed
     "$BIN/rdh_train" --resume "$dir" --set learner.t_max="$steps" >>"$dir/train.log" 2>&1
   else
     rm -rf "$dir" && mkdir -p "$dir"
+    local extra=() v
+    v="$(variant "$a")"
+    [[ -n "$v" ]] && extra=(--set "$v")
     "$BIN/rdh_train" --config "$(preset "$t" "$a")" --seed "$s" --out "$dir" "${sets[@]}" \
-      --set learner.t_max="$steps" >"$dir/train.log" 2>&1
+      "${extra[@]}" --set learner.t_max="$steps" >"$dir/train.log" 2>&1
   fi
   rc=$?
   # The log gathers every session of the run: its last word decides.
@@ -125,6 +158,10 @@ if ((stopping)); then
   while [[ -n "$(jobs -pr)" ]]; do wait; done  # every run ends with its checkpoint
   echo "reproduce: stopped; rerun the same command to continue" >&2
   exit 130
+fi
+if ((report == 0)); then
+  ((failed == 0)) || { echo "reproduce: $failed run(s) failed" >&2; exit 1; }
+  exit 0
 fi
 "$BIN/rdh_report" --out "$out/report" --budget "$steps" "$out" || exit 1
 echo "reproduce: report in $out/report/report.md"

@@ -34,6 +34,20 @@ check "larger budget exits 0" test $? = 0
 check "the runs resume from their checkpoints" grep -q "^resuming" "$WORK/out/cn3_iddpg/seed1/train.log"
 check "and reach the new budget" test "$(tail -n 1 "$WORK/out/cn3_iddpg/seed1/log.csv" | cut -d, -f1)" = 150
 
+# --list: one command per run; the listed commands, run one by one from the repository root,
+# leave the same run folders as one invocation (the comix seed-0 log above, row for row).
+"$R" "${SMALL[@]}" --algs "comix rdhnet_relative" --steps 100 --list > "$WORK/list.out" 2>&1
+check "--list exits 0" test $? = 0
+check "one command per run" test "$(wc -l < "$WORK/list.out")" = 4
+check "each self-contained" test "$(grep -c -- "--tasks cn3 --algs [a-z_]* --seeds [01] --steps 100 .*--no-report$" "$WORK/list.out")" = 4
+check "the input variant is its own algorithm" grep -q -- "--algs rdhnet_relative --seeds 1" "$WORK/list.out"
+sed -i "s|--out [^ ]*|--out $WORK/listed|" "$WORK/list.out"
+(cd "$SRC" && head -n 1 "$WORK/list.out" | bash) > "$WORK/listed.out" 2>&1
+check "a listed command runs its one run" test $? = 0 -a "$(cat "$WORK/listed/cn3_comix/seed0/done" 2>/dev/null)" = 100
+check "and writes no report" test ! -e "$WORK/listed/report"
+check "the same log as the batch run" cmp -s <(cut -d, -f1-8 "$WORK/listed/cn3_comix/seed0/log.csv") \
+  <(cut -d, -f1-8 "$WORK/out/cn3_comix/seed0/log.csv" | head -n "$(wc -l < "$WORK/listed/cn3_comix/seed0/log.csv")")
+
 "$R" --tasks cn3 --algs bogus --out "$WORK/bad" > "$WORK/bad.out" 2>&1
 check "an unknown algorithm is refused (exit 2)" test $? = 2
 check "naming the missing preset" grep -q "no preset .*cn3_bogus.yaml" "$WORK/bad.out"
