@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides, "override a config value, key=value (repeatable)");
   app.add_option("--episodes", episodes, "episodes to run")->check(CLI::PositiveNumber);
   app.add_option("--policy", policy, "scripted or random")->check(CLI::IsMember({"scripted", "random"}));
+  bool stats = false;
+  app.add_flag("--stats", stats, "also print each episode's mean agent speed, force and distance "
+                                 "from the origin (do the agents fly off?)");
   std::string model;
   app.add_option("--model", model, "act greedily with this model file (model.rdhw of a run; its config.yaml as --config)");
   rdh::nodes::AddVerboseFlag(app);
@@ -57,7 +60,7 @@ int main(int argc, char** argv) {
     int64_t steps = 0;
     for (int e = 0; e < episodes; ++e) {
       env.Reset();
-      double ret = 0.0;
+      double ret = 0.0, speed = 0.0, force = 0.0, spread = 0.0;
       while (!env.done()) {
         if (net) {
           torch::NoGradGuard no_grad;
@@ -75,9 +78,20 @@ int main(int argc, char** argv) {
         }
         ret += env.Step(actions).reward;
         ++steps;
+        for (int i = 0; i < env.num_agents(); ++i) {
+          speed += env.world().state(i).vel.norm();
+          force += actions[i].norm();
+          spread += env.world().state(i).pos.norm();
+        }
       }
       total += ret;
       std::printf("episode %d return %.3f\n", e, ret);
+      if (stats) {
+        const double n = static_cast<double>(env.num_agents()) * env.config().episode_limit;
+        std::printf("episode %d agents: mean speed %.3f m/s, mean |action| %.3f, mean distance "
+                    "from the origin %.3f m\n",
+                    e, speed / n, force / n, spread / n);
+      }
       std::fflush(stdout);
     }
     std::printf("mean return over %d episodes: %.3f\n", episodes, total / episodes);
