@@ -39,33 +39,45 @@ std::vector<RotationCondition> RotationConditions() {
           {"rotated_body", true, F::kBody}};
 }
 
+ConditionResult EvaluateCondition(const RunConfig& config, policy::AgentPolicy& policy,
+                                  int episodes, const RotationCondition& c) {
+  sim::EnvConfig e = EvaluationEnvConfig(config);
+  e.rotate_world = c.rotate_world;
+  e.frame = c.frame;
+  sim::Env env(e);
+  ObsBatchBuilder builder(MakePolicyLayout(env), env.num_agents());
+  policy::Cem cem(config.policy.cem, config.seed + 3);
+  if (policy::UtilityNet* u = policy.utility()) {
+    if (auto* g = u->random_generator()) g->set_current_seed(config.seed * 7919);
+  }
+  ConditionResult r;
+  r.condition = c;
+  double sum = 0, sq = 0;
+  for (int k = 0; k < episodes; ++k) {
+    const double ret = GreedyEpisode(env, policy, cem, builder);
+    r.returns.push_back(ret);
+    sum += ret;
+    sq += ret * ret;
+  }
+  r.mean = episodes > 0 ? sum / episodes : NAN;
+  r.std = episodes > 0 ? std::sqrt(std::max(0.0, sq / episodes - r.mean * r.mean)) : NAN;
+  return r;
+}
+
 std::vector<ConditionResult> EvaluateRotations(const RunConfig& config, policy::AgentPolicy& policy,
                                                int episodes) {
   std::vector<ConditionResult> out;
   for (const RotationCondition& c : RotationConditions()) {
-    sim::EnvConfig e = EvaluationEnvConfig(config);
-    e.rotate_world = c.rotate_world;
-    e.frame = c.frame;
-    sim::Env env(e);
-    ObsBatchBuilder builder(MakePolicyLayout(env), env.num_agents());
-    policy::Cem cem(config.policy.cem, config.seed + 3);
-    if (policy::UtilityNet* u = policy.utility()) {
-      if (auto* g = u->random_generator()) g->set_current_seed(config.seed * 7919);
-    }
-    ConditionResult r;
-    r.condition = c;
-    double sum = 0, sq = 0;
-    for (int k = 0; k < episodes; ++k) {
-      const double ret = GreedyEpisode(env, policy, cem, builder);
-      r.returns.push_back(ret);
-      sum += ret;
-      sq += ret * ret;
-    }
-    r.mean = episodes > 0 ? sum / episodes : NAN;
-    r.std = episodes > 0 ? std::sqrt(std::max(0.0, sq / episodes - r.mean * r.mean)) : NAN;
-    out.push_back(std::move(r));
+    out.push_back(EvaluateCondition(config, policy, episodes, c));
   }
   return out;
+}
+
+ConditionResult EvaluateGreedy(const RunConfig& config, policy::AgentPolicy& policy, int episodes,
+                               const std::string& name) {
+  RotationCondition c = RotationConditions().front();
+  c.name = name;
+  return EvaluateCondition(config, policy, episodes, c);
 }
 
 std::shared_ptr<policy::AgentPolicy> LoadRunPolicy(const RunConfig& config,
@@ -73,6 +85,67 @@ std::shared_ptr<policy::AgentPolicy> LoadRunPolicy(const RunConfig& config,
   const sim::Env env(config.env);
   auto net = MakePolicyFactory(config, MakePolicyLayout(env))();
   LoadModel(model, *net);
+  net->module().eval();
+  return net;
+}
+
+RunConfig TransferConfig(const RunConfig& run, const std::string& task_preset,
+                         const std::vector<std::string>& overrides) {
+  YAML::Node root = YAML::Load(ToYaml(run));
+  if (!task_preset.empty()) {
+    root["sim"] = YAML::Load(ToYaml(LoadRunConfig(task_preset)))["sim"];
+  }
+  ApplyOverrides(root, overrides);
+  YAML::Emitter out;
+  out << root;
+  const std::string source = task_preset.empty() ? run.source : run.source + " with " + task_preset;
+  return ParseRunConfig(out.c_str(), source);
+}
+
+std::shared_ptr<policy::AgentPolicy> LoadTransferPolicy(const RunConfig& run,
+                                                        const RunConfig& target,
+                                                        const std::filesystem::path& model,
+                                                        bool untrained) {
+  if (run.learner.actor_critic_algorithm() || run.policy.network == NetworkKind::kMlp) {
+    throw ConfigError(
+        "a " + std::string(run.learner.actor_critic_algorithm() ? "deterministic actor" : "mlp utility") +
+        " cannot act in another task: it reads the flat observation, whose size the team size "
+        "sets; RDHNet and HPN weights are per entity class and transfer (policy.network rdhnet or hpn)");
+  }
+  const PolicyLayout from = MakePolicyLayout(sim::Env(run.env));
+  const PolicyLayout to = MakePolicyLayout(sim::Env(target.env));
+  auto kinds = [](const PolicyLayout& l) {
+    std::string s;
+    for (const sim::EntityKind k : l.class_kinds) s += (s.empty() ? "" : ", ") + std::string(sim::EntityKindName(k));
+    return "{" + s + "}";
+  };
+  if (from.class_kinds != to.class_kinds) {
+    throw ConfigError("the target task's entity classes " + kinds(to) + " are not the run's " +
+                      kinds(from) + ": a class without a trained hypernetwork cannot act");
+  }
+  torch::manual_seed(target.seed);  // the initial weights of a run of the target task
+  auto net = MakePolicyFactory(target, to)();
+  if (!untrained) {
+    std::ifstream in(model, std::ios::binary);
+    if (!in) throw RunFolderError(model.string() + ": no such model file");
+    const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // The architecture text names the entity list; the tensors depend on the classes only.
+    auto without_entities = [](std::string a) {
+      const size_t at = a.find("classes=[");
+      if (at != std::string::npos) a.erase(at, a.find(']', at) + 1 - at);
+      return a;
+    };
+    try {
+      const std::string arch = policy::BlobArchitecture(blob);
+      if (without_entities(arch) != without_entities(net->Architecture())) {
+        throw policy::WeightsError("weights blob is for another network: blob '" + arch +
+                                   "', target '" + net->Architecture() + "'");
+      }
+      policy::LoadWeights(net->module(), arch, blob);  // still checks every name and shape
+    } catch (const policy::WeightsError& e) {
+      throw RunFolderError(model.string() + ": " + e.what());
+    }
+  }
   net->module().eval();
   return net;
 }

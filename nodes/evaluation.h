@@ -44,4 +44,23 @@ std::shared_ptr<policy::AgentPolicy> LoadRunPolicy(const RunConfig& config,
 // TSV: condition, episodes, mean, std, mean paired change against the first condition.
 std::string RotationTable(const std::vector<ConditionResult>& results);
 
+// Zero-shot transfer: a run's trained network acting in another task, e.g. a team of another
+// size. The target is the run's own configuration with the `sim` section of `task_preset` (if
+// given) and then `overrides`; the policy section (network, references, CEM) stays the run's.
+RunConfig TransferConfig(const RunConfig& run, const std::string& task_preset,
+                         const std::vector<std::string>& overrides);
+// The run's network (trained weights from `model`, or with `untrained` a fresh one initialised as
+// a run of the target task with the run's seed would start) built for the target task. Only
+// networks whose weights are per entity class move to another task: RDHNet and HPN, with the
+// same entity classes present. ConfigError says why otherwise (the MLP and the actors read the
+// flat observation, whose size the team size sets).
+std::shared_ptr<policy::AgentPolicy> LoadTransferPolicy(const RunConfig& run,
+                                                        const RunConfig& target,
+                                                        const std::filesystem::path& model,
+                                                        bool untrained);
+// `episodes` greedy episodes of `policy` in `config`'s evaluation world (the episodes its own
+// runs are evaluated on), as the "world" condition of EvaluateRotations.
+ConditionResult EvaluateGreedy(const RunConfig& config, policy::AgentPolicy& policy, int episodes,
+                               const std::string& name);
+
 }  // namespace rdh::nodes

@@ -4,8 +4,10 @@
 #include <torch/torch.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "nodes/agent_factory.h"
+#include "nodes/checkpoint.h"
 
 namespace rdh::nodes {
 namespace {
@@ -80,6 +82,82 @@ TEST(RotationEvaluationTest, TheTableNamesEveryConditionAndThePairedChange) {
   for (const char* name : {"\nworld\t2\t", "\nrotated\t2\t", "\nbody\t2\t", "\nrotated_body\t2\t"}) {
     EXPECT_NE(t.find(name), std::string::npos) << name;
   }
+}
+
+// A trained-looking model file: `c`'s network with weights from seed 5, written as model.rdhw.
+std::filesystem::path ModelOf(const RunConfig& c, const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("rdh_transfer_test_" + name);
+  std::filesystem::create_directories(dir);
+  torch::manual_seed(5);
+  auto p = MakePolicyFactory(c, MakePolicyLayout(sim::Env(c.env)))();
+  WriteModel(dir / "model.rdhw", *p);
+  return dir / "model.rdhw";
+}
+
+std::map<std::string, torch::Tensor> Params(policy::AgentPolicy& p) {
+  std::map<std::string, torch::Tensor> out;
+  for (const auto& t : p.module().named_parameters(true)) out.emplace(t.key(), t.value().clone());
+  return out;
+}
+
+TEST(TransferTest, TheTargetTakesTheTasksSimSectionAndKeepsTheRunsPolicy) {
+  const RunConfig run = LoadRunConfig(RDH_SOURCE_DIR "/config/cn3.yaml", {"seed=4"});
+  const RunConfig t = TransferConfig(run, RDH_SOURCE_DIR "/config/cn5.yaml", {"sim.frame=body"});
+  EXPECT_EQ(t.env.params.num_agents, 5);
+  EXPECT_EQ(t.env.frame, sim::ObservationFrame::kBody);
+  EXPECT_EQ(t.seed, 4u);
+  EXPECT_EQ(t.policy.num_references, 3);  // the run's (cn5's own preset uses 1)
+  EXPECT_EQ(TransferConfig(run, "", {"sim.num_agents=7"}).env.params.num_agents, 7);
+}
+
+TEST(TransferTest, RdhNetAndHpnWeightsActInATeamOfAnotherSize) {
+  for (const char* preset : {"cn3", "cn3_hpn", "pp3"}) {
+    const RunConfig run = LoadRunConfig(RDH_SOURCE_DIR "/config/" + std::string(preset) + ".yaml");
+    const std::string bigger = std::string(preset).substr(0, 2) == "pp" ? "pp6" : "cn5";
+    const RunConfig target =
+        TransferConfig(run, RDH_SOURCE_DIR "/config/" + bigger + ".yaml", {});
+    const auto model = ModelOf(run, preset);
+    auto trained = LoadTransferPolicy(run, target, model, /*untrained=*/false);
+    auto untrained = LoadTransferPolicy(run, target, model, /*untrained=*/true);
+    // The trained weights arrived whole; the untrained network is another one.
+    torch::manual_seed(5);
+    auto source = MakePolicyFactory(run, MakePolicyLayout(sim::Env(run.env)))();
+    const auto want = Params(*source), got = Params(*trained), fresh = Params(*untrained);
+    ASSERT_EQ(want.size(), got.size()) << preset;
+    bool differs = false;
+    for (const auto& [name, value] : want) {
+      EXPECT_TRUE(value.equal(got.at(name))) << preset << " " << name;
+      differs |= !value.equal(fresh.at(name));
+    }
+    EXPECT_TRUE(differs) << preset;
+    const ConditionResult r = EvaluateGreedy(target, *trained, 2, "transferred");
+    EXPECT_EQ(r.returns.size(), 2u);
+    EXPECT_TRUE(std::isfinite(r.mean)) << preset;
+  }
+}
+
+// The message of the ConfigError of a transfer, "" if none.
+std::string TransferError(const std::string& preset, const std::string& target) {
+  const RunConfig run = LoadRunConfig(RDH_SOURCE_DIR "/config/" + preset + ".yaml");
+  try {
+    LoadTransferPolicy(run, TransferConfig(run, RDH_SOURCE_DIR "/config/" + target + ".yaml", {}),
+                       ModelOf(run, preset), false);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TransferTest, TheMlpAndTheActorsAndOtherEntityClassesAreRefusedWithTheReason) {
+  EXPECT_EQ(TransferError("cn3_comix", "cn5"),
+            "a mlp utility cannot act in another task: it reads the flat observation, whose size "
+            "the team size sets; RDHNet and HPN weights are per entity class and transfer "
+            "(policy.network rdhnet or hpn)");
+  EXPECT_NE(TransferError("cn3_facmac", "cn5").find("a deterministic actor cannot act"),
+            std::string::npos);
+  EXPECT_EQ(TransferError("cn3", "pp3"),
+            "the target task's entity classes {agent, prey, obstacle} are not the run's {agent, "
+            "landmark}: a class without a trained hypernetwork cannot act");
 }
 
 }  // namespace
