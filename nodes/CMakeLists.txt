@@ -8,6 +8,7 @@ add_library(rdh_nodes STATIC
   dds.cc
   evaluation.cc
   input_error.cc
+  latent.cc
   learner_node.cc
   main_guard.cc
   policy_input.cc

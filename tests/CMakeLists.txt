@@ -23,6 +23,7 @@ rdh_test_binary(nodes_tests
   SOURCES
     nodes/checkpoint_test.cc
     nodes/evaluation_test.cc
+    nodes/latent_test.cc
     nodes/policy_input_test.cc
     nodes/report_test.cc
     nodes/run_config_test.cc
