@@ -35,30 +35,6 @@ double Number(const std::string& text, const fs::path& file, int line, const std
   return v;
 }
 
-std::string TaskLabel(const RunConfig& c) {
-  const int n = c.env.params.num_agents;
-  if (c.env.scenario == "navigation") {
-    std::string t = "cn" + std::to_string(n);
-    if (c.env.params.num_obstacles > 0) t += "_obst" + std::to_string(c.env.params.num_obstacles);
-    return t;
-  }
-  if (c.env.scenario == "predator_prey") return "pp" + std::to_string(n);
-  return c.env.scenario + std::to_string(n);
-}
-
-std::string AlgorithmLabel(const RunConfig& c) {
-  const std::string& a = c.learner.algorithm;
-  const NetworkKind net = c.policy.network;
-  if (a == "comix" && net == NetworkKind::kRdhNet) return "RDHNet";
-  if (a == "comix" && net == NetworkKind::kMlp) return "COMIX";
-  if (a == "covdn" && net == NetworkKind::kMlp) return "COVDN";
-  if (a == "comix" && net == NetworkKind::kHpn) return "HPN";
-  if (a == "facmac") return "FACMAC";
-  if (a == "maddpg") return "MADDPG";
-  if (a == "iddpg") return "IDDPG";
-  return a + "+" + std::string(NetworkKindName(net));
-}
-
 std::string Fixed(double v, int digits = 2) {
   if (!std::isfinite(v)) return "n/a";
   char b[64];
@@ -131,6 +107,35 @@ void PlotPanel(std::ostream& gp, const std::string& title, const std::vector<Ser
 }
 
 }  // namespace
+
+std::string TaskLabel(const RunConfig& c) {
+  const int n = c.env.params.num_agents;
+  if (c.env.scenario == "navigation") {
+    std::string t = "cn" + std::to_string(n);
+    if (c.env.params.num_obstacles > 0) t += "_obst" + std::to_string(c.env.params.num_obstacles);
+    return t;
+  }
+  if (c.env.scenario == "predator_prey") return "pp" + std::to_string(n);
+  return c.env.scenario + std::to_string(n);
+}
+
+std::string AlgorithmLabel(const RunConfig& c) {
+  const std::string& a = c.learner.algorithm;
+  const NetworkKind net = c.policy.network;
+  if (a == "comix" && net == NetworkKind::kRdhNet) {
+    // The input other than the default is a row of its own (reproduce.sh rdhnet_<input>).
+    if (c.policy.static_velocity == PolicySection{}.static_velocity) return "RDHNet";
+    return "RDHNet (" + std::string(policy::StaticVelocityName(c.policy.static_velocity)) + " vel.)";
+  }
+  if (a == "comix" && net == NetworkKind::kMlp) return "COMIX";
+  if (a == "covdn" && net == NetworkKind::kMlp) return "COVDN";
+  if (a == "comix" && net == NetworkKind::kHpn) return "HPN";
+  if (a == "facmac") return "FACMAC";
+  if (a == "maddpg") return "MADDPG";
+  if (a == "iddpg") return "IDDPG";
+  return a + "+" + std::string(NetworkKindName(net));
+}
+
 
 std::pair<double, double> MeanStd(const std::vector<double>& v) {
   if (v.empty()) return {NAN, NAN};
@@ -210,6 +215,32 @@ RunRecord ReadRun(const fs::path& dir) {
       r.rotation[cells[0]] = Number(cells[2], rot, n, "mean");
     }
   }
+  const fs::path latent = dir / "latent.tsv";
+  if (fs::exists(latent)) {
+    std::ifstream t(latent);
+    std::getline(t, line);  // header
+    const std::vector<std::string> cells = std::getline(t, line) ? Split(line, '\t') : std::vector<std::string>{};
+    if (cells.size() != 6) throw RunFolderError(latent.string() + ":2: needs 6 columns");
+    r.latent_ratio = Number(cells[5], latent, 2, "ratio");
+    if (fs::exists(dir / "latent_pca.dat")) r.latent_points = dir / "latent_pca.dat";
+  }
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("transfer_", 0) != 0 || e.path().extension() != ".tsv") continue;
+    std::ifstream t(e.path());
+    std::getline(t, line);  // header
+    std::map<std::string, double> means;
+    for (int n = 2; std::getline(t, line); ++n) {
+      const std::vector<std::string> cells = Split(line, '\t');
+      if (cells.size() < 3) throw RunFolderError(e.path().string() + ":" + std::to_string(n) + ": too few columns");
+      means[cells[0]] = Number(cells[2], e.path(), n, "mean");
+    }
+    if (!means.count("transferred") || !means.count("untrained")) {
+      throw RunFolderError(e.path().string() + ": needs the rows transferred and untrained");
+    }
+    const std::string target = e.path().stem().string().substr(std::string("transfer_").size());
+    r.transfer[target] = {means["transferred"], means["untrained"]};
+  }
   return r;
 }
 
@@ -233,7 +264,8 @@ std::vector<RunRecord> FindRuns(const std::vector<fs::path>& paths) {
 }
 
 std::vector<std::string> AlgorithmOrder(const std::vector<RunRecord>& runs) {
-  const std::vector<std::string> known = {"RDHNet", "COMIX", "COVDN", "FACMAC", "MADDPG", "IDDPG", "HPN"};
+  const std::vector<std::string> known = {"RDHNet", "RDHNet (zero vel.)", "RDHNet (relative vel.)",
+                                          "COMIX", "COVDN", "FACMAC", "MADDPG", "IDDPG", "HPN"};
   std::set<std::string> present;
   for (const RunRecord& r : runs) present.insert(r.algorithm);
   std::vector<std::string> out;
@@ -361,6 +393,69 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
     }
   }
 
+  bool any_transfer = false;
+  for (const RunRecord& r : runs) any_transfer |= !r.transfer.empty();
+  if (any_transfer) {
+    md << "\n## Zero-shot transfer (rdh_evaluate --task)\n\n"
+          "Greedy return of a network trained on one task acting, unchanged, in another (the same "
+          "evaluation episodes for each column), mean ± std over seeds: the trained network, the "
+          "same network untrained, and a run of the same algorithm trained on the target itself "
+          "(its rotation evaluation's as-trained condition; the mean of its last 5 tests where "
+          "that is missing).\n\n";
+    md << "| trained on | algorithm | acting in | transferred | untrained | trained on the target |\n"
+          "|---|---|---|---|---|---|\n";
+    for (const auto& t : tasks) {
+      for (const auto& a : algs) {
+        std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> by_target;
+        for (const RunRecord* r : cell_runs(t, a)) {
+          for (const auto& [target, v] : r->transfer) {
+            by_target[target].first.push_back(v.first);
+            by_target[target].second.push_back(v.second);
+          }
+        }
+        for (const auto& [target, v] : by_target) {
+          std::vector<double> native;
+          for (const RunRecord* r : cell_runs(target, a)) {
+            native.push_back(r->rotation.count("world") ? r->rotation.at("world") : r->last5_return);
+          }
+          md << "| " << t << " | " << a << " | " << target << " | " << MeanStdText(v.first) << " | "
+             << MeanStdText(v.second) << " | " << MeanStdText(native) << " |\n";
+        }
+      }
+    }
+  }
+
+  std::vector<std::string> latent_tasks;
+  for (const auto& t : tasks) {
+    for (const RunRecord& r : runs) {
+      if (r.task == t && r.latent_ratio >= 0) {
+        latent_tasks.push_back(t);
+        break;
+      }
+    }
+  }
+  if (!latent_tasks.empty()) {
+    md << "\n## Latent compactness (rdh_evaluate --latent; the paper's appendix C)\n\n"
+          "The representation the utility's head reads, for agent 0's observations of greedy "
+          "episodes, each turned by 36 angles about the origin: the ratio of its spread over one "
+          "observation's turns to its spread between observations (root of the mean squared "
+          "distances), mean ± std over seeds. 0 is a representation the turn does not move.\n\n"
+          "| task | algorithm | ratio | seeds |\n|---|---|---|---|\n";
+    for (const auto& t : latent_tasks) {
+      for (const auto& a : algs) {
+        std::vector<double> v;
+        for (const RunRecord* r : cell_runs(t, a)) {
+          if (r->latent_ratio >= 0) v.push_back(r->latent_ratio);
+        }
+        if (v.empty()) continue;
+        const auto [m, sd] = MeanStd(v);
+        char cell[96];
+        std::snprintf(cell, sizeof cell, v.size() > 1 ? "%.3g ± %.2g" : "%.3g", m, sd);
+        md << "| " << t << " | " << a << " | " << cell << " | " << v.size() << " |\n";
+      }
+    }
+  }
+
   md << "\n## Every run\n\n| task | algorithm | seed | final test return | mean of last 5 tests | "
         "env steps | wall time [s] | folder |\n"
         "|---|---|---|---|---|---|---|---|\n";
@@ -415,6 +510,32 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
       for (const auto& t : ablation_tasks) PlotPanel(gp, t, series_for(t, {"COMIX", "HPN", "RDHNet"}));
       gp << "unset multiplot\nunset output\n";
       md << "![ablation](ablation.png)\n";
+    }
+    for (const auto& t : latent_tasks) {
+      std::vector<std::pair<std::string, fs::path>> panels;  // the first seed of each algorithm
+      for (const auto& a : algs) {
+        for (const RunRecord* r : cell_runs(t, a)) {
+          if (!r->latent_points.empty()) {
+            panels.emplace_back(a == "HPN" ? "COMIX+HPN" : a, r->latent_points);
+            break;
+          }
+        }
+      }
+      if (panels.empty()) continue;
+      gp << "set terminal pngcairo size " << 420 * panels.size() << ",440 enhanced font 'sans,10'\n"
+         << "set output " << Quoted(o.out / ("latent_" + t + ".png")) << "\n"
+         << "set multiplot layout 1," << panels.size() << " title '" << t
+         << ": the head's input for 20 observations x 36 turns of the world, first two principal "
+            "components (colour: observation)'\n"
+         << "unset key\nset palette rgbformulae 33,13,10\nunset colorbox\n"
+            "set xlabel 'PC 1'\nset ylabel 'PC 2'\n";
+      for (const auto& [label, file] : panels) {
+        gp << "set title " << Quoted(label) << "\nplot " << Quoted(file)
+           << " using 3:4:1 with points pt 7 ps 0.7 lc palette\n";
+      }
+      gp << "unset multiplot\nunset output\nset key bottom right\nunset title\n"
+            "set xlabel 'env steps'\nset ylabel 'test return'\n";
+      md << "\n![latent " << t << "](latent_" << t << ".png)\n";
     }
     const fs::path script = o.out / "plots.gp";
     {

@@ -11,10 +11,16 @@
 
 namespace rdh::nodes {
 
+struct RunConfig;
+// How the report names a run's task (cn3, pp6, cn3_obst2) and algorithm (RDHNet, COMIX, ..., HPN;
+// "RDHNet (zero vel.)" for the policy.static_velocity input that is not the default).
+std::string TaskLabel(const RunConfig& config);
+std::string AlgorithmLabel(const RunConfig& config);
+
 struct RunRecord {
   std::filesystem::path dir;
   std::string task;       // cn3, pp3, ... (cn3_obst2 when the navigation task has obstacles)
-  std::string algorithm;  // RDHNet, COMIX, COVDN, FACMAC, MADDPG, IDDPG, HPN, or algorithm+network
+  std::string algorithm;  // AlgorithmLabel
   uint64_t seed = 0;
   int64_t t_max = 0;      // the run's configured budget
   std::vector<std::pair<int64_t, double>> curve;  // (env steps, mean test return) per evaluation
@@ -24,9 +30,16 @@ struct RunRecord {
   int64_t env_steps = 0;    // of the last evaluation
   double wall_time = 0;     // [s] of the last log row
   std::map<std::string, double> rotation;  // condition -> mean return (rdh_evaluate), if present
+  // target task -> mean return of the trained and the untrained network there (rdh_evaluate
+  // --task: transfer_<task>.tsv), if present
+  std::map<std::string, std::pair<double, double>> transfer;
+  // Latent compactness (rdh_evaluate --latent), if present: latent.tsv's ratio, and the file of
+  // its PCA points.
+  double latent_ratio = -1;
+  std::filesystem::path latent_points;
 };
 
-// Reads one run folder (config.yaml, log.csv, optional rotation.tsv). Throws RunFolderError
+// Reads one run folder (config.yaml, log.csv, optional rotation.tsv and transfer_*.tsv). Throws RunFolderError
 // (ConfigError for config.yaml) naming the file on anything missing or malformed.
 RunRecord ReadRun(const std::filesystem::path& dir);
 // Every run folder (a folder holding config.yaml and log.csv) at or under each path, sorted.

@@ -70,6 +70,9 @@ fs::path Fixture() {
   Write(r1 / "rotation.tsv",
         "condition\tepisodes\tmean\tstd\tchange\nworld\t5\t-36.0\t1\t0\nrotated\t5\t-36.5\t1\t-0.5\n"
         "body\t5\t-37.0\t1\t-1\nrotated_body\t5\t-36.0\t1\t0\n");
+  Write(r1 / "transfer_pp3.tsv",  // not a transfer rdh_evaluate allows; only the table is tested
+        "condition\tepisodes\tmean\tstd\tchange\ntransferred\t5\t7.5\t1\t0\n"
+        "untrained\t5\t1.5\t1\t-6\n");
   return root;
 }
 
@@ -105,6 +108,8 @@ TEST(ReportTest, TableOneHoldsMeanAndStdOverSeedsBesideThePaper) {
   // The ablation row and the rotation row of the one run that has it.
   EXPECT_NE(md.find("| cn3 | -41.00 ± 1.41 | -45.00 | -36.00 ± 1.41 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| cn3 | RDHNet | -36.00 | -36.50 | -37.00 | -36.00 | 0.00 |"), std::string::npos) << md;
+  // The transfer row: trained, untrained, and no RDHNet run on pp3 to compare with.
+  EXPECT_NE(md.find("| cn3 | RDHNet | pp3 | 7.50 | 1.50 |  |"), std::string::npos) << md;
   ExpectPng(o.out / "curves_cn3.png", 900, 560);
   ExpectPng(o.out / "curves_pp3.png", 900, 560);
   ExpectPng(o.out / "ablation.png", 560, 460);
