@@ -27,7 +27,7 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
       cem_(config.policy.cem, config.seed * 1000003 + 17 + options.agent),
       participant_(Topics::Agent(options.agent), dds::DomainFromEnvironment()),
       observations_(participant_, topics_.Observation(options.agent), dds::Profile::kLockstep),
-      weights_(participant_, topics_.Weights(), dds::Profile::kLatched),
+      weights_(participant_, topics_.Weights(), dds::Profile::kWeights),
       waitset_(participant_),
       status_(participant_, topics_, Topics::Agent(options.agent)),
       assembler_("") {

@@ -36,7 +36,7 @@ uint32_t DomainFromEnvironment() {
   return static_cast<uint32_t>(d);
 }
 
-Qos::Qos(Profile profile) : qos_(dds_create_qos()) {
+Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qos()) {
   switch (profile) {
     case Profile::kLockstep:
       dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
@@ -56,11 +56,27 @@ Qos::Qos(Profile profile) : qos_(dds_create_qos()) {
       dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL);
       dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
       break;
+    case Profile::kWeights:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, kWeightsHistory);
+      dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
+      break;
+    case Profile::kRos2Default:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 10);
+      dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
+      break;
     case Profile::kSensorData:
       dds_qset_reliability(qos_, DDS_RELIABILITY_BEST_EFFORT, 0);
       dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 5);
       dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
       break;
+  }
+  if (depth > 0) dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth);
+  if (endpoint == Endpoint::kReader) {
+    dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
   }
 }
 

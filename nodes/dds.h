@@ -37,13 +37,26 @@ uint32_t DomainFromEnvironment();
 enum class Profile {
   kLockstep,    // observations, actions: reliable, keep-last 8, volatile, liveliness 1 s
   kLossless,    // transitions, evaluations: reliable, keep-all (the writer blocks, never drops)
-  kLatched,     // weights, status: reliable, transient-local, keep-last 1 per instance
+  kLatched,     // status: reliable, transient-local, keep-last 1
+  kWeights,     // weights chunks: reliable, transient-local, keep-last kWeightsHistory (keyless,
+                // as ROS 2 messages are: the history holds every chunk of the newest blob)
   kSensorData,  // world state, episode summaries: best effort, keep-last 5 (ROS 2 sensor data)
+  kRos2Default, // what a ROS 2 node uses unless told otherwise: reliable, keep-last 10, volatile,
+                // infinite liveliness lease (for tools and tests that act as a ROS 2 peer)
 };
+// Chunks of one weights blob the weights topic's history holds: blobs up to 16 x 512 KiB.
+inline constexpr int32_t kWeightsHistory = 16;
+
+// Which end a QoS is for. Writers offer a 1 s liveliness lease so that a dead process is noticed
+// within about a second; readers request an infinite one, so that they match any writer,
+// including ROS 2 publishers, whose default lease is infinite (a reader requesting 1 s would
+// refuse them). A reader still follows each writer's own offered lease.
+enum class Endpoint { kWriter, kReader };
 
 class Qos {
  public:
-  explicit Qos(Profile profile);
+  // `depth` > 0 overrides the profile's keep-last depth.
+  explicit Qos(Profile profile, Endpoint endpoint = Endpoint::kWriter, int32_t depth = 0);
   ~Qos();
   Qos(const Qos&) = delete;
   Qos& operator=(const Qos&) = delete;
@@ -72,8 +85,8 @@ template <typename T>
 class Writer {
  public:
   Writer() = default;
-  Writer(Participant& p, const std::string& topic, Profile profile) {
-    const Qos qos(profile);
+  Writer(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0) {
+    const Qos qos(profile, Endpoint::kWriter, depth);
     handle_ = Check(dds_create_writer(p.handle(), p.Topic(MsgType<T>::descriptor(), topic),
                                       qos.get(), nullptr),
                     "create writer " + topic);
@@ -98,8 +111,8 @@ template <typename T>
 class Reader {
  public:
   Reader() = default;
-  Reader(Participant& p, const std::string& topic, Profile profile) {
-    const Qos qos(profile);
+  Reader(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0) {
+    const Qos qos(profile, Endpoint::kReader, depth);
     handle_ = Check(dds_create_reader(p.handle(), p.Topic(MsgType<T>::descriptor(), topic),
                                       qos.get(), nullptr),
                     "create reader " + topic);

@@ -25,6 +25,13 @@ void CopyInto(const torch::Tensor& dst, const dds_sequence_float& src) {
   std::memcpy(dst.data_ptr<float>(), src._buffer, src._length * sizeof(float));
 }
 
+// Chunks of this run's weights blob: the weights writer's history holds exactly the newest blob.
+int32_t WeightsChunks(learner::Algorithm& algorithm) {
+  const policy::AgentPolicy& p = algorithm.policy();
+  const size_t bytes = policy::SaveWeights(p.module(), p.Architecture()).size();
+  return static_cast<int32_t>(std::max<size_t>(1, (bytes + kWeightsChunkBytes - 1) / kWeightsChunkBytes));
+}
+
 }  // namespace
 
 LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& out, bool resume)
@@ -40,7 +47,8 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
       transitions_(participant_, topics_.Transitions(), dds::Profile::kLossless),
       evaluations_(participant_, topics_.Evaluation(), dds::Profile::kLossless),
       sim_status_(participant_, topics_.Status("sim"), dds::Profile::kLatched),
-      weights_(participant_, topics_.Weights(), dds::Profile::kLatched),
+      weights_(participant_, topics_.Weights(), dds::Profile::kWeights,
+               WeightsChunks(*algorithm_)),
       waitset_(participant_),
       status_(participant_, topics_, "learner"),
       progress_(0, config.learner.t_max) {

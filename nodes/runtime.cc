@@ -54,6 +54,11 @@ void PublishWeights(const dds::Writer<msg::PolicyWeights>& writer, uint64_t vers
                     const std::string& architecture, const std::vector<uint8_t>& blob) {
   const uint32_t total = static_cast<uint32_t>(blob.size());
   const uint32_t n = std::max<uint32_t>(1, (total + kWeightsChunkBytes - 1) / kWeightsChunkBytes);
+  if (n > static_cast<uint32_t>(dds::kWeightsHistory)) {
+    throw std::invalid_argument("a weights blob of " + std::to_string(total) + " bytes needs " +
+                                std::to_string(n) + " chunks; the weights topic holds at most " +
+                                std::to_string(dds::kWeightsHistory));
+  }
   for (uint32_t c = 0; c < n; ++c) {
     msg::PolicyWeights m{};
     m.version = version;

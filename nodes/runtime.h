@@ -57,8 +57,9 @@ class StatusPublisher {
   double start_, last_ = -1e9;
 };
 
-// Splits a weights blob into chunks of at most kWeightsChunkBytes (DDS_NOTES: keep samples around
-// 1-2 MiB) and writes them, chunk index as the instance key.
+// Splits a weights blob into chunks of at most kWeightsChunkBytes (samples around 1-2 MiB or less
+// stay fast on loopback; 10 MiB ones overflow socket buffers) and writes them in order, at most
+// dds::kWeightsHistory of them.
 inline constexpr uint32_t kWeightsChunkBytes = 512 * 1024;
 void PublishWeights(const dds::Writer<msg::PolicyWeights>& writer, uint64_t version,
                     const std::string& architecture, const std::vector<uint8_t>& blob);

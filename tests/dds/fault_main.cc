@@ -2,7 +2,8 @@
 //   weights TOPIC --version V --architecture A [--bytes N] [--bad-size]
 //       one chunk of garbage weights (fails the blob checksum), or with --bad-size a chunk whose
 //       length contradicts its header
-//   action TOPIC --agent I        an action with a NaN force
+//   action TOPIC --agent I [--ros2-qos]   an action with a NaN force; --ros2-qos publishes it
+//       with ROS 2's default QoS (reliable, keep-last 10, volatile, infinite liveliness lease)
 //   world TOPIC --rate HZ --duration S   WorldState samples at a fixed rate (for `rdh_topic hz`)
 #include <chrono>
 #include <cmath>
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
   std::string topic, architecture;
   uint64_t version = 0;
   uint32_t bytes = 100, agent = 0;
-  bool bad_size = false;
+  bool bad_size = false, ros2_qos = false;
   double rate = 50, duration = 2;
   auto* w = app.add_subcommand("weights");
   w->add_option("--version", version)->required();
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   w->add_flag("--bad-size", bad_size);
   auto* a = app.add_subcommand("action");
   a->add_option("--agent", agent)->required();
+  a->add_flag("--ros2-qos", ros2_qos);
   auto* world = app.add_subcommand("world");
   world->add_option("--rate", rate);
   world->add_option("--duration", duration);
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
     };
     if (*w) {
-      dds::Writer<msg::PolicyWeights> writer(p, topic, dds::Profile::kLatched);
+      dds::Writer<msg::PolicyWeights> writer(p, topic, dds::Profile::kWeights);
       wait_matched(writer);
       std::vector<uint8_t> data(bytes);
       for (uint32_t i = 0; i < bytes; ++i) data[i] = static_cast<uint8_t>(i * 31 + 7);
@@ -54,7 +56,7 @@ int main(int argc, char** argv) {
       dds::Borrow(m.data, data);
       writer.Write(m);
     } else if (*a) {
-      dds::Writer<msg::Action> writer(p, topic, dds::Profile::kLockstep);
+      dds::Writer<msg::Action> writer(p, topic, ros2_qos ? dds::Profile::kRos2Default : dds::Profile::kLockstep);
       wait_matched(writer);
       msg::Action m{};
       m.agent = agent;

@@ -47,5 +47,10 @@ q0=$(status sim rejected)
 "$FAULT" action "rt/$NS/agent_0/action" --agent 0
 check "the simulator rejected the NaN action" wait_for 10 bash -c "test \$(\"$TOPIC\" echo rt/$NS/sim/status -n 1 | sed -n 's/^rejected: //p') -gt $q0"
 check "and logged it" grep -q "rejected an action" "$L/sim.log"
+# The same from a writer with ROS 2's default QoS (infinite liveliness lease): it matches the
+# simulator's reader (which requests an infinite lease), so its sample arrives and is judged.
+q1=$(status sim rejected)
+"$FAULT" action "rt/$NS/agent_0/action" --agent 0 --ros2-qos
+check "a ROS 2-QoS writer's action reaches the simulator (rejected: $q1 -> more)" wait_for 10 bash -c "test \$(\"$TOPIC\" echo rt/$NS/sim/status -n 1 | sed -n 's/^rejected: //p') -gt $q1"
 kill -INT "$TRAIN"; wait "$TRAIN"
 check "the run still ends cleanly" test -z "$(leftovers)"

@@ -13,8 +13,17 @@ for t in "agent_0/observation Observation_" "agent_2/action Action_" "world/stat
   check "list shows rt/$NS/$1 with its type" grep -qx "rt/$NS/$1 \[rdhnet_msgs::msg::dds_::$2\]" "$WORK/list.out"
 done
 "$TOPIC" info "rt/$NS/learner/policy_weights" > "$WORK/info.out"
-check "info: the learner publishes the weights, latched" grep -q "reliable, transient_local, keep_last 1" "$WORK/info.out"
-check "info: three agents subscribe" grep -q "Subscription count: 3" "$WORK/info.out"
+# RDHNet's cn3 blob is 3 chunks of 512 KiB: the learner's history holds exactly one blob.
+check "info: the learner publishes the weights, latched, one blob deep" grep -q "reliable, transient_local, keep_last 3\b" "$WORK/info.out"
+check "info: the agents read them 16 chunks deep" grep -q "reliable, transient_local, keep_last 16\b" "$WORK/info.out"
+# The weights are keyless: a reader that joins now gets the history (one blob's worth of chunks,
+# which may straddle two versions if the learner is publishing) and then the live chunks, so it
+# holds every chunk of some version within a few samples.
+"$TOPIC" echo "rt/$NS/learner/policy_weights" -n 6 --duration 20 > "$WORK/weights.out"
+complete=$(paste <(sed -n 's/^version: //p' "$WORK/weights.out") <(sed -n 's/^chunk: //p' "$WORK/weights.out") |
+  sort -u | awk '{n[$1]++} END {for (v in n) if (n[v] == 3) c++; print c + 0}')
+check "a late reader gets all 3 chunks of a version ($complete complete)" test "$complete" -ge 1
+check "every chunk says 3 chunks" test "$(sed -n 's/^num_chunks: //p' "$WORK/weights.out" | sort -u)" = 3
 "$TOPIC" echo "rt/$NS/agent_0/observation" -n 1 > "$WORK/echo.out"
 check "echo prints an observation" grep -q "^agent: 0$" "$WORK/echo.out"
 check "an RDHNet observation carries no absolute position" grep -qx "own_position: \[\]" "$WORK/echo.out"

@@ -1,4 +1,4 @@
-# One chunk of a weights blob. (The DDS type keys on `chunk`; ROS 2 messages are keyless.)
+# One chunk of a weights blob (the newest blob's chunks stay in the topic's transient-local history).
 uint64 version
 string architecture
 uint32 chunk
