@@ -147,6 +147,7 @@ for r in "${runs[@]}"; do
     wait -n || failed=$((failed + 1))
     running=$((running - 1))
   done
+  ((stopping)) && break  # a signal that ended the wait above starts no further run
   run_one $r &
   running=$((running + 1))
 done
