@@ -88,14 +88,21 @@ LatentResult LatentCompactness(const RunConfig& config, policy::AgentPolicy& pol
   Eigen::MatrixXd x(points.size(), r.dims);
   for (size_t p = 0; p < points.size(); ++p) x.row(static_cast<Eigen::Index>(p)) = points[p];
   const Eigen::RowVectorXd centre = x.colwise().mean();
+  // Within: over one observation's turns. Between: over the observations at one angle (not over
+  // their means across turns, which a linear representation would average to the same point).
   for (int n = 0; n < o.observations; ++n) {
     const auto block = x.middleRows(static_cast<Eigen::Index>(n) * o.angles, o.angles);
     const Eigen::RowVectorXd mean = block.colwise().mean();
     r.within += (block.rowwise() - mean).rowwise().squaredNorm().mean();
-    r.between += (mean - centre).squaredNorm();
+  }
+  for (int k = 0; k < o.angles; ++k) {
+    Eigen::MatrixXd same_angle(o.observations, r.dims);
+    for (int n = 0; n < o.observations; ++n) same_angle.row(n) = x.row(static_cast<Eigen::Index>(n) * o.angles + k);
+    const Eigen::RowVectorXd mean = same_angle.colwise().mean();
+    r.between += (same_angle.rowwise() - mean).rowwise().squaredNorm().mean();
   }
   r.within /= o.observations;
-  r.between /= o.observations;
+  r.between /= o.angles;
   r.ratio = r.between > 0 ? std::sqrt(r.within / r.between) : NAN;
   // PCA: the two leading eigenvectors of the covariance of every point.
   const Eigen::MatrixXd centred = x.rowwise() - centre;

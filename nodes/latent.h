@@ -20,8 +20,9 @@ struct LatentOptions {
 struct LatentResult {
   int observations = 0, angles = 0, dims = 0;  // dims: width of the representation
   double within = 0;   // mean squared distance of a turned observation's representation to the
-                       // mean over its turns
-  double between = 0;  // mean squared distance of those means to their overall mean
+                       // mean over its turns (averaged over observations)
+  double between = 0;  // mean squared distance of the observations' representations at one angle
+                       // to their mean (averaged over angles)
   double ratio = 0;    // sqrt(within / between): 0 for an invariant representation
   // Every point on the first two principal components: [observation, angle, pc1, pc2].
   std::vector<std::array<double, 4>> pca;

@@ -438,8 +438,9 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
     md << "\n## Latent compactness (rdh_evaluate --latent; the paper's appendix C)\n\n"
           "The representation the utility's head reads, for agent 0's observations of greedy "
           "episodes, each turned by 36 angles about the origin: the ratio of its spread over one "
-          "observation's turns to its spread between observations (root of the mean squared "
-          "distances), mean ± std over seeds. 0 is a representation the turn does not move.\n\n"
+          "observation's turns to its spread between the observations at one angle (root of the "
+          "mean squared distances to the mean), mean ± std over seeds. 0 is a representation the "
+          "turn does not move; about 1, one the turn moves as much as another observation would.\n\n"
           "| task | algorithm | ratio | seeds |\n|---|---|---|---|\n";
     for (const auto& t : latent_tasks) {
       for (const auto& a : algs) {
