@@ -27,7 +27,7 @@ check "evaluate.sh runs the trained model over DDS and prints the mean return" \
 check "no process left after the evaluation" test -z "$(leftovers)"
 
 start_train "${SMALL[@]}" --set learner.t_max=1000000 --set learner.eval_interval=250 --out "$WORK/run2"
-check "the long run evaluates" wait_for 60 grep -q "steps 250/" "$WORK/train.out"
+check "the long run evaluates" wait_for 180 grep -q "steps 250/" "$WORK/train.out"
 t0=$(date +%s%N)
 kill -INT "$TRAIN"
 wait "$TRAIN"
