@@ -22,7 +22,7 @@ struct PolicySection {
   policy::ReferenceMode references = policy::ReferenceMode::kRandom;  // RDHNet
   int num_references = 3;       // K for nearest / random (RDHNet)
   // RDHNet: velocity of landmarks and obstacles in the pair features, 0 or relative to the agent
-  // (-own_vel, the authors' input). See the README, "Inputs".
+  // (-own_vel, the authors' input). See the README, "RDHNet's input".
   policy::StaticVelocity static_velocity = policy::StaticVelocity::kZero;
   bool authors_compat = false;  // RDHNet: the authors' raw relative velocity and action ReLU
   policy::CemConfig cem;        // acting and the learner's targets
