@@ -526,7 +526,7 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
       gp << "set terminal pngcairo size " << 420 * panels.size() << ",440 enhanced font 'sans,10'\n"
          << "set output " << Quoted(o.out / ("latent_" + t + ".png")) << "\n"
          << "set multiplot layout 1," << panels.size() << " title '" << t
-         << ": the head's input for 20 observations x 36 turns of the world, first two principal "
+         << ": input of the head for 20 observations x 36 turns of the world, first two principal "
             "components (colour: observation)'\n"
          << "unset key\nset palette rgbformulae 33,13,10\nunset colorbox\n"
             "set xlabel 'PC 1'\nset ylabel 'PC 2'\n";
