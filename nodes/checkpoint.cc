@@ -89,14 +89,19 @@ void WriteModel(const std::filesystem::path& path, const policy::AgentPolicy& po
   WriteFileAtomically(path, std::string(blob.begin(), blob.end()));
 }
 
-void LoadModel(const std::filesystem::path& path, policy::AgentPolicy& policy) {
+std::vector<uint8_t> ReadModelFile(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw RunFolderError(name + ": no such model file");
   if (!std::filesystem::is_regular_file(path, ec)) throw RunFolderError(name + ": is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RunFolderError(name + ": cannot be read");
-  const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void LoadModel(const std::filesystem::path& path, policy::AgentPolicy& policy) {
+  const std::string name = path.string();
+  const std::vector<uint8_t> blob = ReadModelFile(path);
   try {
     policy::LoadWeights(policy.module(), policy.Architecture(), blob);
   } catch (const policy::WeightsError& e) {

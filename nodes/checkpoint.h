@@ -24,6 +24,9 @@ void LoadCheckpointFile(const std::filesystem::path& path,
 torch::Tensor ReadTensor(torch::serialize::InputArchive& archive, const std::string& key);
 // The network as a weights blob (policy/weights.h), written atomically.
 void WriteModel(const std::filesystem::path& path, const policy::AgentPolicy& policy);
+// The bytes of the weights blob file at `path`; RunFolderError naming it when it is missing, not a
+// regular file or unreadable.
+std::vector<uint8_t> ReadModelFile(const std::filesystem::path& path);
 // Loads the weights blob at `path` into `policy` (a model.rdhw, or any blob file); RunFolderError
 // naming the file and the reason (missing, truncated, another network, ...) leaves it untouched.
 void LoadModel(const std::filesystem::path& path, policy::AgentPolicy& policy);

@@ -39,6 +39,9 @@ std::vector<RotationCondition> RotationConditions() {
           {"rotated_body", true, F::kBody}};
 }
 
+namespace {
+
+// `episodes` greedy episodes under one condition, the policy's random draws restarted.
 ConditionResult EvaluateCondition(const RunConfig& config, policy::AgentPolicy& policy,
                                   int episodes, const RotationCondition& c) {
   sim::EnvConfig e = EvaluationEnvConfig(config);
@@ -63,6 +66,8 @@ ConditionResult EvaluateCondition(const RunConfig& config, policy::AgentPolicy& 
   r.std = episodes > 0 ? std::sqrt(std::max(0.0, sq / episodes - r.mean * r.mean)) : NAN;
   return r;
 }
+
+}  // namespace
 
 std::vector<ConditionResult> EvaluateRotations(const RunConfig& config, policy::AgentPolicy& policy,
                                                int episodes) {
@@ -126,9 +131,7 @@ std::shared_ptr<policy::AgentPolicy> LoadTransferPolicy(const RunConfig& run,
   torch::manual_seed(target.seed);  // the initial weights of a run of the target task
   auto net = MakePolicyFactory(target, to)();
   if (!untrained) {
-    std::ifstream in(model, std::ios::binary);
-    if (!in) throw RunFolderError(model.string() + ": no such model file");
-    const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<uint8_t> blob = ReadModelFile(model);
     // The architecture text names the entity list; the tensors depend on the classes only.
     auto without_entities = [](std::string a) {
       const size_t at = a.find("classes=[");
