@@ -81,6 +81,7 @@ void AgentNode::TakeWeights() {
   std::optional<WeightsAssembler::Complete> latest;  // the last blob completed in this batch
   weights_.Take([&](const msg::PolicyWeights& m) {
     ++received_;
+    ++chunks_received_;
     if (auto done = assembler_.Add(m, latest ? latest->version : version_)) latest = std::move(done);
   });
   if (assembler_.rejected() > rejected_before && !assembler_.last_error().empty()) {
@@ -176,11 +177,19 @@ void AgentNode::UpdateStatus() {
 void AgentNode::Run() {
   NodeLog(Topics::Agent(options_.agent), "%s on %s; %s", architecture_.c_str(), topics_.Observation(options_.agent).c_str(),
       version_ ? "model file loaded" : "waiting for weights");
+  double last_log = MonotonicSeconds();
   while (!StopRequested()) {
     waitset_.Wait(std::chrono::milliseconds(100));
     TakeWeights();
     TakeObservations();
     status_.Tick();
+    if (!version_ && MonotonicSeconds() - last_log > 10.0) {  // say what is missing
+      const std::string pending = assembler_.Pending();
+      NodeLog(Topics::Agent(options_.agent), "still waiting for weights on %s (%llu chunks received%s%s)",
+              topics_.Weights().c_str(), static_cast<unsigned long long>(chunks_received_),
+              pending.empty() ? "" : "; incomplete ", pending.c_str());
+      last_log = MonotonicSeconds();
+    }
   }
   status_.SetState("stopping");
   NodeLog(Topics::Agent(options_.agent), "stopped: %llu actions, weights v%llu, %llu messages rejected, %.3f ms per action",

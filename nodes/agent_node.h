@@ -56,6 +56,7 @@ class AgentNode {
   sim::Observation obs_;
   std::vector<float> flat_;
   uint64_t received_ = 0, rejected_ = 0, acted_ = 0;
+  uint64_t chunks_received_ = 0;  // weights samples, for the log while waiting
   double act_seconds_ = 0;  // observation in -> action out, summed
 };
 

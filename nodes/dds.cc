@@ -75,6 +75,18 @@ Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qo
       break;
   }
   if (depth > 0) dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth);
+  // What a late-joining reader gets from a transient-local writer is set by the durability
+  // service history, not the writer's own history, and Cyclone defaults it to keep-last 1: a
+  // reader that matched after the learner published got only the last chunk of the weights and
+  // never a whole blob. Keep as much history for late joiners as for live readers.
+  dds_durability_kind_t durability;
+  dds_history_kind_t history;
+  int32_t kept = 1;
+  if (endpoint == Endpoint::kWriter && dds_qget_durability(qos_, &durability) &&
+      durability == DDS_DURABILITY_TRANSIENT_LOCAL && dds_qget_history(qos_, &history, &kept)) {
+    dds_qset_durability_service(qos_, 0, history, kept, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED);
+  }
   if (endpoint == Endpoint::kReader) {
     dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
   }

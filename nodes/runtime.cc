@@ -130,4 +130,14 @@ std::optional<WeightsAssembler::Complete> WeightsAssembler::Add(const msg::Polic
   return done;
 }
 
+std::string WeightsAssembler::Pending() const {
+  std::string out;
+  for (const auto& [version, p] : partial_) {
+    if (!out.empty()) out += ", ";
+    out.append("v").append(std::to_string(version)).append(": ").append(std::to_string(p.have));
+    out.append(" of ").append(std::to_string(p.num_chunks)).append(" chunks");
+  }
+  return out;
+}
+
 }  // namespace rdh::nodes

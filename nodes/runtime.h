@@ -80,6 +80,8 @@ class WeightsAssembler {
   // The reason of the last rejection (for the log).
   const std::string& last_error() const { return last_error_; }
   void Reject(const std::string& why);
+  // The versions begun and not complete, as "v3: 1 of 3 chunks, ..." (empty if none).
+  std::string Pending() const;
 
  private:
   struct Partial {

@@ -6,7 +6,7 @@ source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 for alg in facmac maddpg iddpg hpn; do
   out="$WORK/run_$alg"
-  "$SRC/launch_scripts/train.sh" --config "config/cn3_$alg.yaml" "${SMALL[@]}" --set learner.t_max=250 \
+  train_within 120 --config "config/cn3_$alg.yaml" "${SMALL[@]}" --set learner.t_max=250 \
     --set learner.eval_interval=250 --out "$out" > "$WORK/train_$alg.out" 2>&1
   rc=$?
   check "$alg: train.sh exits 0 (got $rc)" test "$rc" = 0

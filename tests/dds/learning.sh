@@ -4,10 +4,11 @@
 # own generators and weights arrive asynchronously (at most runtime.max_episode_lag episodes old).
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
-"$SRC/launch_scripts/train.sh" --config config/cn3_comix.yaml --set "runtime.namespace=$NS" \
+train_within 240 --config config/cn3_comix.yaml --set "runtime.namespace=$NS" \
   --set learner.t_max=10000 --set learner.tau=0.05 --set learner.eval_interval=1000 \
   --out "$WORK/run" > "$WORK/train.out" 2>&1
-check "train.sh exits 0" test $? = 0
+rc=$?
+check "train.sh exits 0 (got $rc)" test "$rc" = 0
 cut -d, -f1,3 "$WORK/run/log.csv"
 tests=($(tail -n +2 "$WORK/run/log.csv" | cut -d, -f3))
 check "11 evaluations (got ${#tests[@]})" test "${#tests[@]}" = 11

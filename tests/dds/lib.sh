@@ -20,13 +20,14 @@ WORK="$(mktemp -d)"
 SMALL=(--set "runtime.namespace=$NS" --set learner.batch_size=4 --set learner.eval_episodes=2)
 
 dump() {
-  for f in "$WORK"/*.out "$WORK"/run/logs/*.log; do
+  for f in "$WORK"/*.out "$WORK"/*/logs/*.log; do
     [[ -f "$f" ]] && { echo "==== $f"; tail -25 "$f"; }
   done
 }
 fail() { echo "FAIL: $*"; dump; exit 1; }
 check() { local what="$1"; shift; if "$@"; then echo "ok: $what"; else fail "$what"; fi; }
 leftovers() { pgrep -f "runtime.namespace=$NS" || true; }
+none_left() { test -z "$(leftovers)"; }  # for wait_for
 cleanup() {
   pkill -INT -f "runtime.namespace=$NS" 2>/dev/null
   sleep 1
@@ -44,6 +45,9 @@ wait_for() {
 at_least() { test "$(grep -c -- "$3" "$2" 2>/dev/null)" -ge "$1"; }
 # A field of a latched status: status NODE FIELD
 status() { "$TOPIC" echo "rt/$NS/$1/status" -n 1 --duration 5 | sed -n "s/^$2: //p" | tr -d "'"; }
+# A train.sh run that must end on its own: stopped with SIGINT after SECONDS, and then its exit
+# status is timeout's 124, so a hang fails the test with the logs instead of hitting ctest's limit.
+train_within() { local s="$1"; shift; timeout -s INT "$s" "$SRC/launch_scripts/train.sh" "$@"; }
 # Starts train.sh in the background with default SIGINT handling (job control).
 start_train() {
   set -m

@@ -3,7 +3,7 @@
 # evaluate.sh on the result. Then a long run stopped with SIGINT: exit 0 within seconds, a checkpoint, no process left.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
-"$SRC/launch_scripts/train.sh" "${SMALL[@]}" --set learner.t_max=500 --set learner.eval_interval=250 \
+train_within 150 "${SMALL[@]}" --set learner.t_max=500 --set learner.eval_interval=250 \
   --out "$WORK/run" > "$WORK/train.out" 2>&1
 rc=$?
 check "train.sh exits 0 (got $rc)" test "$rc" = 0

@@ -36,11 +36,15 @@ TEST(WeightsAssemblerTest, ReassemblesChunksInAnyOrder) {
   auto chunks = Chunks(7, arch, blob);
   ASSERT_EQ(chunks.size(), 3u);
   WeightsAssembler a(arch);
+  EXPECT_EQ(a.Pending(), "");
   EXPECT_FALSE(a.Add(chunks[2], std::nullopt));
+  EXPECT_EQ(a.Pending(), "v7: 1 of 3 chunks");  // what a waiting agent logs
   EXPECT_FALSE(a.Add(chunks[0], std::nullopt));
   EXPECT_FALSE(a.Add(chunks[0], std::nullopt));  // a repeat does not complete it
+  EXPECT_EQ(a.Pending(), "v7: 2 of 3 chunks");
   const auto done = a.Add(chunks[1], std::nullopt);
   ASSERT_TRUE(done);
+  EXPECT_EQ(a.Pending(), "");
   EXPECT_EQ(done->version, 7u);
   EXPECT_EQ(done->blob, blob);
   EXPECT_EQ(a.rejected(), 0u);
