@@ -1,23 +1,37 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The project's Cyclone DDS configuration: one machine, loopback only (the scripts set
-     CYCLONEDDS_URI to this file unless it is already set).
-     - lo has no multicast flag on many machines; without it Cyclone falls back to unicast
-       discovery with participant indices 0..9 and an 11th process fails. Forcing multicast on
-       loopback keeps discovery working for any number of processes.
+     CYCLONEDDS_URI to this file unless it is already set). For several hosts see
+     cyclonedds_hosts.xml.
+     - Unicast discovery on 127.0.0.1, no multicast: how ROS 2's localhost modes set up a node
+       (Humble ROS_LOCALHOST_ONLY=1, Jazzy ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST), so ROS 2
+       nodes and tools in that mode, on either RMW, find every process of a run; it also works
+       whether or not lo has the multicast flag.
+     - MaxAutoParticipantIndex 120: each process on the machine takes one index (the simulator,
+       the learner, one per agent, every topic tool), so the largest preset (pp9: 11 processes)
+       and many tools fit; Cyclone's default range (0..9) would fail at the 11th process with
+       "Failed to find a free participant index".
+     - SPDPInterval 1 s: a process that starts later is found by the others within about a
+       second (with unicast peers the default, 30 s, left some of pp9's agents undiscovered for
+       minutes).
      - LeaseDuration 2 s: a crashed process disappears from discovery in ~2 s (default 10 s).
      - MaxMessageSize 65500 B: about twice the large-sample throughput of the default here.
-     The domain id comes from the process ($ROS_DOMAIN_ID, as in ROS 2). For several hosts see
-     cyclonedds_hosts.xml. -->
+     The domain id comes from the process ($ROS_DOMAIN_ID, as in ROS 2). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
     <General>
       <Interfaces>
-        <NetworkInterface name="lo" multicast="true"/>
+        <NetworkInterface address="127.0.0.1"/>
       </Interfaces>
-      <AllowMulticast>true</AllowMulticast>
+      <AllowMulticast>false</AllowMulticast>
       <MaxMessageSize>65500B</MaxMessageSize>
     </General>
     <Discovery>
+      <ParticipantIndex>auto</ParticipantIndex>
+      <MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>
+      <Peers>
+        <Peer address="127.0.0.1"/>
+      </Peers>
+      <SPDPInterval>1s</SPDPInterval>
       <LeaseDuration>2s</LeaseDuration>
     </Discovery>
   </Domain>

@@ -57,7 +57,8 @@ target_link_libraries(rdh_fault PRIVATE rdh_nodes)
 foreach(t train_end_to_end topic_tools faults learning many_processes algorithms late_join)
   add_test(NAME Dds.${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(Dds.${t} PROPERTIES TIMEOUT 300)
+  # Above the scripts' own limits (train_within), which fail with the logs instead.
+  set_tests_properties(Dds.${t} PROPERTIES TIMEOUT 420)
 endforeach()
 
 # The launch scripts that are not DDS, and the programs' answers to bad input.

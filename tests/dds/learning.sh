@@ -4,7 +4,7 @@
 # own generators and weights arrive asynchronously (at most runtime.max_episode_lag episodes old).
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
-train_within 240 --config config/cn3_comix.yaml --set "runtime.namespace=$NS" \
+train_within 360 --config config/cn3_comix.yaml --set "runtime.namespace=$NS" \
   --set learner.t_max=10000 --set learner.tau=0.05 --set learner.eval_interval=1000 \
   --out "$WORK/run" > "$WORK/train.out" 2>&1
 rc=$?

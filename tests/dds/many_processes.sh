@@ -1,5 +1,5 @@
-# More than ten participants on loopback (with unicast discovery Cyclone's default participant
-# index range, 0..9, would run out at the 11th; config/cyclonedds.xml forces multicast on lo):
+# More than ten participants on loopback with unicast discovery (Cyclone's default participant
+# index range, 0..9, would run out at the 11th; config/cyclonedds.xml allows 0..120):
 # pp9 is 9 agents + simulator + learner, plus four topic tools at once, 15 participants.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
