@@ -25,5 +25,10 @@
       </Peers>
       -->
     </Discovery>
+    <Internal>
+      <Watermarks>
+        <WhcHigh>64MB</WhcHigh>  <!-- as in cyclonedds.xml: a stalled reader does not block writes -->
+      </Watermarks>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -1,5 +1,7 @@
 #include "nodes/dds.h"
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 
 namespace rdh::nodes::dds {
@@ -63,9 +65,11 @@ Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qo
       dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
       break;
     case Profile::kRos2Default:
+    case Profile::kRos2Latched:
       dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
       dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 10);
-      dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+      dds_qset_durability(qos_, profile == Profile::kRos2Latched ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                                                 : DDS_DURABILITY_VOLATILE);
       dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
       break;
     case Profile::kSensorData:
@@ -94,7 +98,7 @@ Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qo
 
 Qos::~Qos() { dds_delete_qos(qos_); }
 
-Participant::Participant(const std::string& name, uint32_t domain) {
+Participant::Participant(const std::string& name, uint32_t domain) : name_(name) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, name.c_str());
   handle_ = dds_create_participant(domain, qos, nullptr);
@@ -104,6 +108,19 @@ Participant::Participant(const std::string& name, uint32_t domain) {
 }
 
 Participant::~Participant() { dds_delete(handle_); }
+
+void Participant::WriteFailed(const std::string& topic, dds_return_t rc) {
+  ++write_failures_;
+  const double now =
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  if (now - last_log_ < 10.0) return;
+  last_log_ = now;
+  std::fprintf(stderr,
+               "[%s] write to %s skipped (%s): a matched reader does not acknowledge; %llu "
+               "writes skipped so far, going on\n",
+               name_.c_str(), topic.c_str(), dds_strretcode(rc),
+               static_cast<unsigned long long>(write_failures_));
+}
 
 dds_entity_t Participant::Topic(const dds_topic_descriptor_t* type, const std::string& name) {
   return Check(dds_create_topic(handle_, type, name.c_str(), nullptr, nullptr), "create topic " + name);

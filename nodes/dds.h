@@ -43,6 +43,7 @@ enum class Profile {
   kSensorData,  // world state, episode summaries: best effort, keep-last 5 (ROS 2 sensor data)
   kRos2Default, // what a ROS 2 node uses unless told otherwise: reliable, keep-last 10, volatile,
                 // infinite liveliness lease (for tools and tests that act as a ROS 2 peer)
+  kRos2Latched, // the same, transient-local (a ROS 2 subscription to a latched topic)
 };
 // Chunks of one weights blob the weights topic's history holds: blobs up to 16 x 512 KiB.
 inline constexpr int32_t kWeightsHistory = 16;
@@ -75,24 +76,47 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
   dds_entity_t handle() const { return handle_; }
+  const std::string& name() const { return name_; }
   dds_entity_t Topic(const dds_topic_descriptor_t* type, const std::string& name);
+
+  // Writes of this participant's writers that timed out and were skipped (see Writer::Write).
+  uint64_t write_failures() const { return write_failures_; }
+  // Counts a skipped write; logs "[name] ..." on stderr at most once per 10 s.
+  void WriteFailed(const std::string& topic, dds_return_t rc);
 
  private:
   dds_entity_t handle_;
+  std::string name_;
+  uint64_t write_failures_ = 0;
+  double last_log_ = -1e9;
 };
 
 template <typename T>
 class Writer {
  public:
   Writer() = default;
-  Writer(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0) {
+  Writer(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0)
+      : participant_(&p) {
     const Qos qos(profile, Endpoint::kWriter, depth);
     handle_ = Check(dds_create_writer(p.handle(), p.Topic(MsgType<T>::descriptor(), topic),
                                       qos.get(), nullptr),
                     "create writer " + topic);
     topic_ = topic;
   }
-  void Write(const T& sample) const { Check(dds_write(handle_, &sample), "write " + topic_); }
+  // Writes a sample. A reliable write blocks while a matched reader holds the writer's history
+  // full (it stopped acknowledging: a suspended tool, a host asleep) for at most the QoS's max
+  // blocking time, until that reader's participant lease ends. A write that still times out is
+  // skipped and counted in the participant's write_failures (logged at most once per 10 s) and
+  // Write returns false: no write ends the process. Any other error throws.
+  bool Write(const T& sample) const {
+    const dds_return_t rc = dds_write(handle_, &sample);
+    if (rc == DDS_RETCODE_TIMEOUT || rc == DDS_RETCODE_OUT_OF_RESOURCES) {
+      participant_->WriteFailed(topic_, rc);
+      return false;
+    }
+    Check(rc, "write " + topic_);
+    return true;
+  }
   // Readers currently matched (discovered and compatible).
   uint32_t Matched() const {
     dds_publication_matched_status_t s;
@@ -103,6 +127,7 @@ class Writer {
   const std::string& topic() const { return topic_; }
 
  private:
+  Participant* participant_ = nullptr;
   dds_entity_t handle_ = 0;
   std::string topic_;
 };

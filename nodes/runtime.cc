@@ -25,7 +25,8 @@ double MonotonicSeconds() {
 }
 
 StatusPublisher::StatusPublisher(dds::Participant& p, const Topics& topics, const std::string& node)
-    : writer_(p, topics.Status(node), dds::Profile::kLatched),
+    : participant_(&p),
+      writer_(p, topics.Status(node), dds::Profile::kLatched),
       node_(node),
       state_("starting"),
       start_(MonotonicSeconds()) {
@@ -43,6 +44,7 @@ void StatusPublisher::Publish() {
   status_.state = const_cast<char*>(state_.c_str());
   last_ = MonotonicSeconds();
   status_.uptime = last_ - start_;
+  status_.write_failures = participant_->write_failures();
   writer_.Write(status_);
 }
 

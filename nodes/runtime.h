@@ -51,6 +51,7 @@ class StatusPublisher {
   void Tick();
 
  private:
+  dds::Participant* participant_;
   dds::Writer<msg::NodeStatus> writer_;
   std::string node_, state_;
   msg::NodeStatus status_{};

@@ -201,6 +201,7 @@ void Print(Printer& p, const msg::NodeStatus& m) {
   p.Field("received", m.received);
   p.Field("rejected", m.rejected);
   p.Field("missed", m.missed);
+  p.Field("write_failures", m.write_failures);
   p.Field("gradient_steps", m.gradient_steps);
   p.Field("uptime", m.uptime);
 }

@@ -5,7 +5,12 @@
 //   action TOPIC --agent I [--ros2-qos]   an action with a NaN force; --ros2-qos publishes it
 //       with ROS 2's default QoS (reliable, keep-last 10, volatile, infinite liveliness lease)
 //   world TOPIC --rate HZ --duration S   WorldState samples at a fixed rate (for `rdh_topic hz`)
+//   stall NAMESPACE   what `ros2 topic echo` on reliable topics is: reliable readers with ROS 2's
+//       default QoS (transient-local for the weights) on the transitions, agent 0's observations
+//       and the weights; it takes samples until stopped and prints the counts each second. Sent
+//       SIGSTOP, it stops acknowledging while its participant stays known for its lease.
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <thread>
 
@@ -35,9 +40,31 @@ int main(int argc, char** argv) {
   world->add_option("--rate", rate);
   world->add_option("--duration", duration);
   for (auto* c : {w, a, world}) c->add_option("topic", topic)->required();
+  auto* stall = app.add_subcommand("stall");
+  std::string ns;
+  stall->add_option("namespace", ns)->required();
   RDH_PARSE(app, argc, argv);
   return RunMain([&] {
     dds::Participant p("rdh_fault", dds::DomainFromEnvironment());
+    if (*stall) {
+      InstallStopHandlers();
+      const Topics t{ns};
+      dds::Reader<msg::Transition> transitions(p, t.Transitions(), dds::Profile::kRos2Default);
+      dds::Reader<msg::Observation> observations(p, t.Observation(0), dds::Profile::kRos2Default);
+      dds::Reader<msg::PolicyWeights> weights(p, t.Weights(), dds::Profile::kRos2Latched);
+      uint64_t n[3] = {};
+      while (!StopRequested()) {
+        n[0] += transitions.Take([](const msg::Transition&) {});
+        n[1] += observations.Take([](const msg::Observation&) {});
+        n[2] += weights.Take([](const msg::PolicyWeights&) {});
+        std::printf("stall: %llu transitions, %llu observations, %llu weight chunks\n",
+                    static_cast<unsigned long long>(n[0]), static_cast<unsigned long long>(n[1]),
+                    static_cast<unsigned long long>(n[2]));
+        std::fflush(stdout);
+        std::this_thread::sleep_for(std::chrono::seconds(1));
+      }
+      return 0;
+    }
     auto wait_matched = [](const auto& writer) {
       for (int i = 0; i < 100 && writer.Matched() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
       std::this_thread::sleep_for(std::chrono::milliseconds(300));

@@ -7,5 +7,6 @@ uint64 env_steps
 uint64 received
 uint64 rejected
 uint64 missed
+uint64 write_failures
 uint64 gradient_steps
 float64 uptime
