@@ -1,9 +1,11 @@
 // rdh_topic: inspect a DDS domain the way `ros2 topic` does, with no ROS 2 installation.
-//   list            every topic in the domain with its type (from discovery: any vendor's)
+//   list            every topic in the domain (-t: with its type; from discovery: any vendor's)
 //   info TOPIC      its type, and each publisher / subscriber with participant and QoS
 //   echo TOPIC      print samples of the project's types readably
-//   hz TOPIC        the publishing rate
+//   hz TOPIC        the publishing rate (from the samples' source timestamps)
 //   bw TOPIC        the bandwidth (serialized bytes per second)
+// TOPIC is a DDS name (rt/agent_0/observation) or a ROS 2 one (/agent_0/observation); --ros2
+// prints ROS 2 names and types (rdhnet_msgs/msg/Observation).
 #include <dds/ddsi/ddsi_serdata.h>
 
 #include <algorithm>
@@ -33,9 +35,31 @@ namespace {
 struct Endpoint {
   bool writer = false;
   std::string topic, type, participant;
-  std::string reliability, durability, history;
+  std::string reliability, durability, history, liveliness, deadline;
   bool transient_local = false, reliable = false;
 };
+
+std::string DurationText(dds_duration_t d) {
+  if (d == DDS_INFINITY) return "infinite";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f s", static_cast<double>(d) / 1e9);
+  return buf;
+}
+
+// DDS names to ROS 2's and back: rt/a/b <-> /a/b, rdhnet_msgs::msg::dds_::T_ <-> rdhnet_msgs/msg/T.
+std::string Ros2TopicName(const std::string& dds) {
+  return dds.rfind("rt/", 0) == 0 ? dds.substr(2) : dds;
+}
+std::string DdsTopicName(const std::string& name) {
+  if (name.rfind("rt/", 0) == 0) return name;
+  return "rt/" + (name.rfind('/', 0) == 0 ? name.substr(1) : name);
+}
+std::string Ros2TypeName(const std::string& dds) {
+  const std::string mid = "::msg::dds_::";
+  const size_t at = dds.find(mid);
+  if (at == std::string::npos || dds.empty() || dds.back() != '_') return dds;
+  return dds.substr(0, at) + "/msg/" + dds.substr(at + mid.size(), dds.size() - at - mid.size() - 1);
+}
 
 std::string GuidKey(const dds_guid_t& g) { return std::string(reinterpret_cast<const char*>(g.v), 16); }
 
@@ -58,6 +82,16 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   if (dds_qget_history(q, &hist, &depth)) {
     e.history = hist == DDS_HISTORY_KEEP_ALL ? "keep_all" : "keep_last " + std::to_string(depth);
   }
+  dds_liveliness_kind_t live = DDS_LIVELINESS_AUTOMATIC;
+  dds_duration_t lease = DDS_INFINITY;
+  dds_qget_liveliness(q, &live, &lease);  // absent: the defaults, automatic and infinite
+  e.liveliness = std::string(live == DDS_LIVELINESS_AUTOMATIC ? "automatic"
+                             : live == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? "manual_by_participant"
+                                                                            : "manual_by_topic") +
+                 ", lease " + DurationText(lease);
+  dds_duration_t deadline = DDS_INFINITY;
+  dds_qget_deadline(q, &deadline);
+  e.deadline = DurationText(deadline);
   return e.reliability + ", " + e.durability + ", " + e.history;
 }
 
@@ -261,7 +295,13 @@ struct Options {
   int count = 0;           // echo: stop after this many samples (0 = unlimited)
   int window = 10000;      // hz: samples in the rate window
   bool full = false;       // echo: every value of long sequences
-  bool verbose = false;    // list: types and endpoint counts
+  bool verbose = false;    // list: endpoint counts; info: every QoS policy
+  bool types = false;      // list: each topic's type
+  bool ros2 = false;       // print ROS 2 names and types
+  std::string field;       // echo: only this top-level field
+  std::string reliability; // echo/hz/bw: reliable | best_effort (default: what the writers offer)
+  std::string TopicName(const std::string& dds) const { return ros2 ? Ros2TopicName(dds) : dds; }
+  std::string TypeName(const std::string& dds) const { return ros2 ? Ros2TypeName(dds) : dds; }
 };
 
 int List(dds::Participant& p, const Options& o) {
@@ -272,14 +312,17 @@ int List(dds::Participant& p, const Options& o) {
     (e.writer ? t.second.first : t.second.second)++;
   }
   for (const auto& [name, t] : topics) {
-    std::string types;
-    for (const auto& ty : t.first) types += (types.empty() ? "" : ", ") + ty;
-    if (o.verbose) {
-      std::printf("%s [%s] %d publisher(s), %d subscriber(s)\n", name.c_str(), types.c_str(),
-                  t.second.first, t.second.second);
-    } else {
-      std::printf("%s [%s]\n", name.c_str(), types.c_str());
+    std::string line = o.TopicName(name);
+    if (o.types || o.verbose) {
+      std::string types;
+      for (const auto& ty : t.first) types += (types.empty() ? "" : ", ") + o.TypeName(ty);
+      line += " [" + types + "]";
     }
+    if (o.verbose) {
+      line += " " + std::to_string(t.second.first) + " publisher(s), " +
+              std::to_string(t.second.second) + " subscriber(s)";
+    }
+    std::printf("%s\n", line.c_str());
   }
   return 0;
 }
@@ -293,14 +336,21 @@ int Info(dds::Participant& p, const Options& o) {
     std::fprintf(stderr, "topic '%s' not found in the domain (after %.1f s)\n", o.topic.c_str(), o.wait);
     return 1;
   }
-  std::printf("Topic: %s\nType: %s\n", o.topic.c_str(), found[0].type.c_str());
+  std::printf("Topic: %s\nType: %s\n", o.TopicName(o.topic).c_str(), o.TypeName(found[0].type).c_str());
   for (bool writer : {true, false}) {
     const auto count = std::count_if(found.begin(), found.end(), [&](const Endpoint& e) { return e.writer == writer; });
     std::printf("%s count: %ld\n", writer ? "Publisher" : "Subscription", static_cast<long>(count));
     for (const Endpoint& e : found) {
       if (e.writer != writer) continue;
-      std::printf("  participant: %s\n    QoS: %s, %s, %s\n", e.participant.c_str(), e.reliability.c_str(),
-                  e.durability.c_str(), e.history.c_str());
+      std::printf("  participant: %s\n", e.participant.c_str());
+      if (o.verbose) {
+        std::printf("    Reliability: %s\n    Durability: %s\n    History: %s\n    Liveliness: %s\n"
+                    "    Deadline: %s\n",
+                    e.reliability.c_str(), e.durability.c_str(), e.history.c_str(), e.liveliness.c_str(),
+                    e.deadline.c_str());
+      } else {
+        std::printf("    QoS: %s, %s, %s\n", e.reliability.c_str(), e.durability.c_str(), e.history.c_str());
+      }
     }
   }
   return 0;
@@ -324,13 +374,16 @@ dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType*
   }
   *known = &it->second;
   const bool latched = std::all_of(writers.begin(), writers.end(), [](const Endpoint& e) { return e.transient_local && e.reliable; });
+  const bool reliable = o.reliability.empty() ? latched : o.reliability == "reliable";
   dds_qos_t* q = dds_create_qos();
-  if (latched) {
+  if (reliable) {
     dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   } else {
     dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
   }
+  // Transient-local (the last sample of a latched topic) needs a reliable reader.
+  if (latched && reliable) dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1000);
   const dds_entity_t reader = dds::Check(
       dds_create_reader(p.handle(), p.Topic(it->second.descriptor, o.topic), q, nullptr), "reader on " + o.topic);
@@ -340,6 +393,20 @@ dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType*
 
 bool TimeUp(const Options& o, double start) {
   return StopRequested() || (o.duration > 0 && MonotonicSeconds() - start >= o.duration);
+}
+
+// The lines of one top-level field of a printed sample ("name: value", or "name:" and its "- "
+// items).
+std::string FieldOf(const std::string& text, const std::string& field) {
+  std::istringstream in(text);
+  std::string line, out;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    const bool item = line.rfind("- ", 0) == 0;
+    if (!item) inside = line.rfind(field + ":", 0) == 0;
+    if (inside) out += line + "\n";
+  }
+  return out;
 }
 
 int Echo(dds::Participant& p, const Options& o) {
@@ -354,7 +421,8 @@ int Echo(dds::Participant& p, const Options& o) {
     const dds_return_t n = dds::Check(dds_take(reader, buf, info, 64, 64), "take");
     for (int i = 0; i < n && (o.count == 0 || shown < o.count); ++i) {
       if (!info[i].valid_data) continue;
-      std::printf("%s---\n", known->print(buf[i], o.full).c_str());
+      const std::string text = known->print(buf[i], o.full);
+      std::printf("%s---\n", o.field.empty() ? text.c_str() : FieldOf(text, o.field).c_str());
       ++shown;
     }
     if (n > 0) dds_return_loan(reader, buf, n);
@@ -368,9 +436,11 @@ int Echo(dds::Participant& p, const Options& o) {
 int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
   const KnownType* known = nullptr;
   const dds_entity_t reader = SubscribeTo(p, o, &known);
-  std::deque<std::pair<double, uint32_t>> window;  // (arrival time, bytes)
+  // (source timestamp [s], bytes): the writer's clock, so a batch taken at once keeps its spacing.
+  std::deque<std::pair<double, uint32_t>> window;
   const double start = MonotonicSeconds();
   double last_print = start;
+  uint64_t taken = 0, taken_at_print = 0;
   ddsi_serdata* buf[64];
   dds_sample_info_t info[64];
   while (!TimeUp(o, start)) {
@@ -378,14 +448,19 @@ int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
     const double now = MonotonicSeconds();
     for (int i = 0; i < n; ++i) {
       if (info[i].valid_data) {
-        window.emplace_back(now, ddsi_serdata_size(buf[i]));
+        window.emplace_back(static_cast<double>(info[i].source_timestamp) / 1e9, ddsi_serdata_size(buf[i]));
         if (static_cast<int>(window.size()) > o.window) window.pop_front();
+        ++taken;
       }
       ddsi_serdata_unref(buf[i]);
     }
+    // Several writers' samples may interleave out of time order: keep the window sorted.
+    if (n > 0 && !std::is_sorted(window.begin(), window.end())) std::sort(window.begin(), window.end());
     if (now - last_print >= 1.0) {
       last_print = now;
-      if (window.size() < 2) {
+      const bool fresh = taken > taken_at_print;  // a publisher that stopped shows no stale rate
+      taken_at_print = taken;
+      if (!fresh || window.size() < 2) {
         std::printf("no new messages\n");
       } else if (!bandwidth) {
         const double span = window.back().first - window.front().first;
@@ -422,22 +497,36 @@ int main(int argc, char** argv) {
   CLI::App app{"Inspect the DDS domain like `ros2 topic` (domain: $ROS_DOMAIN_ID, config: $CYCLONEDDS_URI)."};
   app.require_subcommand(1);
   Options o;
-  auto* list = app.add_subcommand("list", "every topic in the domain, with its type");
-  list->add_flag("-v,--verbose", o.verbose, "publisher and subscriber counts");
+  auto* list = app.add_subcommand("list", "every topic in the domain");
+  list->add_flag("-t,--show-types", o.types, "each topic's type");
+  list->add_flag("-v,--verbose", o.verbose, "types, publisher and subscriber counts");
   auto* info = app.add_subcommand("info", "a topic's type, publishers, subscribers and their QoS");
+  info->add_flag("-v,--verbose", o.verbose, "every endpoint's reliability, durability, history, liveliness, deadline");
   auto* echo = app.add_subcommand("echo", "print a topic's samples");
   echo->add_option("-n,--count", o.count, "stop after this many samples");
+  bool once = false;
+  echo->add_flag("--once", once, "print one sample and exit (-n 1)");
   echo->add_flag("--full", o.full, "print every value of long sequences");
+  echo->add_option("--field", o.field, "print only this top-level field, e.g. step");
   auto* hz = app.add_subcommand("hz", "measure a topic's rate");
   hz->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
   auto* bw = app.add_subcommand("bw", "measure a topic's bandwidth");
   bw->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
   for (auto* c : {info, echo, hz, bw}) {
-    c->add_option("topic", o.topic, "DDS topic name, e.g. rt/world/state")->required();
+    c->add_option("topic", o.topic, "rt/world/state (DDS) or /world/state (ROS 2)")->required();
   }
-  for (auto* c : {echo, hz, bw}) c->add_option("--duration", o.duration, "stop after this many seconds");
-  for (auto* c : {list, info, echo, hz, bw}) c->add_option("--wait", o.wait, "discovery time [s]");
+  for (auto* c : {echo, hz, bw}) {
+    c->add_option("--duration", o.duration, "stop after this many seconds");
+    c->add_option("--qos-reliability", o.reliability, "the reader's reliability (default: the writers')")
+        ->check(CLI::IsMember({"reliable", "best_effort"}));
+  }
+  for (auto* c : {list, info, echo, hz, bw}) {
+    c->add_option("--wait", o.wait, "discovery time [s]");
+    c->add_flag("--ros2", o.ros2, "print ROS 2 names and types (/world/state, rdhnet_msgs/msg/WorldState)");
+  }
   RDH_PARSE(app, argc, argv);
+  if (once) o.count = 1;
+  if (!o.topic.empty()) o.topic = DdsTopicName(o.topic);
   return RunMain([&] {
     InstallStopHandlers();
     dds::Participant p("rdh_topic", dds::DomainFromEnvironment());

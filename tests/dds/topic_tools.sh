@@ -1,10 +1,11 @@
-# rdh_topic on a running system: list shows every topic with its ROS 2 type name; info shows the
-# endpoints and QoS; echo prints a sample; hz measures a known 50 Hz publisher.
+# rdh_topic on a running system: list shows every topic with its type (DDS or ROS 2 names); info
+# shows the endpoints and QoS (-v: every policy); echo prints a sample or one field; hz measures a
+# known 50 Hz publisher from source timestamps and stops reporting a rate when it stops.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train "${SMALL[@]}" --set learner.t_max=1000000 --out "$WORK/run"
 check "the system runs" wait_for 60 grep -q "running" "$WORK/run/logs/sim.log"
-"$TOPIC" list > "$WORK/list.out"
+"$TOPIC" list -t > "$WORK/list.out"
 cat "$WORK/list.out"
 for t in "agent_0/observation Observation_" "agent_2/action Action_" "world/state WorldState_" \
          "learner/transitions Transition_" "learner/policy_weights PolicyWeights_" \
@@ -12,6 +13,20 @@ for t in "agent_0/observation Observation_" "agent_2/action Action_" "world/stat
   set -- $t
   check "list shows rt/$NS/$1 with its type" grep -qx "rt/$NS/$1 \[rdhnet_msgs::msg::dds_::$2\]" "$WORK/list.out"
 done
+"$TOPIC" list -t --ros2 > "$WORK/list2.out"
+check "list --ros2 shows ROS 2 names and types" grep -qx "/$NS/agent_0/observation \[rdhnet_msgs/msg/Observation\]" "$WORK/list2.out"
+"$TOPIC" info -v "/$NS/learner/policy_weights" > "$WORK/info2.out"
+cat "$WORK/info2.out"
+check "info takes a ROS 2 name" grep -qx "Topic: rt/$NS/learner/policy_weights" "$WORK/info2.out"
+check "info -v: the learner offers a 1 s liveliness lease" grep -qx "    Liveliness: automatic, lease 1.000 s" "$WORK/info2.out"
+check "info -v: the agents request an infinite one" grep -qx "    Liveliness: automatic, lease infinite" "$WORK/info2.out"
+check "info -v: durability and deadline" grep -qx "    Durability: transient_local" "$WORK/info2.out"
+check "info -v: no deadline" grep -qx "    Deadline: infinite" "$WORK/info2.out"
+"$TOPIC" echo "/$NS/agent_0/observation" --once --field step > "$WORK/field.out"
+check "echo --once --field step prints one step line (got: $(tr '\n' '|' < "$WORK/field.out"))" \
+  test "$(grep -c . "$WORK/field.out")" = 2 -a "$(grep -c '^step: [0-9]*$' "$WORK/field.out")" = 1
+"$TOPIC" echo "rt/$NS/learner/status" --once --qos-reliability best_effort --duration 10 > "$WORK/be.out"
+check "echo --qos-reliability best_effort receives" grep -qx "node: learner" "$WORK/be.out"
 "$TOPIC" info "rt/$NS/learner/policy_weights" > "$WORK/info.out"
 # RDHNet's cn3 blob is 3 chunks of 512 KiB: the learner's history holds exactly one blob.
 check "info: the learner publishes the weights, latched, one blob deep" grep -q "reliable, transient_local, keep_last 3\b" "$WORK/info.out"
@@ -27,11 +42,15 @@ check "every chunk says 3 chunks" test "$(sed -n 's/^num_chunks: //p' "$WORK/wei
 "$TOPIC" echo "rt/$NS/agent_0/observation" -n 1 > "$WORK/echo.out"
 check "echo prints an observation" grep -q "^agent: 0$" "$WORK/echo.out"
 check "an RDHNet observation carries no absolute position" grep -qx "own_position: \[\]" "$WORK/echo.out"
-"$FAULT" world "rt/$NS/probe" --rate 50 --duration 8 &
-"$TOPIC" hz "rt/$NS/probe" --duration 6 > "$WORK/hz.out"
+"$FAULT" world "rt/$NS/probe" --rate 50 --duration 6 &
+"$TOPIC" hz "rt/$NS/probe" --duration 10 > "$WORK/hz.out"
 cat "$WORK/hz.out"
 rate=$(sed -n 's/^average rate: //p' "$WORK/hz.out" | tail -1)
 check "hz measures the 50 Hz publisher within 10% (got $rate)" awk -v r="$rate" 'BEGIN { exit !(r > 45 && r < 55) }'
+# From the writer's timestamps: samples taken in one batch keep their 20 ms spacing.
+mn=$(sed -n 's/^\tmin: \([0-9.]*\)s.*/\1/p' "$WORK/hz.out" | sort -n | head -1)
+check "hz: no interval under 10 ms at 50 Hz (smallest $mn s)" awk -v m="$mn" 'BEGIN { exit !(m > 0.010) }'
+check "hz: no stale rate once the publisher stopped" test "$(tail -1 "$WORK/hz.out")" = "no new messages"
 "$TOPIC" hz "rt/$NS/world/state" --duration 3 > "$WORK/hz2.out"
 check "hz measures the world state" grep -q "average rate" "$WORK/hz2.out"
 kill -INT "$TRAIN"; wait "$TRAIN"
