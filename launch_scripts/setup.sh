@@ -10,6 +10,8 @@ JOBS="${RDH_JOBS:-2}"
 
 # libopenblas0-openmp: without it LibTorch runs on the reference BLAS, about 30x slower.
 # gnuplot-nox: rdh_report's learning-curve PNGs.
+# libfastrtps-dev, fastddsgen: Fast DDS (ROS 2's default RMW vendor) for the cross-vendor test
+# (Dds.fastdds); nothing in the product links it.
 PACKAGES=(
   build-essential cmake
   cyclonedds-dev cyclonedds-tools
@@ -19,6 +21,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev
   gnuplot-nox
+  libfastrtps-dev fastddsgen
 )
 
 missing=()
