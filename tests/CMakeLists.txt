@@ -61,6 +61,8 @@ foreach(t train_end_to_end topic_tools faults learning many_processes algorithms
   # Above the scripts' own limits (train_within), which fail with the logs instead.
   set_tests_properties(Dds.${t} PROPERTIES TIMEOUT 420)
 endforeach()
+# It compares the run's rate before and during a stall: alone, so no neighbour's load skews it.
+set_tests_properties(Dds.stalled_reader PROPERTIES RUN_SERIAL TRUE)
 
 # The launch scripts that are not DDS, and the programs' answers to bad input.
 foreach(t reproduce bad_input)
