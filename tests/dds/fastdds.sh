@@ -2,8 +2,8 @@
 # mode and default QoS) meets a real run under the project's default config. Its namespace also
 # has a multicast-capable interface (a veth pair), like a real host. The peer takes agent 0's
 # place: the simulator accepts its actions as agent 0's and every episode completes with no
-# missed step; it decodes observations, world states, the learner's status and every weights
-# chunk, and the blob it reassembles loads as a model.
+# missed step; it decodes observations, world states, episode summaries, evaluations, the
+# learner's status and every weights chunk, and the blob it reassembles loads as a model.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 if [[ -n "${RDH_TEST_NETNS:-}" ]]; then
@@ -36,6 +36,9 @@ check "the peer answered agent 0's observations ($(n observations) observations,
   test "$(n observations)" -ge 500 -a "$(n actions)" = "$(n observations)"
 check "the peer read the world state ($(n 'world states'))" test "$(n 'world states')" -ge 100
 check "the peer read the learner's status ($(n 'learner status'))" test "$(n 'learner status')" -ge 1
+# 20 training episodes and 6 evaluation ones; 3 evaluations (0, 250, 500).
+check "the peer read the episode summaries ($(n 'episode summaries'))" test "$(n 'episode summaries')" -ge 20
+check "the peer read the evaluations ($(n evaluations))" test "$(n evaluations)" = 3
 blobs=$(sed -n 's/^weights: [0-9]* chunks, \([0-9]*\) complete.*/\1/p' "$WORK/peer.out")
 check "the peer reassembled weights blobs ($blobs)" test "${blobs:-0}" -ge 1
 "$NODES/rdh_rollout" --config config/cn3.yaml --model "$WORK/peer.rdhw" --episodes 1 > "$WORK/rollout.out" 2>&1

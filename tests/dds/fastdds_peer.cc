@@ -1,8 +1,9 @@
 // fastdds_peer: a Fast DDS participant set up as ROS 2's localhost mode sets up a node (UDPv4 on
 // 127.0.0.1 only, no multicast, initial peer 127.0.0.1) with ROS 2's default QoS, for the
 // cross-vendor test. Types come from idl/dds/ through fastddsgen. It takes agent 0's place: it
-// answers each of agent 0's observations with an action, and it reads the world state, the
-// weights (transient-local) and the learner's status, checking what it decodes.
+// answers each of agent 0's observations with an action, and it reads what a viewer reads (the
+// world state, the episode summaries, the evaluations), the weights (transient-local) and the
+// learner's status, checking what it decodes.
 //   fastdds_peer NAMESPACE --entities N --duration S --blob FILE
 // Prints one summary line per topic at the end; exits 1 if any decoded value was wrong.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -17,6 +18,7 @@
 #include <fastrtps/utils/IPLocator.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +29,8 @@
 #include <vector>
 
 #include "ActionPubSubTypes.h"
+#include "EpisodeSummaryPubSubTypes.h"
+#include "EvaluationPubSubTypes.h"
 #include "NodeStatusPubSubTypes.h"
 #include "ObservationPubSubTypes.h"
 #include "PolicyWeightsPubSubTypes.h"
@@ -102,33 +106,41 @@ int main(int argc, char** argv) {
   }
   TypeSupport obs_t(new rm::Observation_PubSubType()), act_t(new rm::Action_PubSubType()),
       world_t(new rm::WorldState_PubSubType()), weights_t(new rm::PolicyWeights_PubSubType()),
-      status_t(new rm::NodeStatus_PubSubType());
-  for (TypeSupport* t : {&obs_t, &act_t, &world_t, &weights_t, &status_t}) t->register_type(p);
+      status_t(new rm::NodeStatus_PubSubType()), episode_t(new rm::EpisodeSummary_PubSubType()),
+      eval_t(new rm::Evaluation_PubSubType());
+  for (TypeSupport* t : {&obs_t, &act_t, &world_t, &weights_t, &status_t, &episode_t, &eval_t}) {
+    t->register_type(p);
+  }
   const std::string rt = "rt/" + ns + "/";
   Topic* obs_topic = p->create_topic(rt + "agent_0/observation", obs_t.get_type_name(), TOPIC_QOS_DEFAULT);
   Topic* act_topic = p->create_topic(rt + "agent_0/action", act_t.get_type_name(), TOPIC_QOS_DEFAULT);
   Topic* world_topic = p->create_topic(rt + "world/state", world_t.get_type_name(), TOPIC_QOS_DEFAULT);
   Topic* weights_topic = p->create_topic(rt + "learner/policy_weights", weights_t.get_type_name(), TOPIC_QOS_DEFAULT);
   Topic* status_topic = p->create_topic(rt + "learner/status", status_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* episode_topic = p->create_topic(rt + "sim/episodes", episode_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* eval_topic = p->create_topic(rt + "sim/evaluation", eval_t.get_type_name(), TOPIC_QOS_DEFAULT);
   Subscriber* sub = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   Publisher* pub = p->create_publisher(PUBLISHER_QOS_DEFAULT);
   DataReader* obs_r = sub->create_datareader(obs_topic, Ros2ReaderQos(false, false));
   DataReader* world_r = sub->create_datareader(world_topic, Ros2ReaderQos(false, true));
   DataReader* weights_r = sub->create_datareader(weights_topic, Ros2ReaderQos(true, false));
   DataReader* status_r = sub->create_datareader(status_topic, Ros2ReaderQos(true, false));
+  DataReader* episode_r = sub->create_datareader(episode_topic, Ros2ReaderQos(false, true));
+  DataReader* eval_r = sub->create_datareader(eval_topic, Ros2ReaderQos(false, false));
   DataWriterQos wq = DATAWRITER_QOS_DEFAULT;  // reliable, volatile, keep-last 10, infinite lease
   wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
   wq.durability().kind = VOLATILE_DURABILITY_QOS;
   wq.history().kind = KEEP_LAST_HISTORY_QOS;
   wq.history().depth = 10;
   DataWriter* act_w = pub->create_datawriter(act_topic, wq);
-  if (!obs_r || !world_r || !weights_r || !status_r || !act_w) {
+  if (!obs_r || !world_r || !weights_r || !status_r || !episode_r || !eval_r || !act_w) {
     std::fprintf(stderr, "fastdds_peer: cannot create the readers and writer\n");
     return 1;
   }
 
   Bad bad;
   uint64_t observations = 0, actions = 0, worlds = 0, chunks = 0, statuses = 0, blobs = 0;
+  uint64_t summaries = 0, evaluations = 0;
   uint32_t last_episode = 0, last_step = 0, episodes = 0;
   uint64_t last_version = 0, learner_steps = 0;
   size_t blob_bytes = 0;
@@ -197,6 +209,23 @@ int main(int argc, char** argv) {
       bad(s.node() == "learner", "learner status: node name");
       learner_steps = s.env_steps();
     }
+    rm::EpisodeSummary_ e;
+    while (episode_r->take_next_sample(&e, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      any = true;
+      ++summaries;
+      bad(e.episode_return() < 0, "episode summary: a navigation return is negative");
+    }
+    rm::Evaluation_ v;
+    while (eval_r->take_next_sample(&v, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      any = true;
+      ++evaluations;
+      double sum = 0;
+      for (double r : v.returns()) sum += r;
+      bad(!v.returns().empty() && std::abs(sum / v.returns().size() - v.mean()) < 1e-9,
+          "evaluation: mean of its returns");
+    }
     if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   std::printf("observations: %llu in %u episodes\n", static_cast<unsigned long long>(observations), episodes);
@@ -207,6 +236,8 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(last_version), blob_bytes);
   std::printf("learner status: %llu samples, last env_steps %llu\n", static_cast<unsigned long long>(statuses),
               static_cast<unsigned long long>(learner_steps));
+  std::printf("episode summaries: %llu\n", static_cast<unsigned long long>(summaries));
+  std::printf("evaluations: %llu\n", static_cast<unsigned long long>(evaluations));
   std::printf("wrong values: %d\n", bad.count);
   std::fflush(stdout);
   p->delete_contained_entities();
