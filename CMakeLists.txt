@@ -22,6 +22,9 @@ find_package(Torch REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+# libcrypto: the DDS Security enclave checks (nodes/dds_security.cc) read the certificates Cyclone's
+# security plugins, themselves built on OpenSSL, will read, to name a bad file before they refuse it.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 if(RDH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

@@ -5,7 +5,7 @@
 #   bench/dds_bench.sh [EPISODES=40]
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-source "$ROOT/launch_scripts/dds_env.sh"
+source "$ROOT/launch_scripts/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 episodes="${1:-40}"
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-77}"
 work="$(mktemp -d)"

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Loads a trained model and runs greedy episodes over DDS (the simulator and one agent process
 # per agent, no learner), printing the mean return.
-#   ./launch_scripts/evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]
-# --set changes the evaluation world, e.g. --set sim.frame=body (no compass).
+#   ./launch_scripts/evaluate.sh RUN_DIR [--episodes N] [--set key=value ...] [--secure KEYSTORE]
+# --set changes the evaluation world, e.g. --set sim.frame=body (no compass); --secure runs with
+# DDS Security (README "Security").
 set -uo pipefail
-source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 run="${1:-}"
 [[ -n "$run" && "$run" != -* ]] || { echo "usage: evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]" >&2; exit 2; }
 shift
@@ -23,6 +24,9 @@ done
 config="$run/config.yaml"
 mkdir -p "$run/logs"
 agents="$("$BIN/sim_node" --config "$config" "${sets[@]}" --num-agents)" || exit 2
+roles=(sim)
+for ((i = 0; i < agents; i++)); do roles+=("agent_$i"); done
+check_enclaves "${roles[@]}"
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done; wait "${pids[@]}" 2>/dev/null; }
 trap 'cleanup; exit 130' INT TERM

@@ -10,6 +10,7 @@ JOBS="${RDH_JOBS:-2}"
 
 # libopenblas0-openmp: without it LibTorch runs on the reference BLAS, about 30x slower.
 # gnuplot-nox: rdh_report's learning-curve PNGs.
+# libssl-dev, openssl: DDS Security (the enclave checks, launch_scripts/keystore.sh).
 # libfastrtps-dev, fastddsgen: Fast DDS (ROS 2's default RMW vendor) for the cross-vendor test
 # (Dds.fastdds); nothing in the product links it.
 PACKAGES=(
@@ -20,6 +21,7 @@ PACKAGES=(
   libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev
+  libssl-dev openssl
   gnuplot-nox
   libfastrtps-dev fastddsgen
 )

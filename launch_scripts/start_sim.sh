@@ -4,6 +4,6 @@
 #   ./launch_scripts/start_sim.sh --config config/cn3.yaml [--set key=value ...]
 # --help lists every option. Builds first if needed (RDH_SKIP_SETUP=1 skips that).
 set -euo pipefail
-source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 [[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh"
 exec "$BIN/sim_node" "$@"

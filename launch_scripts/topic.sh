@@ -4,5 +4,5 @@
 #   ./launch_scripts/topic.sh hz rt/world/state
 #   ./launch_scripts/topic.sh echo rt/agent_0/observation -n 1
 set -euo pipefail
-source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 exec "$BIN/rdh_topic" "$@"

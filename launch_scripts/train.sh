@@ -4,13 +4,15 @@
 # display. With no arguments it trains RDHNet on cooperative navigation with 3 agents.
 #   ./launch_scripts/train.sh [--config config/<preset>.yaml] [--seed N] [--out DIR]
 #                             [--set key=value ...] [--resume RUN_DIR] [--no-respawn]
+#                             [--secure KEYSTORE]
 # The run folder (default runs/<preset>-<time>) gets config.yaml, log.csv, checkpoint.pt,
 # model.rdhw and logs/ (one log per process). A process that dies is restarted (the learner with
 # --resume from its checkpoint) unless --no-respawn. Ctrl-C stops every process within a few
-# seconds and leaves a checkpoint to --resume from.
+# seconds and leaves a checkpoint to --resume from. --secure KEYSTORE runs with DDS Security
+# (a keystore from launch_scripts/keystore.sh; README "Security").
 # RDH_SKIP_SETUP=1 skips the set-up and build step. For the fastest single-machine training without DDS: ./launch_scripts/train_local.sh.
 set -uo pipefail
-source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 [[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
 cd "$ROOT"
 
@@ -23,7 +25,7 @@ while (($#)); do
     --resume) resume="$2"; shift 2 ;;
     --seed|--set) common+=("$1" "$2"); shift 2 ;;
     --no-respawn) respawn=0; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "train.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -47,6 +49,10 @@ for ((i = 0; i < ${#common[@]}; i += 2)); do
 done
 # A bad config fails here, before any process starts.
 agents="$("$BIN/sim_node" --config "$config" "${common[@]}" --num-agents)" || exit 2
+roles=(learner)
+for ((i = 0; i < agents; i++)); do roles+=("agent_$i"); done
+roles+=(sim)
+check_enclaves "${roles[@]}"
 mkdir -p "$out/logs"
 logs="$out/logs"
 echo "train.sh: $agents agents, simulator and learner over DDS (domain ${ROS_DOMAIN_ID:-0}); run folder $out"
@@ -68,9 +74,6 @@ start() {  # start ROLE: launches one process in the background
   pid[$role]=$!
 }
 
-roles=(learner)
-for ((i = 0; i < agents; i++)); do roles+=("agent_$i"); done
-roles+=(sim)
 for r in "${roles[@]}"; do start "$r"; done
 
 stopping=0

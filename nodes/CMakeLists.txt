@@ -6,6 +6,7 @@ add_library(rdh_nodes STATIC
   checkpoint.cc
   cli.cc
   dds.cc
+  dds_security.cc
   evaluation.cc
   input_error.cc
   latent.cc
@@ -22,7 +23,8 @@ add_library(rdh_nodes STATIC
   yaml_section.cc
 )
 target_include_directories(rdh_nodes PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rdh_nodes PUBLIC rdh_sim rdh_learner rdh_msgs yaml-cpp CLI11::CLI11)
+target_link_libraries(rdh_nodes PUBLIC rdh_sim rdh_learner rdh_msgs yaml-cpp CLI11::CLI11
+  PRIVATE OpenSSL::Crypto)
 target_precompile_headers(rdh_nodes REUSE_FROM rdh_policy)
 
 add_executable(rdh_rollout rollout_main.cc)
@@ -44,3 +46,5 @@ foreach(node sim_node agent_node learner_node)
 endforeach()
 add_executable(rdh_topic topic_main.cc)
 target_link_libraries(rdh_topic PRIVATE rdh_nodes)
+add_executable(rdh_security security_main.cc)
+target_link_libraries(rdh_security PRIVATE rdh_nodes)

@@ -3,6 +3,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
+
+#include "nodes/dds_security.h"
 
 namespace rdh::nodes::dds {
 
@@ -98,11 +101,20 @@ Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qo
 
 Qos::~Qos() { dds_delete_qos(qos_); }
 
-Participant::Participant(const std::string& name, uint32_t domain) : name_(name) {
+Participant::Participant(const std::string& name, uint32_t domain, const std::string& enclave)
+    : name_(name) {
+  const std::optional<Enclave> secure = EnclaveFromEnvironment(enclave.empty() ? "/rdh/" + name : enclave);
+  if (secure) CheckEnclave(*secure);
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, name.c_str());
+  if (secure) SetSecurityProperties(*secure, qos);
   handle_ = dds_create_participant(domain, qos, nullptr);
   dds_delete_qos(qos);
+  if (handle_ < 0 && secure) {
+    throw DdsError("DDS: create participant '" + name + "' with DDS Security (enclave " + secure->name +
+                   ", " + secure->dir + "): " + dds_strretcode(handle_) +
+                   "; Cyclone's reason is above (are the security plugins installed: libddsc0debian?)");
+  }
   Check(handle_, "create participant '" + name + "' on domain " + std::to_string(domain) +
                      " (is CYCLONEDDS_URI a valid config file?)");
 }

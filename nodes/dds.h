@@ -70,8 +70,10 @@ class Qos {
 // Owns a participant and, through it, every entity created from it.
 class Participant {
  public:
-  // `name` appears in the discovery data (`rdh_topic info`).
-  Participant(const std::string& name, uint32_t domain);
+  // `name` appears in the discovery data (`rdh_topic info`). With DDS Security on
+  // (nodes/dds_security.h) the participant authenticates as `enclave`, by default /rdh/<name>,
+  // after its files are checked.
+  Participant(const std::string& name, uint32_t domain, const std::string& enclave = "");
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

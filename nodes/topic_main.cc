@@ -529,7 +529,7 @@ int main(int argc, char** argv) {
   if (!o.topic.empty()) o.topic = DdsTopicName(o.topic);
   return RunMain([&] {
     InstallStopHandlers();
-    dds::Participant p("rdh_topic", dds::DomainFromEnvironment());
+    dds::Participant p("rdh_topic", dds::DomainFromEnvironment(), "/rdh/viewer");
     if (*list) return List(p, o);
     if (*info) return Info(p, o);
     if (*echo) return Echo(p, o);
