@@ -55,7 +55,7 @@ target_precompile_headers(learner_tests REUSE_FROM rdh_policy)
 add_executable(rdh_fault dds/fault_main.cc)
 target_link_libraries(rdh_fault PRIVATE rdh_nodes)
 foreach(t train_end_to_end topic_tools faults learning many_processes algorithms late_join
-          stalled_reader multi_host)
+          stalled_reader multi_host security)
   add_test(NAME Dds.${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   # Above the scripts' own limits (train_within), which fail with the logs instead.

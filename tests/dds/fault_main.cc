@@ -5,6 +5,10 @@
 //   action TOPIC --agent I [--ros2-qos]   an action with a NaN force; --ros2-qos publishes it
 //       with ROS 2's default QoS (reliable, keep-last 10, volatile, infinite liveliness lease)
 //   world TOPIC --rate HZ --duration S   WorldState samples at a fixed rate (for `rdh_topic hz`)
+//   capture TOPIC FILE   waits for one complete weights blob on TOPIC and saves it (version,
+//       architecture, bytes) to FILE
+//   replay TOPIC FILE [--version-offset N]   republishes a captured blob on TOPIC as version
+//       + N (default 1000000, newer than any the learner has), the way a hostile peer would
 //   stall NAMESPACE   what `ros2 topic echo` on reliable topics is: reliable readers with ROS 2's
 //       default QoS (transient-local for the weights) on the transitions, agent 0's observations
 //       and the weights; it takes samples until stopped and prints the counts each second. Sent
@@ -12,6 +16,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <optional>
 #include <thread>
 
 #include "nodes/cli.h"
@@ -40,12 +47,21 @@ int main(int argc, char** argv) {
   world->add_option("--rate", rate);
   world->add_option("--duration", duration);
   for (auto* c : {w, a, world}) c->add_option("topic", topic)->required();
+  std::string file;
+  uint64_t version_offset = 1000000;
+  auto* capture = app.add_subcommand("capture");
+  auto* replay = app.add_subcommand("replay");
+  replay->add_option("--version-offset", version_offset);
+  for (auto* c : {capture, replay}) {
+    c->add_option("topic", topic)->required();
+    c->add_option("file", file)->required();
+  }
   auto* stall = app.add_subcommand("stall");
   std::string ns;
   stall->add_option("namespace", ns)->required();
   RDH_PARSE(app, argc, argv);
   return RunMain([&] {
-    dds::Participant p("rdh_fault", dds::DomainFromEnvironment());
+    dds::Participant p("rdh_fault", dds::DomainFromEnvironment(), "/rdh/viewer");
     if (*stall) {
       InstallStopHandlers();
       const Topics t{ns};
@@ -69,6 +85,50 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 100 && writer.Matched() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
     };
+    if (*capture) {
+      dds::Reader<msg::PolicyWeights> reader(p, topic, dds::Profile::kWeights);
+      std::optional<WeightsAssembler> assembler;
+      std::string arch;
+      for (int i = 0; i < 600; ++i) {
+        std::optional<WeightsAssembler::Complete> done;
+        reader.Take([&](const msg::PolicyWeights& m) {
+          if (!assembler) assembler.emplace(arch = m.architecture);
+          if (!done) done = assembler->Add(m, std::nullopt);
+        });
+        if (done) {
+          std::ofstream out(file, std::ios::binary);
+          out << done->version << "\n" << arch << "\n";
+          out.write(reinterpret_cast<const char*>(done->blob.data()), static_cast<std::streamsize>(done->blob.size()));
+          std::printf("captured weights v%llu (%zu bytes) from %s\n", static_cast<unsigned long long>(done->version),
+                      done->blob.size(), topic.c_str());
+          return 0;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+      std::printf("captured nothing from %s in 60 s\n", topic.c_str());
+      return 1;
+    }
+    if (*replay) {
+      std::ifstream in(file, std::ios::binary);
+      uint64_t captured = 0;
+      std::string arch;
+      in >> captured;
+      in.ignore(1);
+      std::getline(in, arch);
+      const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (arch.empty() || blob.empty()) throw std::runtime_error(file + ": not a captured blob");
+      dds::Writer<msg::PolicyWeights> writer(p, topic, dds::Profile::kWeights);
+      std::printf("replay: writer created on %s\n", topic.c_str());
+      wait_matched(writer);
+      const uint64_t version = captured + version_offset;
+      PublishWeights(writer, version, arch, blob);
+      std::printf("replayed weights v%llu as v%llu (%zu bytes) to %u matched readers\n",
+                  static_cast<unsigned long long>(captured), static_cast<unsigned long long>(version),
+                  blob.size(), writer.Matched());
+      std::fflush(stdout);
+      std::this_thread::sleep_for(std::chrono::seconds(3));  // transient-local: late joiners too
+      return 0;
+    }
     if (*w) {
       dds::Writer<msg::PolicyWeights> writer(p, topic, dds::Profile::kWeights);
       wait_matched(writer);
@@ -90,6 +150,7 @@ int main(int argc, char** argv) {
       m.force[0] = NAN;
       m.force[1] = 0.5f;
       writer.Write(m);
+      std::printf("wrote one action to %u matched readers\n", writer.Matched());
     } else {
       dds::Writer<msg::WorldState> writer(p, topic, dds::Profile::kSensorData);
       const auto period = std::chrono::duration<double>(1.0 / rate);
