@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reruns the paper's comparison (Table 1 and the PI-only ablation) in-process: every chosen
 # task x algorithm x seed, each in its own run folder, then the rotation evaluation of each trained
-# model and the report (markdown tables + PNG curves).
+# model, one drawn episode (episode.svg), and the report (markdown tables + PNG curves + one
+# episode per task).
 #   ./launch_scripts/reproduce.sh [--tasks "cn3 pp3"] [--algs "rdhnet comix ..."] [--seeds "0 1 2"]
 #                                 [--steps N | --paper] [--jobs 1|2] [--out DIR]
 #                                 [--eval-episodes N] [--set key=value ...] [--list] [--no-report]
@@ -123,6 +124,8 @@ run_one() {  # task alg seed
   # The log gathers every session of the run: its last word decides.
   if ((rc == 0)) && grep -E '^(finished|stopped) at' "$dir/train.log" | tail -n 1 | grep -q '^finished'; then
     "$BIN/rdh_evaluate" "$dir" --episodes "$eval_episodes" >"$dir/rotation.log" 2>&1 || rc=$?
+    # One greedy episode drawn (episode.svg), for the report.
+    ((rc == 0)) && { "$BIN/rdh_render" "$dir" >"$dir/render.log" 2>&1 || rc=$?; }
   else
     ((rc == 0)) && rc=130  # stopped before the budget
   fi

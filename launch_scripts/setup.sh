@@ -11,6 +11,8 @@ JOBS="${RDH_JOBS:-2}"
 # libopenblas0-openmp: without it LibTorch runs on the reference BLAS, about 30x slower.
 # gnuplot-nox: rdh_report's learning-curve PNGs.
 # libssl-dev, openssl: DDS Security (the enclave checks, launch_scripts/keystore.sh).
+# chromium, libxml2-utils, libpng-dev: the rendering test (Scripts.render) parses rdh_render's
+# SVG (xmllint) and checks a headless Chromium screenshot of it (libpng); nothing else uses them.
 # libfastrtps-dev, fastddsgen: Fast DDS (ROS 2's default RMW vendor) for the cross-vendor test
 # (Dds.fastdds); nothing in the product links it.
 PACKAGES=(
@@ -24,6 +26,7 @@ PACKAGES=(
   libssl-dev openssl
   gnuplot-nox
   libfastrtps-dev fastddsgen
+  chromium libxml2-utils libpng-dev
 )
 
 missing=()

@@ -14,6 +14,7 @@ add_library(rdh_nodes STATIC
   main_guard.cc
   policy_input.cc
   progress.cc
+  render.cc
   report.cc
   run_config.cc
   run_folder.cc
@@ -35,6 +36,9 @@ target_link_libraries(rdh_evaluate PRIVATE rdh_nodes CLI11::CLI11)
 
 add_executable(rdh_report report_main.cc)
 target_link_libraries(rdh_report PRIVATE rdh_nodes CLI11::CLI11)
+
+add_executable(rdh_render render_main.cc)
+target_link_libraries(rdh_render PRIVATE rdh_nodes CLI11::CLI11)
 
 add_executable(rdh_train train_main.cc)
 target_link_libraries(rdh_train PRIVATE rdh_nodes CLI11::CLI11)

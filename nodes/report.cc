@@ -224,6 +224,7 @@ RunRecord ReadRun(const fs::path& dir) {
     r.latent_ratio = Number(cells[5], latent, 2, "ratio");
     if (fs::exists(dir / "latent_pca.dat")) r.latent_points = dir / "latent_pca.dat";
   }
+  if (fs::exists(dir / "episode.svg")) r.episode_svg = dir / "episode.svg";
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (name.rfind("transfer_", 0) != 0 || e.path().extension() != ".tsv") continue;
@@ -547,6 +548,28 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
     if (std::system(cmd.c_str()) != 0) {
       throw std::runtime_error("gnuplot failed on " + script.string() + " (see " +
                                (o.out / "gnuplot.log").string() + ")");
+    }
+  }
+  // One drawn episode per task: RDHNet's lowest seed (else the first algorithm's) that has one.
+  std::vector<const RunRecord*> episodes;
+  for (const auto& t : tasks) {
+    const RunRecord* pick = nullptr;
+    for (const RunRecord& r : runs) {
+      if (r.task != t || r.episode_svg.empty()) continue;
+      const bool better = !pick || (r.algorithm == "RDHNet" && pick->algorithm != "RDHNet") ||
+                          (r.algorithm == pick->algorithm && r.seed < pick->seed);
+      if (better) pick = &r;
+    }
+    if (pick) episodes.push_back(pick);
+  }
+  if (!episodes.empty()) {
+    fs::create_directories(o.out);
+    md << "\n## Rendered episodes (rdh_render)\n\nOne greedy evaluation episode of a trained run per "
+          "task, as an animated SVG (open it in a browser).\n\n";
+    for (const RunRecord* r : episodes) {
+      const std::string name = "episode_" + r->task + ".svg";
+      fs::copy_file(r->episode_svg, o.out / name, fs::copy_options::overwrite_existing);
+      md << "![" << r->task << " " << r->algorithm << " seed " << r->seed << "](" << name << ")\n\n";
     }
   }
   const std::string text = md.str();

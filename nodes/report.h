@@ -37,6 +37,8 @@ struct RunRecord {
   // its PCA points.
   double latent_ratio = -1;
   std::filesystem::path latent_points;
+  // A greedy episode drawn by rdh_render (episode.svg), if present.
+  std::filesystem::path episode_svg;
 };
 
 // Reads one run folder (config.yaml, log.csv, optional rotation.tsv and transfer_*.tsv). Throws RunFolderError

@@ -25,6 +25,7 @@ rdh_test_binary(nodes_tests
     nodes/evaluation_test.cc
     nodes/latent_test.cc
     nodes/policy_input_test.cc
+    nodes/render_test.cc
     nodes/report_test.cc
     nodes/run_config_test.cc
     nodes/runtime_test.cc
@@ -64,8 +65,12 @@ endforeach()
 # It compares the run's rate before and during a stall: alone, so no neighbour's load skews it.
 set_tests_properties(Dds.stalled_reader PROPERTIES RUN_SERIAL TRUE)
 
-# The launch scripts that are not DDS, and the programs' answers to bad input.
-foreach(t reproduce bad_input)
+# The launch scripts that are not DDS, and the programs' answers to bad input. Scripts.render
+# screenshots an SVG in headless Chromium and reads the PNG's pixels (libpng).
+find_package(PNG REQUIRED)
+add_executable(png_probe scripts/png_probe.cc)
+target_link_libraries(png_probe PRIVATE PNG::PNG)
+foreach(t reproduce bad_input render)
   add_test(NAME Scripts.${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Scripts.${t} PROPERTIES TIMEOUT 300)

@@ -23,6 +23,9 @@ done
 check "the seeds differ" test "$(tail -n 1 "$WORK/out/cn3_comix/seed0/log.csv" | cut -d, -f3)" != \
   "$(tail -n 1 "$WORK/out/cn3_comix/seed1/log.csv" | cut -d, -f3)"
 check "report with both algorithms of cn3" grep -q "^| cn3 | .*(n=2).*(n=2)" "$WORK/out/report/report.md"
+check "every run has a drawn episode" test -s "$WORK/out/cn3_comix/seed0/episode.svg" -a -s "$WORK/out/cn3_iddpg/seed1/episode.svg"
+check "the report embeds one episode of cn3" test -s "$WORK/out/report/episode_cn3.svg" -a \
+  "$(grep -c '](episode_cn3.svg)' "$WORK/out/report/report.md")" = 1
 check "curve PNG" bash -c "head -c 8 '$WORK/out/report/curves_cn3.png' | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
 
 "$R" "${SMALL[@]}" --steps 100 > "$WORK/second.out" 2>&1

@@ -1,0 +1,103 @@
+// rdh_render: greedy episodes of a trained run drawn as an animated SVG (nodes/render.h), the
+// run's own evaluation episodes, acted as its evaluations act.
+//   rdh_render RUN [--episodes N] [--out FILE]   -> RUN/episode.svg by default
+//   rdh_render RUN --still STEP --out FILE       one frame, no animation (screenshots)
+//   --positions FILE                              where every entity is in every frame (TSV)
+#include <CLI/CLI.hpp>
+#include <torch/torch.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "nodes/evaluation.h"
+#include "nodes/input_error.h"
+#include "nodes/main_guard.h"
+#include "nodes/policy_input.h"
+#include "nodes/render.h"
+#include "nodes/run_config.h"
+#include "policy/allocator.h"
+#include "policy/cem.h"
+#include "sim/env.h"
+
+namespace {
+
+void Write(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out.good()) throw rdh::nodes::InputError(path + ": cannot be written");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rdh::policy::KeepTensorMemoryInProcess();
+  CLI::App app{"Draw greedy episodes of a trained run as an animated SVG."};
+  std::string run, out, positions;
+  int episodes = 1, still = -1;
+  rdh::nodes::SvgOptions svg;
+  app.add_option("run", run, "run folder (config.yaml and model.rdhw)")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--episodes", episodes, "greedy episodes to draw, one after the other")->check(CLI::Range(1, 1000));
+  app.add_option("--out", out, "SVG file to write (default RUN/episode.svg)");
+  app.add_option("--still", still, "draw only this frame (0 = the start), without animation")->check(CLI::NonNegativeNumber);
+  app.add_option("--positions", positions, "also write every entity's position in every frame (TSV)");
+  app.add_option("--size", svg.size, "width and height of the drawn world [px]")->check(CLI::Range(100, 4000));
+  app.add_option("--step-seconds", svg.step_seconds, "time each step is on screen [s]")->check(CLI::PositiveNumber);
+  app.add_option("--trail", svg.trail, "steps of trail behind each moving entity")->check(CLI::NonNegativeNumber);
+  rdh::nodes::AddVerboseFlag(app);
+  RDH_PARSE(app, argc, argv);
+  return rdh::nodes::RunMain([&] {
+    namespace nodes = rdh::nodes;
+    const std::filesystem::path dir(run);
+    const nodes::RunConfig config = nodes::LoadRunConfig((dir / "config.yaml").string());
+    torch::set_num_threads(1);
+    auto policy = nodes::LoadRunPolicy(config, dir / "model.rdhw");
+    rdh::sim::Env env(nodes::EvaluationEnvConfig(config));
+    nodes::ObsBatchBuilder builder(nodes::MakePolicyLayout(env), env.num_agents());
+    // The draws of the run's evaluations: CEM and the references from the same seeds.
+    rdh::policy::Cem cem(config.policy.cem, config.seed + 3);
+    if (auto* u = policy->utility()) {
+      if (auto* g = u->random_generator()) g->set_current_seed(config.seed * 7919);
+    }
+    nodes::Rendering r;
+    r.title = config.env.scenario + " " + std::to_string(env.num_agents()) + " agents, " +
+              std::string(nodes::NetworkKindName(config.policy.network)) + " (" + config.learner.algorithm +
+              "), seed " + std::to_string(config.seed);
+    r.entities = env.world().defs();
+    const auto record = [&](int episode, double ret) {
+      nodes::RenderFrame f{episode, env.episode_step(), ret, {}};
+      for (const auto& s : env.world().states()) f.pos.push_back(s.pos);
+      r.frames.push_back(std::move(f));
+    };
+    torch::NoGradGuard no_grad;
+    const int n = env.num_agents();
+    std::vector<rdh::sim::Vec2> actions(n);
+    double total = 0;
+    for (int e = 0; e < episodes; ++e) {
+      env.Reset();
+      double ret = 0;
+      record(e, ret);
+      while (!env.done()) {
+        for (int i = 0; i < n; ++i) builder.Set(i, env, i);
+        const torch::Tensor a = policy->Greedy(builder.Batch(n), cem).contiguous();
+        const float* p = a.data_ptr<float>();
+        for (int i = 0; i < n; ++i) actions[i] = rdh::sim::Vec2(p[2 * i], p[2 * i + 1]);
+        ret += env.Step(actions).reward;
+        record(e, ret);
+      }
+      total += ret;
+    }
+    svg.still = still;
+    if (still >= static_cast<int>(r.frames.size())) {
+      throw nodes::InputError("--still " + std::to_string(still) + ": the episodes have " +
+                              std::to_string(r.frames.size()) + " frames (0.." +
+                              std::to_string(r.frames.size() - 1) + ")");
+    }
+    if (out.empty()) out = (dir / "episode.svg").string();
+    Write(out, nodes::RenderSvg(r, svg));
+    if (!positions.empty()) Write(positions, nodes::PositionsTsv(r, svg));
+    std::printf("%s: %d episode%s, %zu frames, mean return %.2f\n", out.c_str(), episodes,
+                episodes == 1 ? "" : "s", r.frames.size(), total / episodes);
+    return 0;
+  });
+}
