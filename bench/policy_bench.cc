@@ -4,7 +4,6 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-
 #include "nodes/policy_input.h"
 #include "policy/cem.h"
 #include "policy/rdhnet.h"
@@ -49,23 +48,24 @@ void BM_GreedyPerCandidate(benchmark::State& state, const char* scenario, int ag
   torch::NoGradGuard no_grad;
   for (auto _ : state) {
     benchmark::DoNotOptimize(
-        cem.Maximize([&](const torch::Tensor& c) { return s.net->ForwardPerCandidate(s.obs, c); }, 1)
+        cem.Maximize([&](const torch::Tensor& c) { return s.net->ForwardPerCandidate(s.obs, c); },
+                     1)
             .actions);
   }
 }
 
-#define RDH_BENCH_TASK(name, scenario, agents)                                          \
-  BENCHMARK_CAPTURE(BM_GreedySplit, name##_all, scenario, agents, 0)                    \
-      ->Unit(benchmark::kMicrosecond);                                                  \
-  BENCHMARK_CAPTURE(BM_GreedyPerCandidate, name##_all, scenario, agents, 0)             \
-      ->Unit(benchmark::kMicrosecond);                                                  \
-  BENCHMARK_CAPTURE(BM_GreedySplit, name##_ref3, scenario, agents, 3)                   \
-      ->Unit(benchmark::kMicrosecond);                                                  \
-  BENCHMARK_CAPTURE(BM_GreedyPerCandidate, name##_ref3, scenario, agents, 3)            \
-      ->Unit(benchmark::kMicrosecond);                                                  \
-  BENCHMARK_CAPTURE(BM_GreedySplit, name##_ref1, scenario, agents, 1)                   \
-      ->Unit(benchmark::kMicrosecond);                                                  \
-  BENCHMARK_CAPTURE(BM_GreedyPerCandidate, name##_ref1, scenario, agents, 1)            \
+#define RDH_BENCH_TASK(name, scenario, agents)                               \
+  BENCHMARK_CAPTURE(BM_GreedySplit, name##_all, scenario, agents, 0)         \
+      ->Unit(benchmark::kMicrosecond);                                       \
+  BENCHMARK_CAPTURE(BM_GreedyPerCandidate, name##_all, scenario, agents, 0)  \
+      ->Unit(benchmark::kMicrosecond);                                       \
+  BENCHMARK_CAPTURE(BM_GreedySplit, name##_ref3, scenario, agents, 3)        \
+      ->Unit(benchmark::kMicrosecond);                                       \
+  BENCHMARK_CAPTURE(BM_GreedyPerCandidate, name##_ref3, scenario, agents, 3) \
+      ->Unit(benchmark::kMicrosecond);                                       \
+  BENCHMARK_CAPTURE(BM_GreedySplit, name##_ref1, scenario, agents, 1)        \
+      ->Unit(benchmark::kMicrosecond);                                       \
+  BENCHMARK_CAPTURE(BM_GreedyPerCandidate, name##_ref1, scenario, agents, 1) \
       ->Unit(benchmark::kMicrosecond)
 
 RDH_BENCH_TASK(cn3, "navigation", 3);

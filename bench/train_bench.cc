@@ -1,9 +1,9 @@
 // Training throughput, one thread, one process: one gradient step of the preset's algorithm (32
 // episodes x 25 steps; COMIX: CEM targets included; actor-critic: critic and actor step) and one
-// acting step (every agent's greedy action, CEM or actor, batched). Steady env steps/s = 25 / (25 * acting + gradient step).
+// acting step (every agent's greedy action, CEM or actor, batched). Steady env steps/s = 25 / (25 *
+// acting + gradient step).
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
-
 
 #include "nodes/agent_factory.h"
 #include "nodes/run_config.h"
@@ -25,15 +25,16 @@ Setup Make(const std::string& preset) {
   s.config = nodes::LoadRunConfig(std::string(RDH_SOURCE_DIR) + "/config/" + preset + ".yaml");
   s.env = std::make_unique<sim::Env>(s.config.env);
   s.layout = nodes::MakePolicyLayout(*s.env);
-  s.spec = {s.env->num_agents(), s.config.env.episode_limit, s.env->state_dim(),
-            s.env->num_entities() - 1, s.env->flat_obs_dim(), 2};
+  s.spec = {s.env->num_agents(),       s.config.env.episode_limit, s.env->state_dim(),
+            s.env->num_entities() - 1, s.env->flat_obs_dim(),      2};
   return s;
 }
 
 learner::EpisodeBatch RandomBatch(const learner::EpisodeSpec& spec, int episodes) {
   torch::manual_seed(0);
   learner::EpisodeBatch b = learner::EpisodeBatch::Zeros(spec, episodes);
-  for (torch::Tensor* t : {&b.state, &b.entity_pos, &b.entity_vel, &b.own_vel, &b.own_pos, &b.flat}) {
+  for (torch::Tensor* t :
+       {&b.state, &b.entity_pos, &b.entity_vel, &b.own_vel, &b.own_pos, &b.flat}) {
     t->normal_();
   }
   b.actions.uniform_(-1, 1);
@@ -68,7 +69,7 @@ void BM_ActingStep(benchmark::State& state, const char* preset) {
 // on top of this.
 void BM_ComixTargetHiddenLayerFloor(benchmark::State& state) {
   torch::set_num_threads(1);
-  const int64_t block = 256 * 64;  // candidate rows of one block
+  const int64_t block = 256 * 64;                        // candidate rows of one block
   const int64_t blocks = (32 * 25 * 3 + 255) / 256 * 2;  // x 2 CEM iterations
   torch::Tensor x = torch::randn({block, 64}), w = torch::randn({64, 64}), b = torch::randn({64});
   torch::Tensor y = torch::empty({block, 64});
@@ -76,8 +77,8 @@ void BM_ComixTargetHiddenLayerFloor(benchmark::State& state) {
     for (int64_t k = 0; k < blocks; ++k) torch::addmm_out(y, b, x, w);
     benchmark::DoNotOptimize(y.data_ptr<float>());
   }
-  state.counters["GFLOP/s"] = benchmark::Counter(
-      2e-9 * block * 64 * 64 * blocks, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["GFLOP/s"] = benchmark::Counter(2e-9 * block * 64 * 64 * blocks,
+                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ComixTargetHiddenLayerFloor)->Unit(benchmark::kMillisecond);
 

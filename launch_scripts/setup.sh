@@ -13,6 +13,7 @@ JOBS="${RDH_JOBS:-2}"
 # libssl-dev, openssl: DDS Security (the enclave checks, launch_scripts/keystore.sh).
 # chromium, libxml2-utils, libpng-dev: the rendering test (Scripts.render) parses rdh_render's
 # SVG (xmllint) and checks a headless Chromium screenshot of it (libpng); nothing else uses them.
+# clang-format: Scripts.format checks every source against .clang-format.
 # libfastrtps-dev, fastddsgen: Fast DDS (ROS 2's default RMW vendor) for the cross-vendor test
 # (Dds.fastdds); nothing in the product links it.
 PACKAGES=(
@@ -27,6 +28,7 @@ PACKAGES=(
   gnuplot-nox
   libfastrtps-dev fastddsgen
   chromium libxml2-utils libpng-dev
+  clang-format
 )
 
 missing=()

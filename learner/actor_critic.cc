@@ -19,9 +19,12 @@ policy::ActorConfig AgentActorConfig(const ActorCriticConfig& c, int num_agents,
 
 std::string_view ActorCriticKindName(ActorCriticKind kind) {
   switch (kind) {
-    case ActorCriticKind::kFacmac: return "facmac";
-    case ActorCriticKind::kMaddpg: return "maddpg";
-    case ActorCriticKind::kIddpg: return "iddpg";
+    case ActorCriticKind::kFacmac:
+      return "facmac";
+    case ActorCriticKind::kMaddpg:
+      return "maddpg";
+    case ActorCriticKind::kIddpg:
+      return "iddpg";
   }
   return "unknown";
 }
@@ -157,7 +160,8 @@ torch::Tensor ActorCritic::ActorLoss(const EpisodeBatch& batch) {
     q = Value(/*target=*/false, now, mu, s, b, t);  // [b, t] (FACMAC) or [b, t, n] (IDDPG)
     if (q.dim() == 3) mask = mask.unsqueeze(2);
   }
-  const torch::Tensor reg = MaskedMean(mu.pow(2).mean(-1).view({b, t, n}), batch.filled.unsqueeze(2));
+  const torch::Tensor reg =
+      MaskedMean(mu.pow(2).mean(-1).view({b, t, n}), batch.filled.unsqueeze(2));
   return -MaskedMean(q, mask) + config_.action_reg * reg;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The actor-critic baselines of the paper (paper section 5.1; README "Algorithms and presets"), all with one deterministic actor
-// mu(o_i) shared by the agents (tanh output, one-hot agent id) and Gaussian exploration:
+// The actor-critic baselines of the paper (paper section 5.1; README "Algorithms and presets"), all
+// with one deterministic actor mu(o_i) shared by the agents (tanh output, one-hot agent id) and
+// Gaussian exploration:
 //   FACMAC: per-agent critics Q_i(o_i, a_i) mixed by QMIX with one-layer hypernetworks; the actor
 //           loss is -Qtot(s, mu(o_1), ..., mu(o_n)), its gradient flows through the mixer.
 //   MADDPG: one centralised critic Q(s, a_1..a_n); agent i's actor loss puts mu(o_i) in its slot
@@ -26,18 +27,18 @@ std::string_view ActorCriticKindName(ActorCriticKind kind);
 
 struct ActorCriticConfig {
   ActorCriticKind kind = ActorCriticKind::kFacmac;
-  double actor_lr = 0.01;     // > 0
-  double critic_lr = 0.01;    // > 0 (critic and mixer)
-  double adam_eps = 0.01;     // > 0
-  double gamma = 0.85;        // [0, 1]
-  double grad_clip = 0.5;     // max global gradient norm of each step, > 0
-  double action_reg = 1e-3;   // weight of mean(mu^2) in the actor loss, >= 0
+  double actor_lr = 0.01;    // > 0
+  double critic_lr = 0.01;   // > 0 (critic and mixer)
+  double adam_eps = 0.01;    // > 0
+  double gamma = 0.85;       // [0, 1]
+  double grad_clip = 0.5;    // max global gradient norm of each step, > 0
+  double action_reg = 1e-3;  // weight of mean(mu^2) in the actor loss, >= 0
   TargetUpdate target_update = TargetUpdate::kSoft;
-  double tau = 0.001;         // (0, 1]
+  double tau = 0.001;  // (0, 1]
   int target_update_interval = 200;
-  int mixer_embed = 64;       // FACMAC's mixing width
+  int mixer_embed = 64;                    // FACMAC's mixing width
   std::vector<int64_t> hidden = {64, 64};  // actor and critic hidden widths
-  void Validate() const;      // throws std::invalid_argument
+  void Validate() const;                   // throws std::invalid_argument
 };
 
 // The actor every agent runs for this configuration (the learner's own, for the agent processes).
@@ -86,9 +87,9 @@ class ActorCritic : public Algorithm {
   ActorCriticConfig config_;
   int num_agents_, action_dim_;
   policy::Actor actor_{nullptr}, target_actor_{nullptr};
-  std::shared_ptr<policy::MlpUtilityImpl> critic_, target_critic_;     // FACMAC, IDDPG
+  std::shared_ptr<policy::MlpUtilityImpl> critic_, target_critic_;    // FACMAC, IDDPG
   policy::CentralCritic central_{nullptr}, target_central_{nullptr};  // MADDPG
-  std::shared_ptr<MixerImpl> mixer_, target_mixer_;                  // FACMAC
+  std::shared_ptr<MixerImpl> mixer_, target_mixer_;                   // FACMAC
   std::vector<torch::Tensor> actor_params_, critic_params_;
   std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_;
   policy::AgentPolicy policy_;

@@ -27,14 +27,16 @@ void WriteModule(torch::serialize::OutputArchive& a, const std::string& prefix,
   for (const auto& b : m.named_buffers(true)) a.write(prefix + b.key(), b.value(), true);
 }
 
-void ReadModule(torch::serialize::InputArchive& a, const std::string& prefix, torch::nn::Module& m) {
+void ReadModule(torch::serialize::InputArchive& a, const std::string& prefix,
+                torch::nn::Module& m) {
   torch::NoGradGuard no_grad;
   for (auto& p : m.named_parameters(true)) {
     torch::Tensor t;
     a.read(prefix + p.key(), t);
     if (t.sizes() != p.value().sizes()) {
       throw std::invalid_argument("checkpoint " + prefix + p.key() + " has shape " +
-                                  c10::str(t.sizes()) + ", the network " + c10::str(p.value().sizes()));
+                                  c10::str(t.sizes()) + ", the network " +
+                                  c10::str(p.value().sizes()));
     }
     p.value().copy_(t);
   }

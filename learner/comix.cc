@@ -53,10 +53,10 @@ torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
   for (int64_t r0 = 0; r0 < rows; r0 += kTargetBlockRows) {
     const policy::ObsBatch block = next.Rows(r0, std::min(kTargetBlockRows, rows - r0));
     const policy::Encoding enc = target_utility_->Encode(block);
-    q_blocks.push_back(cem_.Maximize(
-                               [&](const torch::Tensor& c) { return target_utility_->Evaluate(enc, c); },
-                               block.size(), Frame(block), nullptr, enc.hidden.scalar_type())
-                           .q);
+    q_blocks.push_back(
+        cem_.Maximize([&](const torch::Tensor& c) { return target_utility_->Evaluate(enc, c); },
+                      block.size(), Frame(block), nullptr, enc.hidden.scalar_type())
+            .q);
   }
   const torch::Tensor q_next = torch::cat(q_blocks).view({b * t, n});
   const torch::Tensor s_next = batch.state.narrow(1, 1, t).reshape({b * t, -1});
@@ -111,7 +111,8 @@ void Comix::Save(torch::serialize::OutputArchive& archive) const {
   archive.write("learner.steps", torch::tensor({steps_}));
   archive.write("learner.cem_rng", const_cast<policy::Cem&>(cem_).generator().get_state());
   if (auto* g = utility_->random_generator()) archive.write("utility.rng", g->get_state());
-  if (auto* g = target_utility_->random_generator()) archive.write("target_utility.rng", g->get_state());
+  if (auto* g = target_utility_->random_generator())
+    archive.write("target_utility.rng", g->get_state());
 }
 
 void Comix::Load(torch::serialize::InputArchive& archive) {

@@ -16,18 +16,18 @@
 namespace rdh::learner {
 
 struct ComixConfig {
-  double lr = 0.01;           // Adam learning rate, > 0
-  double adam_eps = 0.01;     // Adam epsilon, > 0
-  double gamma = 0.85;        // discount in [0, 1] (paper 0.99; authors' code and runs 0.85)
-  double grad_clip = 0.5;     // max global gradient norm over utility and mixer, > 0
+  double lr = 0.01;        // Adam learning rate, > 0
+  double adam_eps = 0.01;  // Adam epsilon, > 0
+  double gamma = 0.85;     // discount in [0, 1] (paper 0.99; authors' code and runs 0.85)
+  double grad_clip = 0.5;  // max global gradient norm over utility and mixer, > 0
   TargetUpdate target_update = TargetUpdate::kSoft;
-  double tau = 0.001;         // soft update rate in (0, 1]
+  double tau = 0.001;                // soft update rate in (0, 1]
   int target_update_interval = 200;  // gradient steps between hard copies, >= 1
   MixerKind mixer = MixerKind::kQmix;
   int mixer_embed = 64;
-  policy::CemConfig cem;      // the target's maximisation (no exploration noise)
-  bool nearest_frame = false; // draw CEM candidates in the nearest entity's frame
-  void Validate() const;      // throws std::invalid_argument
+  policy::CemConfig cem;       // the target's maximisation (no exploration noise)
+  bool nearest_frame = false;  // draw CEM candidates in the nearest entity's frame
+  void Validate() const;       // throws std::invalid_argument
 };
 
 using UtilityFactory = std::function<std::shared_ptr<policy::UtilityNet>()>;

@@ -25,8 +25,8 @@ QmixImpl::QmixImpl(QmixConfig config) : config_(config) {
   if (config_.hypernet_layers == 2) {
     hyper_w1_ = torch::nn::Sequential(torch::nn::Linear(s, h), torch::nn::ReLU(),
                                       torch::nn::Linear(h, e * n));
-    hyper_w2_ = torch::nn::Sequential(torch::nn::Linear(s, h), torch::nn::ReLU(),
-                                      torch::nn::Linear(h, e));
+    hyper_w2_ =
+        torch::nn::Sequential(torch::nn::Linear(s, h), torch::nn::ReLU(), torch::nn::Linear(h, e));
   } else {
     hyper_w1_ = torch::nn::Sequential(torch::nn::Linear(s, e * n));
     hyper_w2_ = torch::nn::Sequential(torch::nn::Linear(s, e));
@@ -34,8 +34,9 @@ QmixImpl::QmixImpl(QmixConfig config) : config_(config) {
   register_module("hyper_w1", hyper_w1_);
   register_module("hyper_w2", hyper_w2_);
   hyper_b1_ = register_module("hyper_b1", torch::nn::Linear(s, e));
-  value_ = register_module("value", torch::nn::Sequential(torch::nn::Linear(s, e), torch::nn::ReLU(),
-                                                          torch::nn::Linear(e, 1)));
+  value_ = register_module(
+      "value",
+      torch::nn::Sequential(torch::nn::Linear(s, e), torch::nn::ReLU(), torch::nn::Linear(e, 1)));
 }
 
 torch::Tensor QmixImpl::Mix(const torch::Tensor& q, const torch::Tensor& state) {

@@ -18,11 +18,12 @@ class MixerImpl : public torch::nn::Module {
 };
 
 struct QmixConfig {
-  int num_agents = 0;       // n >= 1
-  int state_dim = 0;        // S >= 1
-  int embed = 64;           // mixing width
-  int hyper_hidden = 64;    // hidden width of the two-layer hypernetworks
-  int hypernet_layers = 2;  // 2: QMIX of COMIX (paper section 4.3); 1: the single-layer variant of FACMAC
+  int num_agents = 0;     // n >= 1
+  int state_dim = 0;      // S >= 1
+  int embed = 64;         // mixing width
+  int hyper_hidden = 64;  // hidden width of the two-layer hypernetworks
+  int hypernet_layers =
+      2;  // 2: QMIX of COMIX (paper section 4.3); 1: the single-layer variant of FACMAC
   void Validate() const;
 };
 

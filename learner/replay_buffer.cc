@@ -17,9 +17,9 @@ void ForEachField(EpisodeBatch& b, Fn fn) {
   }
 }
 
-constexpr const char* kFieldNames[] = {"state",   "entity_pos", "entity_vel", "own_vel",
-                                       "own_pos", "flat",       "actions",    "reward",
-                                       "terminal", "filled",    "version"};
+constexpr const char* kFieldNames[] = {"state",    "entity_pos", "entity_vel", "own_vel",
+                                       "own_pos",  "flat",       "actions",    "reward",
+                                       "terminal", "filled",     "version"};
 
 void Check(bool ok, const std::string& what, int64_t got) {
   if (!ok) throw std::invalid_argument(what + ", got " + std::to_string(got));
@@ -96,11 +96,13 @@ void ReplayBuffer::Add(const EpisodeBatch& episode) {
 
 EpisodeBatch ReplayBuffer::Sample(int batch) {
   if (batch < 1 || batch > size_) {
-    throw std::invalid_argument("ReplayBuffer::Sample batch must be in [1, " + std::to_string(size_) +
-                                "] (episodes stored), got " + std::to_string(batch));
+    throw std::invalid_argument("ReplayBuffer::Sample batch must be in [1, " +
+                                std::to_string(size_) + "] (episodes stored), got " +
+                                std::to_string(batch));
   }
   const torch::Tensor idx =
-      torch::randperm(size_, generator_, torch::TensorOptions().dtype(torch::kInt64)).narrow(0, 0, batch);
+      torch::randperm(size_, generator_, torch::TensorOptions().dtype(torch::kInt64))
+          .narrow(0, 0, batch);
   EpisodeBatch out = data_;
   ForEachField(out, [&](torch::Tensor& t) { t = t.index_select(0, idx); });
   return out;

@@ -23,8 +23,8 @@ policy::PolicyFactory MakePolicyFactory(const RunConfig& config, const PolicyLay
 
 // The configured algorithm (learner.algorithm), torch's generator seeded from config.seed first:
 // the in-process trainer and the DDS learner start from the same weights.
-std::unique_ptr<learner::Algorithm> MakeAlgorithm(const RunConfig& config, const PolicyLayout& layout,
-                                                  const sim::Env& env);
+std::unique_ptr<learner::Algorithm> MakeAlgorithm(const RunConfig& config,
+                                                  const PolicyLayout& layout, const sim::Env& env);
 
 // The replay layout of a task.
 learner::EpisodeSpec EpisodeSpecOf(const sim::Env& env);

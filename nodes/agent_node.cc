@@ -61,10 +61,12 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
 
 bool AgentNode::Install(uint64_t version, const std::vector<uint8_t>& blob) {
   try {
-    policy::LoadWeights(spare_->module(), architecture_, blob);  // verifies everything before writing
+    policy::LoadWeights(spare_->module(), architecture_,
+                        blob);  // verifies everything before writing
   } catch (const policy::WeightsError& e) {
     assembler_.Reject(e.what());
-    NodeLog(Topics::Agent(options_.agent), "rejected weights v%llu: %s", static_cast<unsigned long long>(version), e.what());
+    NodeLog(Topics::Agent(options_.agent), "rejected weights v%llu: %s",
+            static_cast<unsigned long long>(version), e.what());
     return false;
   }
   std::swap(net_, spare_);  // between steps: the next observation sees the new network whole
@@ -82,7 +84,8 @@ void AgentNode::TakeWeights() {
   weights_.Take([&](const msg::PolicyWeights& m) {
     ++received_;
     ++chunks_received_;
-    if (auto done = assembler_.Add(m, latest ? latest->version : version_)) latest = std::move(done);
+    if (auto done = assembler_.Add(m, latest ? latest->version : version_))
+      latest = std::move(done);
   });
   if (assembler_.rejected() > rejected_before && !assembler_.last_error().empty()) {
     NodeLog(Topics::Agent(options_.agent), "rejected weights: %s", assembler_.last_error().c_str());
@@ -93,7 +96,8 @@ void AgentNode::TakeWeights() {
   }
   if (!actions_) {
     actions_.emplace(participant_, topics_.Action(options_.agent), dds::Profile::kLockstep);
-    NodeLog(Topics::Agent(options_.agent), "ready with weights v%llu", static_cast<unsigned long long>(*version_));
+    NodeLog(Topics::Agent(options_.agent), "ready with weights v%llu",
+            static_cast<unsigned long long>(*version_));
   }
   status_.SetState("ready");
   UpdateStatus();
@@ -111,14 +115,16 @@ void AgentNode::Act(const msg::Observation& o) {
   if (o.agent != static_cast<uint32_t>(options_.agent) || o.others._length != e || !flat_ok ||
       !pos_ok || !finite) {
     ++rejected_;
-    NodeLog(Topics::Agent(options_.agent), "rejected an observation (agent %u, %u entities, %u flat values)", o.agent,
-        o.others._length, o.flat._length);
+    NodeLog(Topics::Agent(options_.agent),
+            "rejected an observation (agent %u, %u entities, %u flat values)", o.agent,
+            o.others._length, o.flat._length);
     UpdateStatus();
     return;
   }
   obs_.own_vel = sim::Vec2(o.own_velocity[0], o.own_velocity[1]);
-  obs_.own_pos = o.own_position._length == 2 ? sim::Vec2(o.own_position._buffer[0], o.own_position._buffer[1])
-                                             : sim::Vec2::Zero();
+  obs_.own_pos = o.own_position._length == 2
+                     ? sim::Vec2(o.own_position._buffer[0], o.own_position._buffer[1])
+                     : sim::Vec2::Zero();
   obs_.others.resize(e);
   for (size_t j = 0; j < e; ++j) {
     const msg::ObservedEntity& x = o.others._buffer[j];
@@ -175,8 +181,9 @@ void AgentNode::UpdateStatus() {
 }
 
 void AgentNode::Run() {
-  NodeLog(Topics::Agent(options_.agent), "%s on %s; %s", architecture_.c_str(), topics_.Observation(options_.agent).c_str(),
-      version_ ? "model file loaded" : "waiting for weights");
+  NodeLog(Topics::Agent(options_.agent), "%s on %s; %s", architecture_.c_str(),
+          topics_.Observation(options_.agent).c_str(),
+          version_ ? "model file loaded" : "waiting for weights");
   double last_log = MonotonicSeconds();
   while (!StopRequested()) {
     waitset_.Wait(std::chrono::milliseconds(100));
@@ -185,16 +192,19 @@ void AgentNode::Run() {
     status_.Tick();
     if (!version_ && MonotonicSeconds() - last_log > 10.0) {  // say what is missing
       const std::string pending = assembler_.Pending();
-      NodeLog(Topics::Agent(options_.agent), "still waiting for weights on %s (%llu chunks received%s%s)",
+      NodeLog(Topics::Agent(options_.agent),
+              "still waiting for weights on %s (%llu chunks received%s%s)",
               topics_.Weights().c_str(), static_cast<unsigned long long>(chunks_received_),
               pending.empty() ? "" : "; incomplete ", pending.c_str());
       last_log = MonotonicSeconds();
     }
   }
   status_.SetState("stopping");
-  NodeLog(Topics::Agent(options_.agent), "stopped: %llu actions, weights v%llu, %llu messages rejected, %.3f ms per action",
-      static_cast<unsigned long long>(acted_), static_cast<unsigned long long>(version_.value_or(0)),
-      static_cast<unsigned long long>(rejected()), acted_ ? 1e3 * act_seconds_ / acted_ : 0.0);
+  NodeLog(Topics::Agent(options_.agent),
+          "stopped: %llu actions, weights v%llu, %llu messages rejected, %.3f ms per action",
+          static_cast<unsigned long long>(acted_),
+          static_cast<unsigned long long>(version_.value_or(0)),
+          static_cast<unsigned long long>(rejected()), acted_ ? 1e3 * act_seconds_ / acted_ : 0.0);
 }
 
 }  // namespace rdh::nodes

@@ -12,8 +12,8 @@
 #include "nodes/policy_input.h"
 #include "nodes/run_config.h"
 #include "nodes/runtime.h"
-#include "policy/cem.h"
 #include "policy/agent_policy.h"
+#include "policy/cem.h"
 
 namespace rdh::nodes {
 
@@ -57,7 +57,7 @@ class AgentNode {
   std::vector<float> flat_;
   uint64_t received_ = 0, rejected_ = 0, acted_ = 0;
   uint64_t chunks_received_ = 0;  // weights samples, for the log while waiting
-  double act_seconds_ = 0;  // observation in -> action out, summed
+  double act_seconds_ = 0;        // observation in -> action out, summed
 };
 
 }  // namespace rdh::nodes

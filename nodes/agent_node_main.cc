@@ -11,8 +11,11 @@ int main(int argc, char** argv) {
   rdh::nodes::AddRunOptions(app, args, /*run_folder=*/false);
   rdh::nodes::AgentNodeOptions options;
   std::string model;
-  app.add_option("--agent", options.agent, "agent index (0-based)")->required()->check(CLI::NonNegativeNumber);
-  app.add_option("--model", model, "act with this model file (model.rdhw) instead of the learner's weights");
+  app.add_option("--agent", options.agent, "agent index (0-based)")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--model", model,
+                 "act with this model file (model.rdhw) instead of the learner's weights");
   rdh::nodes::AddVerboseFlag(app);
   RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {

@@ -48,8 +48,10 @@ void LoadCheckpointFile(const std::filesystem::path& path,
                         const std::function<void(torch::serialize::InputArchive&)>& load) {
   const std::string name = path.string();
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw RunFolderError(name + ": no checkpoint to resume from");
-  if (!std::filesystem::is_regular_file(path, ec)) throw RunFolderError(name + ": is not a regular file");
+  if (!std::filesystem::exists(path, ec))
+    throw RunFolderError(name + ": no checkpoint to resume from");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw RunFolderError(name + ": is not a regular file");
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(name);
@@ -93,10 +95,12 @@ std::vector<uint8_t> ReadModelFile(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw RunFolderError(name + ": no such model file");
-  if (!std::filesystem::is_regular_file(path, ec)) throw RunFolderError(name + ": is not a regular file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw RunFolderError(name + ": is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RunFolderError(name + ": cannot be read");
-  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
 }
 
 void LoadModel(const std::filesystem::path& path, policy::AgentPolicy& policy) {

@@ -20,7 +20,8 @@ std::string DefaultRunDir(const std::string& config_path, uint64_t seed) {
 
 void AddRunOptions(CLI::App& app, RunArgs& a, bool run_folder) {
   app.add_option("--config", a.config, "YAML preset, e.g. config/cn3.yaml");
-  app.add_option("--seed", a.seed, "master seed (overrides the preset's)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", a.seed, "master seed (overrides the preset's)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--set", a.overrides, "override a config value, key=value (repeatable)");
   if (run_folder) {
     app.add_option("--out", a.out, "run folder (default runs/<preset>-s<seed>-<time>)");
@@ -34,7 +35,9 @@ RunConfig ResolveRun(RunArgs& a) {
   }
   if (!a.resume.empty()) {
     if (!a.config.empty() || !a.out.empty() || a.seed >= 0) {
-      throw ConfigError("--resume takes the run's own config.yaml: drop --config, --out and --seed (use --set to change a value)");
+      throw ConfigError(
+          "--resume takes the run's own config.yaml: drop --config, --out and --seed (use --set to "
+          "change a value)");
     }
     RequireDirectory(a.resume, "--resume");
     const std::filesystem::path config = std::filesystem::path(a.resume) / "config.yaml";

@@ -2,7 +2,6 @@
 // The command-line options every process shares: --config PRESET, --seed N, --set key=value, and
 // for the processes that own a run folder --out DIR / --resume DIR.
 #include <CLI/CLI.hpp>
-
 #include <string>
 #include <vector>
 

@@ -103,7 +103,8 @@ Qos::~Qos() { dds_delete_qos(qos_); }
 
 Participant::Participant(const std::string& name, uint32_t domain, const std::string& enclave)
     : name_(name) {
-  const std::optional<Enclave> secure = EnclaveFromEnvironment(enclave.empty() ? "/rdh/" + name : enclave);
+  const std::optional<Enclave> secure =
+      EnclaveFromEnvironment(enclave.empty() ? "/rdh/" + name : enclave);
   if (secure) CheckEnclave(*secure);
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, name.c_str());
@@ -111,9 +112,10 @@ Participant::Participant(const std::string& name, uint32_t domain, const std::st
   handle_ = dds_create_participant(domain, qos, nullptr);
   dds_delete_qos(qos);
   if (handle_ < 0 && secure) {
-    throw DdsError("DDS: create participant '" + name + "' with DDS Security (enclave " + secure->name +
-                   ", " + secure->dir + "): " + dds_strretcode(handle_) +
-                   "; Cyclone's reason is above (are the security plugins installed: libddsc0debian?)");
+    throw DdsError(
+        "DDS: create participant '" + name + "' with DDS Security (enclave " + secure->name + ", " +
+        secure->dir + "): " + dds_strretcode(handle_) +
+        "; Cyclone's reason is above (are the security plugins installed: libddsc0debian?)");
   }
   Check(handle_, "create participant '" + name + "' on domain " + std::to_string(domain) +
                      " (is CYCLONEDDS_URI a valid config file?)");
@@ -135,13 +137,16 @@ void Participant::WriteFailed(const std::string& topic, dds_return_t rc) {
 }
 
 dds_entity_t Participant::Topic(const dds_topic_descriptor_t* type, const std::string& name) {
-  return Check(dds_create_topic(handle_, type, name.c_str(), nullptr, nullptr), "create topic " + name);
+  return Check(dds_create_topic(handle_, type, name.c_str(), nullptr, nullptr),
+               "create topic " + name);
 }
 
-WaitSet::WaitSet(Participant& p) : handle_(Check(dds_create_waitset(p.handle()), "create waitset")) {}
+WaitSet::WaitSet(Participant& p)
+    : handle_(Check(dds_create_waitset(p.handle()), "create waitset")) {}
 
 void WaitSet::Attach(dds_entity_t reader) {
-  const dds_entity_t cond = Check(dds_create_readcondition(reader, DDS_ANY_STATE), "read condition");
+  const dds_entity_t cond =
+      Check(dds_create_readcondition(reader, DDS_ANY_STATE), "read condition");
   Check(dds_waitset_attach(handle_, cond, cond), "waitset attach");
 }
 

@@ -26,7 +26,8 @@ class DdsError : public std::runtime_error {
 // Throws DdsError naming `what` when `rc` is a negative DDS return code; returns `rc` otherwise.
 dds_entity_t Check(dds_entity_t rc, const std::string& what);
 
-// ROS 2's mapping of a topic in a namespace: ("", "agent_0/observation") -> "rt/agent_0/observation",
+// ROS 2's mapping of a topic in a namespace: ("", "agent_0/observation") ->
+// "rt/agent_0/observation",
 // ("exp1", "world/state") -> "rt/exp1/world/state". Throws on characters Cyclone rejects.
 std::string TopicName(const std::string& ns, const std::string& relative);
 
@@ -35,15 +36,15 @@ uint32_t DomainFromEnvironment();
 
 // The QoS of each stream (README "Topics and QoS" explains each choice).
 enum class Profile {
-  kLockstep,    // observations, actions: reliable, keep-last 8, volatile, liveliness 1 s
-  kLossless,    // transitions, evaluations: reliable, keep-all (the writer blocks, never drops)
-  kLatched,     // status: reliable, transient-local, keep-last 1
-  kWeights,     // weights chunks: reliable, transient-local, keep-last kWeightsHistory (keyless,
-                // as ROS 2 messages are: the history holds every chunk of the newest blob)
-  kSensorData,  // world state, episode summaries: best effort, keep-last 5 (ROS 2 sensor data)
-  kRos2Default, // what a ROS 2 node uses unless told otherwise: reliable, keep-last 10, volatile,
-                // infinite liveliness lease (for tools and tests that act as a ROS 2 peer)
-  kRos2Latched, // the same, transient-local (a ROS 2 subscription to a latched topic)
+  kLockstep,     // observations, actions: reliable, keep-last 8, volatile, liveliness 1 s
+  kLossless,     // transitions, evaluations: reliable, keep-all (the writer blocks, never drops)
+  kLatched,      // status: reliable, transient-local, keep-last 1
+  kWeights,      // weights chunks: reliable, transient-local, keep-last kWeightsHistory (keyless,
+                 // as ROS 2 messages are: the history holds every chunk of the newest blob)
+  kSensorData,   // world state, episode summaries: best effort, keep-last 5 (ROS 2 sensor data)
+  kRos2Default,  // what a ROS 2 node uses unless told otherwise: reliable, keep-last 10, volatile,
+                 // infinite liveliness lease (for tools and tests that act as a ROS 2 peer)
+  kRos2Latched,  // the same, transient-local (a ROS 2 subscription to a latched topic)
 };
 // Chunks of one weights blob the weights topic's history holds: blobs up to 16 x 512 KiB.
 inline constexpr int32_t kWeightsHistory = 16;
@@ -100,9 +101,9 @@ class Writer {
   Writer(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0)
       : participant_(&p) {
     const Qos qos(profile, Endpoint::kWriter, depth);
-    handle_ = Check(dds_create_writer(p.handle(), p.Topic(MsgType<T>::descriptor(), topic),
-                                      qos.get(), nullptr),
-                    "create writer " + topic);
+    handle_ = Check(
+        dds_create_writer(p.handle(), p.Topic(MsgType<T>::descriptor(), topic), qos.get(), nullptr),
+        "create writer " + topic);
     topic_ = topic;
   }
   // Writes a sample. A reliable write blocks while a matched reader holds the writer's history
@@ -140,9 +141,9 @@ class Reader {
   Reader() = default;
   Reader(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0) {
     const Qos qos(profile, Endpoint::kReader, depth);
-    handle_ = Check(dds_create_reader(p.handle(), p.Topic(MsgType<T>::descriptor(), topic),
-                                      qos.get(), nullptr),
-                    "create reader " + topic);
+    handle_ = Check(
+        dds_create_reader(p.handle(), p.Topic(MsgType<T>::descriptor(), topic), qos.get(), nullptr),
+        "create reader " + topic);
     topic_ = topic;
   }
   // Takes every available sample, calling `f` on each valid one (the sample is a loan: copy what

@@ -32,7 +32,9 @@ constexpr const char* kPermissions = "permissions.p7s";
 template <auto Free>
 struct Deleter {
   template <typename T>
-  void operator()(T* p) const { Free(p); }
+  void operator()(T* p) const {
+    Free(p);
+  }
 };
 using Bio = std::unique_ptr<BIO, Deleter<BIO_free_all>>;
 using Cert = std::unique_ptr<X509, Deleter<X509_free>>;
@@ -118,7 +120,8 @@ std::vector<std::string> NameParts(const std::string& name) {
 
 // Verifies an S/MIME-signed document (governance, permissions) against the permissions CA;
 // returns the signed text.
-std::string VerifySigned(const std::string& file, X509* permissions_ca, const std::string& ca_file) {
+std::string VerifySigned(const std::string& file, X509* permissions_ca,
+                         const std::string& ca_file) {
   Bio bio = Open(file);
   BIO* content = nullptr;
   Pkcs7 p7(SMIME_read_PKCS7(bio.get(), &content));
@@ -150,8 +153,9 @@ std::optional<Enclave> EnclaveFromEnvironment(const std::string& default_enclave
   }
   const char* keystore = std::getenv("ROS_SECURITY_KEYSTORE");
   if (!keystore || !*keystore) {
-    throw InputError("ROS_SECURITY_ENABLE=true but ROS_SECURITY_KEYSTORE is not set (a keystore "
-                     "from launch_scripts/keystore.sh)");
+    throw InputError(
+        "ROS_SECURITY_ENABLE=true but ROS_SECURITY_KEYSTORE is not set (a keystore "
+        "from launch_scripts/keystore.sh)");
   }
   const char* override_env = std::getenv("ROS_SECURITY_ENCLAVE_OVERRIDE");
   Enclave e;
@@ -164,8 +168,10 @@ std::optional<Enclave> EnclaveFromEnvironment(const std::string& default_enclave
   e.dir = dir.string();
   if (!fs::is_directory(dir, ec)) {
     if (strategy == "Permissive") {
-      std::fprintf(stderr, "warning: DDS Security: no enclave %s in keystore %s; running WITHOUT "
-                   "security (ROS_SECURITY_STRATEGY=Permissive)\n", e.name.c_str(), keystore);
+      std::fprintf(stderr,
+                   "warning: DDS Security: no enclave %s in keystore %s; running WITHOUT "
+                   "security (ROS_SECURITY_STRATEGY=Permissive)\n",
+                   e.name.c_str(), keystore);
       return std::nullopt;
     }
     throw InputError("DDS Security: enclave " + e.name + " not found: " + e.dir +
@@ -176,10 +182,12 @@ std::optional<Enclave> EnclaveFromEnvironment(const std::string& default_enclave
 }
 
 void CheckEnclave(const Enclave& enclave) {
-  for (const char* f : {kIdentityCa, kCertificate, kPrivateKey, kPermissionsCa, kGovernance, kPermissions}) {
+  for (const char* f :
+       {kIdentityCa, kCertificate, kPrivateKey, kPermissionsCa, kGovernance, kPermissions}) {
     if (!fs::is_regular_file(enclave.File(f))) Refuse(enclave.File(f), "missing");
   }
-  const std::string identity_ca_file = enclave.File(kIdentityCa), cert_file = enclave.File(kCertificate);
+  const std::string identity_ca_file = enclave.File(kIdentityCa),
+                    cert_file = enclave.File(kCertificate);
   const Cert identity_ca = ReadCert(identity_ca_file);
   CheckValidity(identity_ca.get(), identity_ca_file);
   const Cert cert = ReadCert(cert_file);
@@ -207,7 +215,8 @@ void CheckEnclave(const Enclave& enclave) {
   CheckValidity(permissions_ca.get(), permissions_ca_file);
   VerifySigned(enclave.File(kGovernance), permissions_ca.get(), permissions_ca_file);
   const std::string permissions_file = enclave.File(kPermissions);
-  const std::string permissions = VerifySigned(permissions_file, permissions_ca.get(), permissions_ca_file);
+  const std::string permissions =
+      VerifySigned(permissions_file, permissions_ca.get(), permissions_ca_file);
   const std::string subject = Subject(cert.get());
   bool granted = false;
   std::string granted_to;
@@ -221,7 +230,8 @@ void CheckEnclave(const Enclave& enclave) {
     granted_to += (granted_to.empty() ? "'" : ", '") + name + "'";
   }
   if (!granted) {
-    Refuse(permissions_file, "grants " + (granted_to.empty() ? std::string("no subject") : granted_to) +
+    Refuse(permissions_file, "grants " +
+                                 (granted_to.empty() ? std::string("no subject") : granted_to) +
                                  ", not " + cert_file + "'s subject '" + subject + "'");
   }
 }

@@ -9,9 +9,9 @@
 //                                     representation over 36 turns of each of 20 observations,
 //                                     against its spread between them -> RUN/latent.tsv and
 //                                     RUN/latent_pca.dat (the points on two principal components)
-#include <CLI/CLI.hpp>
 #include <torch/torch.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 
@@ -38,25 +38,31 @@ std::string PresetPath(const std::string& task) {
 
 int main(int argc, char** argv) {
   rdh::policy::KeepTensorMemoryInProcess();
-  CLI::App app{"Test a trained run: rotation generalisation (default), or zero-shot transfer to "
-               "another task or team size (--task / --set)."};
+  CLI::App app{
+      "Test a trained run: rotation generalisation (default), or zero-shot transfer to "
+      "another task or team size (--task / --set)."};
   std::string run, task, out;
   std::vector<std::string> overrides;
   int episodes = 50;
   bool latent = false;
   rdh::nodes::LatentOptions latent_options;
-  app.add_option("run", run, "run folder (config.yaml and model.rdhw)")->required()->check(CLI::ExistingDirectory);
+  app.add_option("run", run, "run folder (config.yaml and model.rdhw)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   app.add_option("--episodes", episodes, "episodes per condition")->check(CLI::PositiveNumber);
-  app.add_option("--task", task, "transfer: the target task's preset (name like cn5, or a file); "
-                                 "its sim section replaces the run's");
-  app.add_option("--set", overrides, "transfer: override a value of the target, key=value (repeatable)");
+  app.add_option("--task", task,
+                 "transfer: the target task's preset (name like cn5, or a file); "
+                 "its sim section replaces the run's");
+  app.add_option("--set", overrides,
+                 "transfer: override a value of the target, key=value (repeatable)");
   app.add_flag("--latent", latent, "latent compactness instead of the rotation test");
   app.add_option("--observations", latent_options.observations, "latent: observations")
       ->check(CLI::Range(2, 100000));
   app.add_option("--angles", latent_options.angles, "latent: turns per observation")
       ->check(CLI::Range(2, 3600));
-  app.add_option("--out", out, "table file (default RUN/rotation.tsv or RUN/transfer_<task>.tsv; "
-                               "'-' = print only)");
+  app.add_option("--out", out,
+                 "table file (default RUN/rotation.tsv or RUN/transfer_<task>.tsv; "
+                 "'-' = print only)");
   rdh::nodes::AddVerboseFlag(app);
   RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {
@@ -70,10 +76,12 @@ int main(int argc, char** argv) {
         throw rdh::nodes::ConfigError("--latent runs on the run's own task: drop --task and --set");
       }
       auto policy = rdh::nodes::LoadRunPolicy(config, dir / "model.rdhw");
-      const rdh::nodes::LatentResult r = rdh::nodes::LatentCompactness(config, *policy, latent_options);
+      const rdh::nodes::LatentResult r =
+          rdh::nodes::LatentCompactness(config, *policy, latent_options);
       table = rdh::nodes::LatentTable(r);
       path = dir / "latent.tsv";
-      if (out != "-") rdh::nodes::WriteFileAtomically(dir / "latent_pca.dat", rdh::nodes::LatentPoints(r));
+      if (out != "-")
+        rdh::nodes::WriteFileAtomically(dir / "latent_pca.dat", rdh::nodes::LatentPoints(r));
     } else if (task.empty() && overrides.empty()) {
       auto policy = rdh::nodes::LoadRunPolicy(config, dir / "model.rdhw");
       table = rdh::nodes::RotationTable(rdh::nodes::EvaluateRotations(config, *policy, episodes));

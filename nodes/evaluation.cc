@@ -9,8 +9,8 @@
 
 #include "nodes/agent_factory.h"
 #include "nodes/checkpoint.h"
-#include "policy/weights.h"
 #include "nodes/yaml_section.h"
+#include "policy/weights.h"
 
 namespace rdh::nodes {
 
@@ -113,15 +113,18 @@ std::shared_ptr<policy::AgentPolicy> LoadTransferPolicy(const RunConfig& run,
                                                         bool untrained) {
   if (run.learner.actor_critic_algorithm() || run.policy.network == NetworkKind::kMlp) {
     throw ConfigError(
-        "a " + std::string(run.learner.actor_critic_algorithm() ? "deterministic actor" : "mlp utility") +
+        "a " +
+        std::string(run.learner.actor_critic_algorithm() ? "deterministic actor" : "mlp utility") +
         " cannot act in another task: it reads the flat observation, whose size the team size "
-        "sets; RDHNet and HPN weights are per entity class and transfer (policy.network rdhnet or hpn)");
+        "sets; RDHNet and HPN weights are per entity class and transfer (policy.network rdhnet or "
+        "hpn)");
   }
   const PolicyLayout from = MakePolicyLayout(sim::Env(run.env));
   const PolicyLayout to = MakePolicyLayout(sim::Env(target.env));
   auto kinds = [](const PolicyLayout& l) {
     std::string s;
-    for (const sim::EntityKind k : l.class_kinds) s += (s.empty() ? "" : ", ") + std::string(sim::EntityKindName(k));
+    for (const sim::EntityKind k : l.class_kinds)
+      s += (s.empty() ? "" : ", ") + std::string(sim::EntityKindName(k));
     return "{" + s + "}";
   };
   if (from.class_kinds != to.class_kinds) {
@@ -159,7 +162,8 @@ std::string RotationTable(const std::vector<ConditionResult>& results) {
   for (const ConditionResult& r : results) {
     double change = 0;
     const auto& base = results.front().returns;
-    for (size_t k = 0; k < r.returns.size() && k < base.size(); ++k) change += r.returns[k] - base[k];
+    for (size_t k = 0; k < r.returns.size() && k < base.size(); ++k)
+      change += r.returns[k] - base[k];
     if (!r.returns.empty()) change /= static_cast<double>(r.returns.size());
     char line[256];
     std::snprintf(line, sizeof line, "%s\t%zu\t%.4f\t%.4f\t%.4f\n", r.condition.name.c_str(),

@@ -54,8 +54,9 @@ LatentResult LatentCompactness(const RunConfig& config, policy::AgentPolicy& pol
                                const LatentOptions& o) {
   policy::UtilityNet* utility = policy.utility();
   if (!utility) {
-    throw ConfigError("latent compactness needs a utility network (rdhnet, hpn or mlp); a "
-                      "deterministic actor has no action-independent representation");
+    throw ConfigError(
+        "latent compactness needs a utility network (rdhnet, hpn or mlp); a "
+        "deterministic actor has no action-independent representation");
   }
   if (o.observations < 2 || o.angles < 2) {
     throw std::invalid_argument("LatentOptions.observations and angles must be >= 2");
@@ -97,7 +98,8 @@ LatentResult LatentCompactness(const RunConfig& config, policy::AgentPolicy& pol
   }
   for (int k = 0; k < o.angles; ++k) {
     Eigen::MatrixXd same_angle(o.observations, r.dims);
-    for (int n = 0; n < o.observations; ++n) same_angle.row(n) = x.row(static_cast<Eigen::Index>(n) * o.angles + k);
+    for (int n = 0; n < o.observations; ++n)
+      same_angle.row(n) = x.row(static_cast<Eigen::Index>(n) * o.angles + k);
     const Eigen::RowVectorXd mean = same_angle.colwise().mean();
     r.between += (same_angle.rowwise() - mean).rowwise().squaredNorm().mean();
   }
@@ -112,15 +114,18 @@ LatentResult LatentCompactness(const RunConfig& config, policy::AgentPolicy& pol
   const Eigen::MatrixXd proj = centred * top;
   for (Eigen::Index p = 0; p < proj.rows(); ++p) {
     const double pc1 = proj(p, proj.cols() - 1), pc2 = proj.cols() > 1 ? proj(p, 0) : 0.0;
-    r.pca.push_back({static_cast<double>(p / o.angles), static_cast<double>(p % o.angles), pc1, pc2});
+    r.pca.push_back(
+        {static_cast<double>(p / o.angles), static_cast<double>(p % o.angles), pc1, pc2});
   }
   return r;
 }
 
 std::string LatentTable(const LatentResult& r) {
   char line[256];
-  std::snprintf(line, sizeof line, "observations\tangles\tdims\twithin\tbetween\tratio\n%d\t%d\t%d\t%.6g\t%.6g\t%.6g\n",
-                r.observations, r.angles, r.dims, r.within, r.between, r.ratio);
+  std::snprintf(
+      line, sizeof line,
+      "observations\tangles\tdims\twithin\tbetween\tratio\n%d\t%d\t%d\t%.6g\t%.6g\t%.6g\n",
+      r.observations, r.angles, r.dims, r.within, r.between, r.ratio);
   return line;
 }
 
@@ -129,7 +134,8 @@ std::string LatentPoints(const LatentResult& r) {
   s << "# observation angle pc1 pc2\n";
   char line[128];
   for (const auto& p : r.pca) {
-    std::snprintf(line, sizeof line, "%d %d %.6g %.6g\n", static_cast<int>(p[0]), static_cast<int>(p[1]), p[2], p[3]);
+    std::snprintf(line, sizeof line, "%d %d %.6g %.6g\n", static_cast<int>(p[0]),
+                  static_cast<int>(p[1]), p[2], p[3]);
     s << line;
   }
   return s.str();

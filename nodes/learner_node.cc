@@ -29,7 +29,8 @@ void CopyInto(const torch::Tensor& dst, const dds_sequence_float& src) {
 int32_t WeightsChunks(learner::Algorithm& algorithm) {
   const policy::AgentPolicy& p = algorithm.policy();
   const size_t bytes = policy::SaveWeights(p.module(), p.Architecture()).size();
-  return static_cast<int32_t>(std::max<size_t>(1, (bytes + kWeightsChunkBytes - 1) / kWeightsChunkBytes));
+  return static_cast<int32_t>(
+      std::max<size_t>(1, (bytes + kWeightsChunkBytes - 1) / kWeightsChunkBytes));
 }
 
 }  // namespace
@@ -47,8 +48,7 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
       transitions_(participant_, topics_.Transitions(), dds::Profile::kLossless),
       evaluations_(participant_, topics_.Evaluation(), dds::Profile::kLossless),
       sim_status_(participant_, topics_.Status("sim"), dds::Profile::kLatched),
-      weights_(participant_, topics_.Weights(), dds::Profile::kWeights,
-               WeightsChunks(*algorithm_)),
+      weights_(participant_, topics_.Weights(), dds::Profile::kWeights, WeightsChunks(*algorithm_)),
       waitset_(participant_),
       status_(participant_, topics_, "learner"),
       progress_(0, config.learner.t_max) {
@@ -74,10 +74,12 @@ bool LearnerNode::Valid(const msg::Transition& m, std::string* why) const {
   };
   if (m.step > static_cast<uint32_t>(spec_.episode_limit) ||
       m.last != (m.step == static_cast<uint32_t>(spec_.episode_limit))) {
-    *why = "step " + std::to_string(m.step) + (m.last ? " marked last" : "") + " outside the episode";
+    *why =
+        "step " + std::to_string(m.step) + (m.last ? " marked last" : "") + " outside the episode";
     return false;
   }
-  if (!size_is(m.state, spec_.state_dim, "state") || !size_is(m.entity_pos, n * e * 2, "entity_pos") ||
+  if (!size_is(m.state, spec_.state_dim, "state") ||
+      !size_is(m.entity_pos, n * e * 2, "entity_pos") ||
       !size_is(m.entity_vel, n * e * 2, "entity_vel") || !size_is(m.own_vel, n * 2, "own_vel") ||
       !size_is(m.own_pos, n * 2, "own_pos") || !size_is(m.flat, n * spec_.flat_dim, "flat")) {
     return false;
@@ -86,8 +88,8 @@ bool LearnerNode::Valid(const msg::Transition& m, std::string* why) const {
                   !size_is(m.versions, n, "versions") || !size_is(m.missed, n, "missed"))) {
     return false;
   }
-  for (const dds_sequence_float* s : {&m.state, &m.entity_pos, &m.entity_vel, &m.own_vel, &m.own_pos,
-                                      &m.flat, &m.actions}) {
+  for (const dds_sequence_float* s :
+       {&m.state, &m.entity_pos, &m.entity_vel, &m.own_vel, &m.own_pos, &m.flat, &m.actions}) {
     if (!AllFinite(*s)) {
       *why = "a non-finite value";
       return false;
@@ -103,7 +105,8 @@ bool LearnerNode::Valid(const msg::Transition& m, std::string* why) const {
 void LearnerNode::Store(const msg::Transition& m) {
   auto it = partial_.find(m.episode);
   if (it == partial_.end()) {
-    Partial p{learner::EpisodeBatch::Zeros(spec_, 1), std::vector<bool>(spec_.episode_limit + 1), 0};
+    Partial p{learner::EpisodeBatch::Zeros(spec_, 1), std::vector<bool>(spec_.episode_limit + 1),
+              0};
     it = partial_.emplace(m.episode, std::move(p)).first;
   }
   Partial& p = it->second;
@@ -145,7 +148,8 @@ void LearnerNode::TakeTransitions() {
     std::string why;
     if (!Valid(m, &why)) {
       ++rejected_;
-      NodeLog("learner", "rejected a transition (episode %u step %u): %s", m.episode, m.step, why.c_str());
+      NodeLog("learner", "rejected a transition (episode %u step %u): %s", m.episode, m.step,
+              why.c_str());
       return;
     }
     Store(m);
@@ -159,7 +163,7 @@ void LearnerNode::TakeTransitions() {
       if (it->first + 2 < newest) {
         ++dropped_;
         NodeLog("learner", "dropped episode %u: %d of %d slots arrived", it->first, it->second.have,
-            spec_.episode_limit + 1);
+                spec_.episode_limit + 1);
         it = partial_.erase(it);
       } else {
         ++it;
@@ -200,8 +204,9 @@ void LearnerNode::Publish() {
 void LearnerNode::TakeEvaluations() {
   evaluations_.Take([&](const msg::Evaluation& m) {
     const double now = MonotonicSeconds();
-    const LogRow row = rows_.Take(static_cast<int64_t>(m.env_steps), static_cast<int64_t>(m.episodes),
-                                  m.mean, m.std, now, wall_offset_ + now - start_);
+    const LogRow row =
+        rows_.Take(static_cast<int64_t>(m.env_steps), static_cast<int64_t>(m.episodes), m.mean,
+                   m.std, now, wall_offset_ + now - start_);
     folder_.Append(row);
     progress_.Row(row);
   });
@@ -245,12 +250,15 @@ void LearnerNode::Finish() {
   SaveCheckpoint();
   WriteModel(folder_.model(), algorithm_->policy());
   progress_.Done();
-  NodeLog("learner", "%s at %lld env steps: %llu transitions, %lld gradient steps, %llu weight versions published, "
-      "%llu rejected, %llu episodes dropped",
-      StopRequested() ? "stopped" : "done", static_cast<long long>(env_steps_),
-      static_cast<unsigned long long>(slots_), static_cast<long long>(algorithm_->gradient_steps()),
-      static_cast<unsigned long long>(published_), static_cast<unsigned long long>(rejected_),
-      static_cast<unsigned long long>(dropped_));
+  NodeLog("learner",
+          "%s at %lld env steps: %llu transitions, %lld gradient steps, %llu weight versions "
+          "published, "
+          "%llu rejected, %llu episodes dropped",
+          StopRequested() ? "stopped" : "done", static_cast<long long>(env_steps_),
+          static_cast<unsigned long long>(slots_),
+          static_cast<long long>(algorithm_->gradient_steps()),
+          static_cast<unsigned long long>(published_), static_cast<unsigned long long>(rejected_),
+          static_cast<unsigned long long>(dropped_));
   UpdateStatus();
   status_.SetState(StopRequested() ? "stopping" : "done");
 }
@@ -261,9 +269,9 @@ void LearnerNode::Run() {
   Publish();  // the initial (or resumed) weights, latched for agents that join later
   UpdateStatus();
   status_.SetState("ready");
-  NodeLog("learner", "ready: %s, %lld env steps so far, weights v%lld on %s", algorithm_->policy().Architecture().c_str(),
-      static_cast<long long>(env_steps_), static_cast<long long>(algorithm_->gradient_steps()),
-      topics_.Weights().c_str());
+  NodeLog("learner", "ready: %s, %lld env steps so far, weights v%lld on %s",
+          algorithm_->policy().Architecture().c_str(), static_cast<long long>(env_steps_),
+          static_cast<long long>(algorithm_->gradient_steps()), topics_.Weights().c_str());
   double done_at = -1;
   while (!StopRequested()) {
     waitset_.Wait(std::chrono::milliseconds(100));

@@ -6,9 +6,8 @@
 // the same run folder as rdh_train.
 #include <filesystem>
 #include <map>
-#include <optional>
-
 #include <memory>
+#include <optional>
 
 #include "learner/algorithm.h"
 #include "learner/replay_buffer.h"

@@ -8,7 +8,9 @@
 
 int main(int argc, char** argv) {
   rdh::policy::KeepTensorMemoryInProcess();
-  CLI::App app{"The central learner over DDS: trains on the simulator's transitions, publishes weights, writes a run folder."};
+  CLI::App app{
+      "The central learner over DDS: trains on the simulator's transitions, publishes weights, "
+      "writes a run folder."};
   rdh::nodes::RunArgs args;
   rdh::nodes::AddRunOptions(app, args, /*run_folder=*/true);
   rdh::nodes::AddVerboseFlag(app);
@@ -17,9 +19,10 @@ int main(int argc, char** argv) {
     const rdh::nodes::RunConfig config = rdh::nodes::ResolveRun(args);
     rdh::nodes::InstallStopHandlers();
     rdh::nodes::LearnerNode node(config, args.out, !args.resume.empty());
-    std::printf("%s: %s on %s, %lld env steps -> %s\n", args.resume.empty() ? "learning" : "resuming",
-                config.learner.algorithm.c_str(), config.env.scenario.c_str(),
-                static_cast<long long>(config.learner.t_max), args.out.c_str());
+    std::printf("%s: %s on %s, %lld env steps -> %s\n",
+                args.resume.empty() ? "learning" : "resuming", config.learner.algorithm.c_str(),
+                config.env.scenario.c_str(), static_cast<long long>(config.learner.t_max),
+                args.out.c_str());
     std::fflush(stdout);
     node.Run();
     return 0;

@@ -27,9 +27,7 @@ void AddVerboseFlag(CLI::App& app) {
   app.add_flag("--verbose", verbose, "on an input error, also print the library's own message");
 }
 
-int ExitOnParseError(CLI::App& app, const CLI::ParseError& e) {
-  return app.exit(e) == 0 ? 0 : 2;
-}
+int ExitOnParseError(CLI::App& app, const CLI::ParseError& e) { return app.exit(e) == 0 ? 0 : 2; }
 
 int RunMain(const std::function<int()>& body) {
   try {

@@ -2,9 +2,8 @@
 // The exit-code contract of every process main: 0 success, 2 a user's input that cannot be used
 // (a configuration mistake, a bad path, a damaged run folder: one line, no stack trace), 1 any
 // other failure (LibTorch's message without its C++ frames).
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace rdh::nodes {
 
@@ -20,9 +19,9 @@ int ExitOnParseError(CLI::App& app, const CLI::ParseError& e);
 }  // namespace rdh::nodes
 
 // Parses the command line of `main`: a mistake exits 2, like every other input error.
-#define RDH_PARSE(app, argc, argv)                        \
-  try {                                                   \
-    (app).parse((argc), (argv));                          \
-  } catch (const CLI::ParseError& e) {                    \
-    return rdh::nodes::ExitOnParseError((app), e);        \
+#define RDH_PARSE(app, argc, argv)                 \
+  try {                                            \
+    (app).parse((argc), (argv));                   \
+  } catch (const CLI::ParseError& e) {             \
+    return rdh::nodes::ExitOnParseError((app), e); \
   }

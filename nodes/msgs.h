@@ -32,10 +32,10 @@ namespace rdh::nodes::dds {
 template <typename T>
 struct MsgType;
 
-#define RDH_MSG_TYPE(T, desc)                                                     \
-  template <>                                                                     \
-  struct MsgType<T> {                                                             \
-    static const dds_topic_descriptor_t* descriptor() { return &desc; }           \
+#define RDH_MSG_TYPE(T, desc)                                           \
+  template <>                                                           \
+  struct MsgType<T> {                                                   \
+    static const dds_topic_descriptor_t* descriptor() { return &desc; } \
   };
 RDH_MSG_TYPE(msg::Action, rdhnet_msgs_msg_dds__Action__desc)
 RDH_MSG_TYPE(msg::EpisodeSummary, rdhnet_msgs_msg_dds__EpisodeSummary__desc)

@@ -30,7 +30,9 @@ PolicyLayout MakePolicyLayout(const sim::Env& env) {
 
 ObsBatchBuilder::ObsBatchBuilder(const PolicyLayout& layout, int64_t capacity)
     : layout_(layout), capacity_(capacity), flat_scratch_(layout.flat_dim) {
-  if (capacity < 1) throw std::invalid_argument("ObsBatchBuilder.capacity must be >= 1, got " + std::to_string(capacity));
+  if (capacity < 1)
+    throw std::invalid_argument("ObsBatchBuilder.capacity must be >= 1, got " +
+                                std::to_string(capacity));
   const auto f = torch::TensorOptions().dtype(torch::kFloat32);
   const int64_t e = layout.num_entities;
   full_.entity_pos = torch::zeros({capacity, e, 2}, f);

@@ -11,11 +11,11 @@ namespace rdh::nodes {
 // What every agent of one task sees (the same for all agents: entities come in canonical order).
 struct PolicyLayout {
   int num_agents = 0;
-  int num_entities = 0;              // other entities an agent observes (E)
-  int flat_dim = 0;                  // the authors' flat layout (D)
-  std::vector<int> entity_classes;   // [E] class of each entity: the kinds present, in the order
-                                     // ally, prey, landmark, obstacle (cn3: {0,0,1,1,1})
-  std::vector<int> class_dims;       // per class, HPN feature width: 4 moving, 2 static
+  int num_entities = 0;             // other entities an agent observes (E)
+  int flat_dim = 0;                 // the authors' flat layout (D)
+  std::vector<int> entity_classes;  // [E] class of each entity: the kinds present, in the order
+                                    // ally, prey, landmark, obstacle (cn3: {0,0,1,1,1})
+  std::vector<int> class_dims;      // per class, HPN feature width: 4 moving, 2 static
   std::vector<sim::EntityKind> class_kinds;  // per class, the entity kind
 };
 PolicyLayout MakePolicyLayout(const sim::Env& env);

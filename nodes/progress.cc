@@ -29,7 +29,10 @@ std::string Duration(double s) {
 }  // namespace
 
 Progress::Progress(int64_t start_steps, int64_t t_max)
-    : tty_(isatty(STDOUT_FILENO)), start_steps_(start_steps), t_max_(t_max), start_(Now()),
+    : tty_(isatty(STDOUT_FILENO)),
+      start_steps_(start_steps),
+      t_max_(t_max),
+      start_(Now()),
       last_test_(NAN) {}
 
 std::string Progress::Status(int64_t env_steps) const {
@@ -37,18 +40,18 @@ std::string Progress::Status(int64_t env_steps) const {
   const double rate = elapsed > 0 ? (env_steps - start_steps_) / elapsed : 0;
   const double eta = rate > 0 ? (t_max_ - env_steps) / rate : NAN;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "steps %lld/%lld (%.1f%%) | %.1f steps/s | elapsed %s | ETA %s | test %.2f",
-                static_cast<long long>(env_steps), static_cast<long long>(t_max_),
-                100.0 * env_steps / t_max_, rate, Duration(elapsed).c_str(), Duration(eta).c_str(),
-                last_test_);
+  std::snprintf(
+      buf, sizeof buf, "steps %lld/%lld (%.1f%%) | %.1f steps/s | elapsed %s | ETA %s | test %.2f",
+      static_cast<long long>(env_steps), static_cast<long long>(t_max_), 100.0 * env_steps / t_max_,
+      rate, Duration(elapsed).c_str(), Duration(eta).c_str(), last_test_);
   return buf;
 }
 
 void Progress::Row(const LogRow& r) {
   last_test_ = r.test_return_mean;
   if (tty_) std::printf("\r\033[K");
-  std::printf("eval  %s | train return %.2f | loss %.4g | updates/s %.2f\n", Status(r.env_steps).c_str(),
-              r.train_return, r.loss, r.updates_per_s);
+  std::printf("eval  %s | train return %.2f | loss %.4g | updates/s %.2f\n",
+              Status(r.env_steps).c_str(), r.train_return, r.loss, r.updates_per_s);
   std::fflush(stdout);
 }
 

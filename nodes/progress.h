@@ -11,8 +11,8 @@ namespace rdh::nodes {
 class Progress {
  public:
   Progress(int64_t start_steps, int64_t t_max);
-  void Row(const LogRow& row);                 // an evaluation: always one line
-  void Tick(int64_t env_steps);                // status line, on a terminal only (rate-limited)
+  void Row(const LogRow& row);   // an evaluation: always one line
+  void Tick(int64_t env_steps);  // status line, on a terminal only (rate-limited)
   void Done();
 
  private:

@@ -28,10 +28,14 @@ Viewport FitViewport(const Rendering& r, int size) {
 
 const char* KindColour(sim::EntityKind kind) {
   switch (kind) {
-    case sim::EntityKind::kAgent: return "#1f77b4";
-    case sim::EntityKind::kPrey: return "#2ca02c";
-    case sim::EntityKind::kLandmark: return "#999999";
-    case sim::EntityKind::kObstacle: return "#333333";
+    case sim::EntityKind::kAgent:
+      return "#1f77b4";
+    case sim::EntityKind::kPrey:
+      return "#2ca02c";
+    case sim::EntityKind::kLandmark:
+      return "#999999";
+    case sim::EntityKind::kObstacle:
+      return "#333333";
   }
   return "#ff00ff";
 }
@@ -47,10 +51,14 @@ std::string Num(double v, int digits = 1) {
 // Draw order: landmarks and obstacles under the movers, agents on top.
 int Layer(sim::EntityKind k) {
   switch (k) {
-    case sim::EntityKind::kLandmark: return 0;
-    case sim::EntityKind::kObstacle: return 1;
-    case sim::EntityKind::kPrey: return 2;
-    case sim::EntityKind::kAgent: return 3;
+    case sim::EntityKind::kLandmark:
+      return 0;
+    case sim::EntityKind::kObstacle:
+      return 1;
+    case sim::EntityKind::kPrey:
+      return 2;
+    case sim::EntityKind::kAgent:
+      return 3;
   }
   return 4;
 }
@@ -59,7 +67,8 @@ void Frame(std::ostringstream& s, const Rendering& r, const Viewport& v, const S
            size_t index, bool animated) {
   const RenderFrame& f = r.frames[index];
   s << "<g id=\"frame" << index << "\"";
-  if (animated) s << " class=\"f\" style=\"animation-delay:" << Num(index * o.step_seconds, 3) << "s\"";
+  if (animated)
+    s << " class=\"f\" style=\"animation-delay:" << Num(index * o.step_seconds, 3) << "s\"";
   s << ">\n";
   // Trails: the movers' positions over the last `trail` steps of this episode.
   size_t first = index;
@@ -118,8 +127,8 @@ std::string RenderSvg(const Rendering& r, const SvgOptions& o) {
   s << "<rect width=\"" << width << "\" height=\"" << height << "\" fill=\"#ffffff\"/>\n"
     << "<text x=\"" << width - 8 << "\" y=\"26\" text-anchor=\"end\" font-family=\"sans-serif\" "
     << "font-size=\"14\" fill=\"#666666\">" << r.title << "</text>\n"
-    << "<rect x=\"0.5\" y=\"" << Viewport::kBand + 0.5 << "\" width=\"" << width - 1 << "\" height=\""
-    << o.size - 1 << "\" fill=\"none\" stroke=\"#dddddd\"/>\n";
+    << "<rect x=\"0.5\" y=\"" << Viewport::kBand + 0.5 << "\" width=\"" << width - 1
+    << "\" height=\"" << o.size - 1 << "\" fill=\"none\" stroke=\"#dddddd\"/>\n";
   if (animated) {
     for (size_t i = 0; i < n; ++i) Frame(s, r, v, o, i, true);
   } else if (static_cast<size_t>(o.still) < n) {

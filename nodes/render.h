@@ -12,22 +12,22 @@ namespace rdh::nodes {
 
 struct RenderFrame {
   int episode = 0;
-  int step = 0;              // 0: the state after reset
-  double episode_return = 0; // sum of the team rewards up to this step
+  int step = 0;                // 0: the state after reset
+  double episode_return = 0;   // sum of the team rewards up to this step
   std::vector<sim::Vec2> pos;  // [m] every entity, world axes
 };
 
 struct Rendering {
-  std::string title;                  // e.g. "cn3 rdhnet seed 0"
+  std::string title;  // e.g. "cn3 rdhnet seed 0"
   std::vector<sim::EntityDef> entities;
   std::vector<RenderFrame> frames;
 };
 
 struct SvgOptions {
-  int size = 600;               // [px] width and height of the world square
-  double step_seconds = 0.12;   // [s] each frame's time on screen
-  int trail = 8;                // steps of trail behind each moving entity
-  int still = -1;               // >= 0: only that frame, with no animation (screenshots, tests)
+  int size = 600;              // [px] width and height of the world square
+  double step_seconds = 0.12;  // [s] each frame's time on screen
+  int trail = 8;               // steps of trail behind each moving entity
+  int still = -1;              // >= 0: only that frame, with no animation (screenshots, tests)
 };
 
 // World coordinates -> SVG pixels: a square that holds every entity of every frame (and at least

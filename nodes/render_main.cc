@@ -3,9 +3,9 @@
 //   rdh_render RUN [--episodes N] [--out FILE]   -> RUN/episode.svg by default
 //   rdh_render RUN --still STEP --out FILE       one frame, no animation (screenshots)
 //   --positions FILE                              where every entity is in every frame (TSV)
-#include <CLI/CLI.hpp>
 #include <torch/torch.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,14 +36,22 @@ int main(int argc, char** argv) {
   std::string run, out, positions;
   int episodes = 1, still = -1;
   rdh::nodes::SvgOptions svg;
-  app.add_option("run", run, "run folder (config.yaml and model.rdhw)")->required()->check(CLI::ExistingDirectory);
-  app.add_option("--episodes", episodes, "greedy episodes to draw, one after the other")->check(CLI::Range(1, 1000));
+  app.add_option("run", run, "run folder (config.yaml and model.rdhw)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--episodes", episodes, "greedy episodes to draw, one after the other")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--out", out, "SVG file to write (default RUN/episode.svg)");
-  app.add_option("--still", still, "draw only this frame (0 = the start), without animation")->check(CLI::NonNegativeNumber);
-  app.add_option("--positions", positions, "also write every entity's position in every frame (TSV)");
-  app.add_option("--size", svg.size, "width and height of the drawn world [px]")->check(CLI::Range(100, 4000));
-  app.add_option("--step-seconds", svg.step_seconds, "time each step is on screen [s]")->check(CLI::PositiveNumber);
-  app.add_option("--trail", svg.trail, "steps of trail behind each moving entity")->check(CLI::NonNegativeNumber);
+  app.add_option("--still", still, "draw only this frame (0 = the start), without animation")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--positions", positions,
+                 "also write every entity's position in every frame (TSV)");
+  app.add_option("--size", svg.size, "width and height of the drawn world [px]")
+      ->check(CLI::Range(100, 4000));
+  app.add_option("--step-seconds", svg.step_seconds, "time each step is on screen [s]")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--trail", svg.trail, "steps of trail behind each moving entity")
+      ->check(CLI::NonNegativeNumber);
   rdh::nodes::AddVerboseFlag(app);
   RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {
@@ -61,8 +69,8 @@ int main(int argc, char** argv) {
     }
     nodes::Rendering r;
     r.title = config.env.scenario + " " + std::to_string(env.num_agents()) + " agents, " +
-              std::string(nodes::NetworkKindName(config.policy.network)) + " (" + config.learner.algorithm +
-              "), seed " + std::to_string(config.seed);
+              std::string(nodes::NetworkKindName(config.policy.network)) + " (" +
+              config.learner.algorithm + "), seed " + std::to_string(config.seed);
     r.entities = env.world().defs();
     const auto record = [&](int episode, double ret) {
       nodes::RenderFrame f{episode, env.episode_step(), ret, {}};

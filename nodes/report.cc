@@ -30,7 +30,7 @@ double Number(const std::string& text, const fs::path& file, int line, const std
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size()) {
     throw RunFolderError(file.string() + ":" + std::to_string(line) + ": column " + column +
-                             " is not a number: '" + text + "'");
+                         " is not a number: '" + text + "'");
   }
   return v;
 }
@@ -99,8 +99,9 @@ void PlotPanel(std::ostream& gp, const std::string& title, const std::vector<Ser
   for (size_t i = 0; i < series.size(); ++i) {
     const std::string lc = " lc " + std::to_string(series[i].color);
     if (i) gp << ", \\\n     ";
-    gp << Quoted(series[i].data) << " using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder"
-       << lc << " notitle, \\\n     " << Quoted(series[i].data) << " using 1:2 with lines lw 2" << lc
+    gp << Quoted(series[i].data)
+       << " using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder" << lc
+       << " notitle, \\\n     " << Quoted(series[i].data) << " using 1:2 with lines lw 2" << lc
        << " title '" << series[i].label << "'";
   }
   gp << "\n";
@@ -125,7 +126,8 @@ std::string AlgorithmLabel(const RunConfig& c) {
   if (a == "comix" && net == NetworkKind::kRdhNet) {
     // The input other than the default is a row of its own (reproduce.sh rdhnet_<input>).
     if (c.policy.static_velocity == PolicySection{}.static_velocity) return "RDHNet";
-    return "RDHNet (" + std::string(policy::StaticVelocityName(c.policy.static_velocity)) + " vel.)";
+    return "RDHNet (" + std::string(policy::StaticVelocityName(c.policy.static_velocity)) +
+           " vel.)";
   }
   if (a == "comix" && net == NetworkKind::kMlp) return "COMIX";
   if (a == "covdn" && net == NetworkKind::kMlp) return "COVDN";
@@ -135,7 +137,6 @@ std::string AlgorithmLabel(const RunConfig& c) {
   if (a == "iddpg") return "IDDPG";
   return a + "+" + std::string(NetworkKindName(net));
 }
-
 
 std::pair<double, double> MeanStd(const std::vector<double>& v) {
   if (v.empty()) return {NAN, NAN};
@@ -150,16 +151,41 @@ std::pair<double, double> MeanStd(const std::vector<double>& v) {
 
 const std::map<std::string, std::map<std::string, PaperCell>>& PaperTable1() {
   static const std::map<std::string, std::map<std::string, PaperCell>> table = {
-      {"cn3", {{"RDHNet", {-36.50, 0.80}}, {"COMIX", {-49.48, 3.19}}, {"COVDN", {-39.65, 1.93}},
-               {"FACMAC", {-172.66, 36.52}}, {"MADDPG", {-48.11, 3.79}}, {"IDDPG", {-62.20, 3.70}}}},
-      {"cn5", {{"RDHNet", {-48.17, 3.73}}, {"COMIX", {-76.54, 7.76}}, {"COVDN", {-69.69, 3.84}},
-               {"FACMAC", {-141.53, 33.84}}, {"MADDPG", {-80.95, 3.75}}, {"IDDPG", {-92.11, -1}}}},
-      {"cn7", {{"RDHNet", {-61.91, 4.05}}, {"COMIX", {-97.41, 9.47}}, {"COVDN", {-88.91, 2.36}},
-               {"FACMAC", {-211.83, 115.19}}, {"MADDPG", {-97.43, 4.28}}, {"IDDPG", {-117.51, 15.39}}}},
-      {"pp3", {{"RDHNet", {115.41, 17.23}}, {"COMIX", {74.64, 56.78}}, {"COVDN", {125.44, 28.60}},
-               {"FACMAC", {22.26, 23.88}}, {"MADDPG", {20.63, 39.21}}, {"IDDPG", {7.01, 8.5}}}},
-      {"pp6", {{"RDHNet", {280.80, 16.35}}, {"COMIX", {15.39, 9.26}}, {"COVDN", {65.82, 55.98}},
-               {"FACMAC", {38.86, 45.96}}, {"MADDPG", {8.43, 4.96}}, {"IDDPG", {13.03, 4.01}}}},
+      {"cn3",
+       {{"RDHNet", {-36.50, 0.80}},
+        {"COMIX", {-49.48, 3.19}},
+        {"COVDN", {-39.65, 1.93}},
+        {"FACMAC", {-172.66, 36.52}},
+        {"MADDPG", {-48.11, 3.79}},
+        {"IDDPG", {-62.20, 3.70}}}},
+      {"cn5",
+       {{"RDHNet", {-48.17, 3.73}},
+        {"COMIX", {-76.54, 7.76}},
+        {"COVDN", {-69.69, 3.84}},
+        {"FACMAC", {-141.53, 33.84}},
+        {"MADDPG", {-80.95, 3.75}},
+        {"IDDPG", {-92.11, -1}}}},
+      {"cn7",
+       {{"RDHNet", {-61.91, 4.05}},
+        {"COMIX", {-97.41, 9.47}},
+        {"COVDN", {-88.91, 2.36}},
+        {"FACMAC", {-211.83, 115.19}},
+        {"MADDPG", {-97.43, 4.28}},
+        {"IDDPG", {-117.51, 15.39}}}},
+      {"pp3",
+       {{"RDHNet", {115.41, 17.23}},
+        {"COMIX", {74.64, 56.78}},
+        {"COVDN", {125.44, 28.60}},
+        {"FACMAC", {22.26, 23.88}},
+        {"MADDPG", {20.63, 39.21}},
+        {"IDDPG", {7.01, 8.5}}}},
+      {"pp6",
+       {{"RDHNet", {280.80, 16.35}},
+        {"COMIX", {15.39, 9.26}},
+        {"COVDN", {65.82, 55.98}},
+        {"FACMAC", {38.86, 45.96}},
+        {"MADDPG", {8.43, 4.96}},
+        {"IDDPG", {13.03, 4.01}}}},
   };
   return table;
 }
@@ -190,11 +216,12 @@ RunRecord ReadRun(const fs::path& dir) {
     const std::vector<std::string> cells = Split(line, ',');
     if (cells.size() != header.size()) {
       throw RunFolderError(log.string() + ":" + std::to_string(n) + ": " +
-                               std::to_string(cells.size()) + " columns, the header has " +
-                               std::to_string(header.size()));
+                           std::to_string(cells.size()) + " columns, the header has " +
+                           std::to_string(header.size()));
     }
     const double steps = Number(cells[c_steps], log, n, "env_steps");
-    const double test = cells[c_test] == "nan" ? NAN : Number(cells[c_test], log, n, "test_return_mean");
+    const double test =
+        cells[c_test] == "nan" ? NAN : Number(cells[c_test], log, n, "test_return_mean");
     r.wall_time = Number(cells[c_wall], log, n, "wall_time");
     if (std::isfinite(test)) r.curve.emplace_back(static_cast<int64_t>(steps), test);
   }
@@ -203,7 +230,8 @@ RunRecord ReadRun(const fs::path& dir) {
   r.final_return = r.curve.back().second;
   const size_t last = std::min<size_t>(5, r.curve.size());
   r.last5_return = 0;
-  for (size_t i = r.curve.size() - last; i < r.curve.size(); ++i) r.last5_return += r.curve[i].second;
+  for (size_t i = r.curve.size() - last; i < r.curve.size(); ++i)
+    r.last5_return += r.curve[i].second;
   r.last5_return /= static_cast<double>(last);
   const fs::path rot = dir / "rotation.tsv";
   if (fs::exists(rot)) {
@@ -211,7 +239,8 @@ RunRecord ReadRun(const fs::path& dir) {
     std::getline(t, line);  // header
     for (int n = 2; std::getline(t, line); ++n) {
       const std::vector<std::string> cells = Split(line, '\t');
-      if (cells.size() < 3) throw RunFolderError(rot.string() + ":" + std::to_string(n) + ": too few columns");
+      if (cells.size() < 3)
+        throw RunFolderError(rot.string() + ":" + std::to_string(n) + ": too few columns");
       r.rotation[cells[0]] = Number(cells[2], rot, n, "mean");
     }
   }
@@ -219,7 +248,8 @@ RunRecord ReadRun(const fs::path& dir) {
   if (fs::exists(latent)) {
     std::ifstream t(latent);
     std::getline(t, line);  // header
-    const std::vector<std::string> cells = std::getline(t, line) ? Split(line, '\t') : std::vector<std::string>{};
+    const std::vector<std::string> cells =
+        std::getline(t, line) ? Split(line, '\t') : std::vector<std::string>{};
     if (cells.size() != 6) throw RunFolderError(latent.string() + ":2: needs 6 columns");
     r.latent_ratio = Number(cells[5], latent, 2, "ratio");
     if (fs::exists(dir / "latent_pca.dat")) r.latent_points = dir / "latent_pca.dat";
@@ -233,7 +263,8 @@ RunRecord ReadRun(const fs::path& dir) {
     std::map<std::string, double> means;
     for (int n = 2; std::getline(t, line); ++n) {
       const std::vector<std::string> cells = Split(line, '\t');
-      if (cells.size() < 3) throw RunFolderError(e.path().string() + ":" + std::to_string(n) + ": too few columns");
+      if (cells.size() < 3)
+        throw RunFolderError(e.path().string() + ":" + std::to_string(n) + ": too few columns");
       means[cells[0]] = Number(cells[2], e.path(), n, "mean");
     }
     if (!means.count("transferred") || !means.count("untrained")) {
@@ -265,8 +296,15 @@ std::vector<RunRecord> FindRuns(const std::vector<fs::path>& paths) {
 }
 
 std::vector<std::string> AlgorithmOrder(const std::vector<RunRecord>& runs) {
-  const std::vector<std::string> known = {"RDHNet", "RDHNet (zero vel.)", "RDHNet (relative vel.)",
-                                          "COMIX", "COVDN", "FACMAC", "MADDPG", "IDDPG", "HPN"};
+  const std::vector<std::string> known = {"RDHNet",
+                                          "RDHNet (zero vel.)",
+                                          "RDHNet (relative vel.)",
+                                          "COMIX",
+                                          "COVDN",
+                                          "FACMAC",
+                                          "MADDPG",
+                                          "IDDPG",
+                                          "HPN"};
   std::set<std::string> present;
   for (const RunRecord& r : runs) present.insert(r.algorithm);
   std::vector<std::string> out;
@@ -337,7 +375,8 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
       std::string cell = MeanStdText(finals(rs));
       if (!rs.empty()) cell += " (n=" + std::to_string(rs.size()) + ")";
       const std::string paper = PaperText(t, a);
-      if (!paper.empty()) cell += (cell.empty() ? "" : "<br>") + std::string("(paper ") + paper + ")";
+      if (!paper.empty())
+        cell += (cell.empty() ? "" : "<br>") + std::string("(paper ") + paper + ")";
       md << " " << cell << " |";
     }
     md << "\n";
@@ -360,7 +399,8 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
   md << "| task | COMIX | COMIX + HPN (PI only) | RDHNet (PI and RI) |\n|---|---|---|---|\n";
   for (const auto& t : tasks) {
     md << "| " << t << " |";
-    for (const char* a : {"COMIX", "HPN", "RDHNet"}) md << " " << MeanStdText(finals(cell_runs(t, a))) << " |";
+    for (const char* a : {"COMIX", "HPN", "RDHNet"})
+      md << " " << MeanStdText(finals(cell_runs(t, a))) << " |";
     md << "\n";
   }
 
@@ -388,7 +428,8 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
         }
         if (by.empty()) continue;
         md << "| " << t << " | " << a << " |";
-        for (const char* k : {"world", "rotated", "body", "rotated_body"}) md << " " << MeanStdText(by[k]) << " |";
+        for (const char* k : {"world", "rotated", "body", "rotated_body"})
+          md << " " << MeanStdText(by[k]) << " |";
         md << " " << MeanStdText(change) << " |\n";
       }
     }
@@ -403,7 +444,8 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
           "same network untrained, and a run of the same algorithm trained on the target itself "
           "(its rotation evaluation's as-trained condition; the mean of its last 5 tests where "
           "that is missing).\n\n";
-    md << "| trained on | algorithm | acting in | transferred | untrained | trained on the target |\n"
+    md << "| trained on | algorithm | acting in | transferred | untrained | trained on the target "
+          "|\n"
           "|---|---|---|---|---|---|\n";
     for (const auto& t : tasks) {
       for (const auto& a : algs) {
@@ -417,7 +459,8 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
         for (const auto& [target, v] : by_target) {
           std::vector<double> native;
           for (const RunRecord* r : cell_runs(target, a)) {
-            native.push_back(r->rotation.count("world") ? r->rotation.at("world") : r->last5_return);
+            native.push_back(r->rotation.count("world") ? r->rotation.at("world")
+                                                        : r->last5_return);
           }
           md << "| " << t << " | " << a << " | " << target << " | " << MeanStdText(v.first) << " | "
              << MeanStdText(v.second) << " | " << MeanStdText(native) << " |\n";
@@ -441,7 +484,8 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
           "episodes, each turned by 36 angles about the origin: the ratio of its spread over one "
           "observation's turns to its spread between the observations at one angle (root of the "
           "mean squared distances to the mean), mean ± std over seeds. 0 is a representation the "
-          "turn does not move; about 1, one the turn moves as much as another observation would.\n\n"
+          "turn does not move; about 1, one the turn moves as much as another observation "
+          "would.\n\n"
           "| task | algorithm | ratio | seeds |\n|---|---|---|---|\n";
     for (const auto& t : latent_tasks) {
       for (const auto& a : algs) {
@@ -464,10 +508,10 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
   for (const auto& t : tasks) {
     for (const auto& a : algs) {
       for (const RunRecord* r : cell_runs(t, a)) {
-        md << "| " << t << " | " << a << " | " << r->seed << " | " << Fixed(r->final_return) << " | "
-           << Fixed(r->last5_return) << " | " << r->env_steps << " | " << Fixed(r->wall_time, 0) << " | "
-           << (r->dir.parent_path().filename() / r->dir.filename()).string()
-           << " |\n";
+        md << "| " << t << " | " << a << " | " << r->seed << " | " << Fixed(r->final_return)
+           << " | " << Fixed(r->last5_return) << " | " << r->env_steps << " | "
+           << Fixed(r->wall_time, 0) << " | "
+           << (r->dir.parent_path().filename() / r->dir.filename()).string() << " |\n";
       }
     }
   }
@@ -488,8 +532,10 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
         const fs::path f = data / (t + "_" + a + ".dat");
         std::ofstream d(f);
         d << "# env_steps mean std (" << rs.size() << " seeds)\n";
-        for (size_t i = 0; i < c.steps.size(); ++i) d << c.steps[i] << " " << c.mean[i] << " " << c.std[i] << "\n";
-        const int color = static_cast<int>(std::find(algs.begin(), algs.end(), a) - algs.begin()) + 1;
+        for (size_t i = 0; i < c.steps.size(); ++i)
+          d << c.steps[i] << " " << c.mean[i] << " " << c.std[i] << "\n";
+        const int color =
+            static_cast<int>(std::find(algs.begin(), algs.end(), a) - algs.begin()) + 1;
         series.push_back({a == "HPN" ? "COMIX+HPN" : a, f, color});
       }
       return series;
@@ -497,7 +543,8 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
     for (const auto& t : tasks) {
       const fs::path png = o.out / ("curves_" + t + ".png");
       gp << "set output " << Quoted(png) << "\n";
-      PlotPanel(gp, t + " (" + std::to_string(cell_runs(t, algs.front()).size()) + " seeds)", series_for(t, algs));
+      PlotPanel(gp, t + " (" + std::to_string(cell_runs(t, algs.front()).size()) + " seeds)",
+                series_for(t, algs));
       gp << "unset output\n";
       md << "![" << t << "](curves_" << t << ".png)\n\n";
     }
@@ -506,10 +553,13 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
       if (!cell_runs(t, "HPN").empty()) ablation_tasks.push_back(t);
     }
     if (!ablation_tasks.empty()) {
-      gp << "set terminal pngcairo size " << 560 * ablation_tasks.size() << ",460 enhanced font 'sans,10'\n";
+      gp << "set terminal pngcairo size " << 560 * ablation_tasks.size()
+         << ",460 enhanced font 'sans,10'\n";
       gp << "set output " << Quoted(o.out / "ablation.png") << "\n";
-      gp << "set multiplot layout 1," << ablation_tasks.size() << " title 'Ablation: COMIX, COMIX+HPN (PI), RDHNet (PI+RI)'\n";
-      for (const auto& t : ablation_tasks) PlotPanel(gp, t, series_for(t, {"COMIX", "HPN", "RDHNet"}));
+      gp << "set multiplot layout 1," << ablation_tasks.size()
+         << " title 'Ablation: COMIX, COMIX+HPN (PI), RDHNet (PI+RI)'\n";
+      for (const auto& t : ablation_tasks)
+        PlotPanel(gp, t, series_for(t, {"COMIX", "HPN", "RDHNet"}));
       gp << "unset multiplot\nunset output\n";
       md << "![ablation](ablation.png)\n";
     }
@@ -564,12 +614,14 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
   }
   if (!episodes.empty()) {
     fs::create_directories(o.out);
-    md << "\n## Rendered episodes (rdh_render)\n\nOne greedy evaluation episode of a trained run per "
+    md << "\n## Rendered episodes (rdh_render)\n\nOne greedy evaluation episode of a trained run "
+          "per "
           "task, as an animated SVG (open it in a browser).\n\n";
     for (const RunRecord* r : episodes) {
       const std::string name = "episode_" + r->task + ".svg";
       fs::copy_file(r->episode_svg, o.out / name, fs::copy_options::overwrite_existing);
-      md << "![" << r->task << " " << r->algorithm << " seed " << r->seed << "](" << name << ")\n\n";
+      md << "![" << r->task << " " << r->algorithm << " seed " << r->seed << "](" << name
+         << ")\n\n";
     }
   }
   const std::string text = md.str();

@@ -22,7 +22,7 @@ struct RunRecord {
   std::string task;       // cn3, pp3, ... (cn3_obst2 when the navigation task has obstacles)
   std::string algorithm;  // AlgorithmLabel
   uint64_t seed = 0;
-  int64_t t_max = 0;      // the run's configured budget
+  int64_t t_max = 0;                              // the run's configured budget
   std::vector<std::pair<int64_t, double>> curve;  // (env steps, mean test return) per evaluation
   double final_return = 0;  // test return of the last evaluation (one test of 10 episodes)
   double last5_return = 0;  // mean of the last 5 evaluations (fewer if the run has fewer), the
@@ -41,8 +41,8 @@ struct RunRecord {
   std::filesystem::path episode_svg;
 };
 
-// Reads one run folder (config.yaml, log.csv, optional rotation.tsv and transfer_*.tsv). Throws RunFolderError
-// (ConfigError for config.yaml) naming the file on anything missing or malformed.
+// Reads one run folder (config.yaml, log.csv, optional rotation.tsv and transfer_*.tsv). Throws
+// RunFolderError (ConfigError for config.yaml) naming the file on anything missing or malformed.
 RunRecord ReadRun(const std::filesystem::path& dir);
 // Every run folder (a folder holding config.yaml and log.csv) at or under each path, sorted.
 std::vector<RunRecord> FindRuns(const std::vector<std::filesystem::path>& paths);

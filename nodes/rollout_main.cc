@@ -1,8 +1,8 @@
 // rdh_rollout: runs simulator episodes with a scripted or random policy, or greedily with a trained
 // model in this process (the in-process side of bench/dds_bench.sh), and prints each return.
-#include <CLI/CLI.hpp>
 #include <torch/torch.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -19,7 +19,9 @@
 
 int main(int argc, char** argv) {
   rdh::policy::KeepTensorMemoryInProcess();
-  CLI::App app{"Run simulator episodes with a scripted or random policy, or a trained model; print each return."};
+  CLI::App app{
+      "Run simulator episodes with a scripted or random policy, or a trained model; print each "
+      "return."};
   std::string config_path = "config/cn3.yaml";
   std::vector<std::string> overrides;
   int episodes = 10;
@@ -27,12 +29,16 @@ int main(int argc, char** argv) {
   app.add_option("--config", config_path, "YAML preset")->check(CLI::ExistingFile);
   app.add_option("--set", overrides, "override a config value, key=value (repeatable)");
   app.add_option("--episodes", episodes, "episodes to run")->check(CLI::PositiveNumber);
-  app.add_option("--policy", policy, "scripted or random")->check(CLI::IsMember({"scripted", "random"}));
+  app.add_option("--policy", policy, "scripted or random")
+      ->check(CLI::IsMember({"scripted", "random"}));
   bool stats = false;
-  app.add_flag("--stats", stats, "also print each episode's mean agent speed, force and distance "
-                                 "from the origin (do the agents fly off?)");
+  app.add_flag("--stats", stats,
+               "also print each episode's mean agent speed, force and distance "
+               "from the origin (do the agents fly off?)");
   std::string model;
-  app.add_option("--model", model, "act greedily with this model file (model.rdhw of a run; its config.yaml as --config)");
+  app.add_option(
+      "--model", model,
+      "act greedily with this model file (model.rdhw of a run; its config.yaml as --config)");
   rdh::nodes::AddVerboseFlag(app);
   RDH_PARSE(app, argc, argv);
 
@@ -88,14 +94,16 @@ int main(int argc, char** argv) {
       std::printf("episode %d return %.3f\n", e, ret);
       if (stats) {
         const double n = static_cast<double>(env.num_agents()) * env.config().episode_limit;
-        std::printf("episode %d agents: mean speed %.3f m/s, mean |action| %.3f, mean distance "
-                    "from the origin %.3f m\n",
-                    e, speed / n, force / n, spread / n);
+        std::printf(
+            "episode %d agents: mean speed %.3f m/s, mean |action| %.3f, mean distance "
+            "from the origin %.3f m\n",
+            e, speed / n, force / n, spread / n);
       }
       std::fflush(stdout);
     }
     std::printf("mean return over %d episodes: %.3f\n", episodes, total / episodes);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%lld steps: %.1f env steps/s; per step %.3f ms\n", static_cast<long long>(steps),
                 steps / seconds, 1e3 * seconds / steps);
     return 0;

@@ -1,10 +1,10 @@
 #include "nodes/run_config.h"
 
-#include "nodes/dds.h"
-
 #include <fstream>
 #include <limits>
 #include <sstream>
+
+#include "nodes/dds.h"
 
 namespace rdh::nodes {
 namespace {
@@ -40,7 +40,8 @@ sim::EnvConfig ReadSim(YamlSection s, uint64_t seed) {
   }
   if (has_param("reward")) {
     const std::string r = s.Choice("reward", "authors", {"authors", "pairs"});
-    c.params.reward = r == "authors" ? sim::NavigationReward::kAuthors : sim::NavigationReward::kPairs;
+    c.params.reward =
+        r == "authors" ? sim::NavigationReward::kAuthors : sim::NavigationReward::kPairs;
   }
   c.episode_limit = static_cast<int>(s.Int("episode_limit", c.episode_limit, 1, 100000));
   const std::string frame = s.Choice("frame", "world", {"world", "body"});
@@ -60,7 +61,9 @@ sim::EnvConfig ReadSim(YamlSection s, uint64_t seed) {
 PolicySection ReadPolicy(YamlSection s) {
   PolicySection p;
   const std::string net = s.Choice("network", "rdhnet", {"rdhnet", "mlp", "hpn"});
-  p.network = net == "rdhnet" ? NetworkKind::kRdhNet : net == "mlp" ? NetworkKind::kMlp : NetworkKind::kHpn;
+  p.network = net == "rdhnet" ? NetworkKind::kRdhNet
+              : net == "mlp"  ? NetworkKind::kMlp
+                              : NetworkKind::kHpn;
   const std::string refs = s.Choice("references", "random", {"all", "nearest", "random"});
   p.references = refs == "all"       ? policy::ReferenceMode::kAll
                  : refs == "nearest" ? policy::ReferenceMode::kNearest
@@ -158,9 +161,12 @@ bool LearnerSection::actor_critic_algorithm() const {
 
 std::string_view NetworkKindName(NetworkKind k) {
   switch (k) {
-    case NetworkKind::kRdhNet: return "rdhnet";
-    case NetworkKind::kMlp: return "mlp";
-    case NetworkKind::kHpn: return "hpn";
+    case NetworkKind::kRdhNet:
+      return "rdhnet";
+    case NetworkKind::kMlp:
+      return "mlp";
+    case NetworkKind::kHpn:
+      return "hpn";
   }
   return "unknown";
 }
@@ -177,7 +183,8 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
   RejectDuplicateKeys(yaml_text, source);
   if (root.IsNull()) {
     // An empty preset would train on every default without a word: say so instead.
-    throw ConfigError(source + ": the configuration is empty; give a preset (config/*.yaml), or "
+    throw ConfigError(source +
+                      ": the configuration is empty; give a preset (config/*.yaml), or "
                       "write {} to train on every default");
   }
   ApplyOverrides(root, overrides);
@@ -193,7 +200,8 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
   c.learner.comix.nearest_frame = c.policy.nearest_frame;
   if (c.learner.actor_critic_algorithm() && c.policy.network != NetworkKind::kMlp) {
     throw ConfigError(source + ": policy.network must be mlp for learner.algorithm " +
-                      c.learner.algorithm + " (its actor is an MLP, README \"Algorithms and presets\"), got " +
+                      c.learner.algorithm +
+                      " (its actor is an MLP, README \"Algorithms and presets\"), got " +
                       std::string(NetworkKindName(c.policy.network)));
   }
   top.RejectUnknownKeys();
@@ -249,7 +257,8 @@ std::string ToYaml(const RunConfig& c) {
   const PolicySection& p = c.policy;
   out << YAML::Key << "policy" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "network" << YAML::Value << std::string(NetworkKindName(p.network));
-  out << YAML::Key << "references" << YAML::Value << std::string(policy::ReferenceModeName(p.references));
+  out << YAML::Key << "references" << YAML::Value
+      << std::string(policy::ReferenceModeName(p.references));
   out << YAML::Key << "num_references" << YAML::Value << p.num_references;
   out << YAML::Key << "static_velocity" << YAML::Value
       << std::string(policy::StaticVelocityName(p.static_velocity));
@@ -260,7 +269,8 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "iterations" << YAML::Value << p.cem.iterations;
   out << YAML::Key << "init_std" << YAML::Value << p.cem.init_std;
   out << YAML::Key << "explore_std" << YAML::Value << p.cem.explore_std;
-  out << YAML::Key << "squash" << YAML::Value << (p.cem.squash == policy::CemSquash::kBox ? "box" : "disk");
+  out << YAML::Key << "squash" << YAML::Value
+      << (p.cem.squash == policy::CemSquash::kBox ? "box" : "disk");
   out << YAML::Key << "frame" << YAML::Value << (p.nearest_frame ? "nearest" : "axes");
   out << YAML::EndMap << YAML::EndMap;
   const LearnerSection& l = c.learner;

@@ -20,7 +20,7 @@ std::string_view NetworkKindName(NetworkKind k);
 struct PolicySection {
   NetworkKind network = NetworkKind::kRdhNet;
   policy::ReferenceMode references = policy::ReferenceMode::kRandom;  // RDHNet
-  int num_references = 3;       // K for nearest / random (RDHNet)
+  int num_references = 3;  // K for nearest / random (RDHNet)
   // RDHNet: velocity of landmarks and obstacles in the pair features, 0 or relative to the agent
   // (-own_vel, the authors' input). See the README, "RDHNet's input".
   policy::StaticVelocity static_velocity = policy::StaticVelocity::kZero;
@@ -34,16 +34,16 @@ struct LearnerSection {
   // comix (QMIX mixer) | covdn (sum mixer): a utility maximised by CEM (policy.network any);
   // facmac | maddpg | iddpg: a deterministic actor (policy.network: mlp).
   std::string algorithm = "comix";
-  learner::ComixConfig comix;          // optimiser, gamma, targets (mixer set by the algorithm)
+  learner::ComixConfig comix;  // optimiser, gamma, targets (mixer set by the algorithm)
   learner::ActorCriticConfig actor_critic;  // the same shared keys, plus critic_lr and action_reg
   bool actor_critic_algorithm() const;
-  int batch_size = 32;                 // episodes per gradient step
-  int buffer_size = 5000;              // episodes kept
-  int64_t t_max = 500000;              // env steps of training
-  int64_t eval_interval = 2000;        // env steps between greedy evaluations
-  int eval_episodes = 10;              // episodes per evaluation
-  int64_t checkpoint_interval = 20000; // env steps between checkpoints (and one at the end)
-  int threads = 1;                     // torch threads
+  int batch_size = 32;                  // episodes per gradient step
+  int buffer_size = 5000;               // episodes kept
+  int64_t t_max = 500000;               // env steps of training
+  int64_t eval_interval = 2000;         // env steps between greedy evaluations
+  int eval_episodes = 10;               // episodes per evaluation
+  int64_t checkpoint_interval = 20000;  // env steps between checkpoints (and one at the end)
+  int threads = 1;                      // torch threads
 };
 
 // The distributed runtime (sim_node, agent_node, learner_node over DDS).

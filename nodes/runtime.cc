@@ -93,7 +93,8 @@ std::optional<WeightsAssembler::Complete> WeightsAssembler::Add(const msg::Polic
            std::string(m.architecture ? m.architecture : "") + "'");
     return std::nullopt;
   }
-  const uint64_t max_chunks = (m.total_size + uint64_t{kWeightsChunkBytes} - 1) / kWeightsChunkBytes;
+  const uint64_t max_chunks =
+      (m.total_size + uint64_t{kWeightsChunkBytes} - 1) / kWeightsChunkBytes;
   const bool shape_ok = m.num_chunks >= 1 && m.num_chunks == std::max<uint64_t>(1, max_chunks) &&
                         m.chunk < m.num_chunks;
   const uint32_t expected_len =

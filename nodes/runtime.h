@@ -16,7 +16,9 @@ namespace rdh::nodes {
 // Every topic of a run under one ROS 2 namespace.
 struct Topics {
   std::string ns;
-  std::string Observation(int agent) const { return dds::TopicName(ns, Agent(agent) + "/observation"); }
+  std::string Observation(int agent) const {
+    return dds::TopicName(ns, Agent(agent) + "/observation");
+  }
   std::string Action(int agent) const { return dds::TopicName(ns, Agent(agent) + "/action"); }
   std::string Status(const std::string& node) const { return dds::TopicName(ns, node + "/status"); }
   std::string WorldState() const { return dds::TopicName(ns, "world/state"); }

@@ -17,13 +17,15 @@ int main(int argc, char** argv) {
   CLI::App app{"Check DDS Security enclaves (README \"Security\")."};
   app.require_subcommand(1);
   std::vector<std::string> enclaves;
-  auto* check = app.add_subcommand("check", "check the files of each enclave of $ROS_SECURITY_KEYSTORE");
+  auto* check =
+      app.add_subcommand("check", "check the files of each enclave of $ROS_SECURITY_KEYSTORE");
   check->add_option("enclave", enclaves, "an enclave name, e.g. /rdh/agent_0")->required();
   RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {
     using namespace rdh::nodes;
     if (!std::getenv("ROS_SECURITY_KEYSTORE")) {
-      throw InputError("rdh_security check: ROS_SECURITY_KEYSTORE is not set (--secure KEYSTORE sets it)");
+      throw InputError(
+          "rdh_security check: ROS_SECURITY_KEYSTORE is not set (--secure KEYSTORE sets it)");
     }
     setenv("ROS_SECURITY_ENABLE", "true", 1);
     unsetenv("ROS_SECURITY_ENCLAVE_OVERRIDE");

@@ -33,8 +33,8 @@ SimNode::SimNode(const RunConfig& config, const SimNodeOptions& options)
       missed_now_(n_) {
   agents_.resize(n_);
   for (int i = 0; i < n_; ++i) {
-    agents_[i].observation =
-        dds::Writer<msg::Observation>(participant_, topics_.Observation(i), dds::Profile::kLockstep);
+    agents_[i].observation = dds::Writer<msg::Observation>(participant_, topics_.Observation(i),
+                                                           dds::Profile::kLockstep);
     agents_[i].action =
         dds::Reader<msg::Action>(participant_, topics_.Action(i), dds::Profile::kLockstep);
     actions_waitset_.Attach(agents_[i].action.handle());
@@ -57,7 +57,8 @@ bool SimNode::Live(int i) {
   AgentLink& a = agents_[i];
   const bool live = a.action.AliveWriters() > 0 && a.observation.Matched() > 0;
   if (live != a.live) {
-    NodeLog("sim", "%s %s", Topics::Agent(i).c_str(), live ? "joined" : "lost (its steps get a zero force)");
+    NodeLog("sim", "%s %s", Topics::Agent(i).c_str(),
+            live ? "joined" : "lost (its steps get a zero force)");
     a.live = live;
   }
   return live;
@@ -92,7 +93,8 @@ bool SimNode::WaitForLearner(bool at_start) {
                        (learner_state_ == "ready" || learner_state_ == "running");
     // A learner that (re)started reports episode -1: it has nothing of ours to catch up on.
     const bool caught_up =
-        learner_.episode < 0 || learner_.episode >= last_train_episode_ - config_.runtime.max_episode_lag;
+        learner_.episode < 0 ||
+        learner_.episode >= last_train_episode_ - config_.runtime.max_episode_lag;
     if (alive && (at_start || caught_up)) return true;
     if (StopRequested()) return false;
     if (MonotonicSeconds() - last_log > 5.0) {
@@ -186,8 +188,8 @@ void SimNode::CollectActions(uint32_t step) {
         if (a.agent != static_cast<uint32_t>(i) || !std::isfinite(a.force[0]) ||
             !std::isfinite(a.force[1])) {
           ++rejected_;
-          NodeLog("sim", "rejected an action on %s (agent %u, force %g %g)", agents_[i].action.topic().c_str(),
-              a.agent, a.force[0], a.force[1]);
+          NodeLog("sim", "rejected an action on %s (agent %u, force %g %g)",
+                  agents_[i].action.topic().c_str(), a.agent, a.force[0], a.force[1]);
           return;
         }
         if (a.episode != episode_ || a.step != step) {
@@ -214,7 +216,8 @@ void SimNode::CollectActions(uint32_t step) {
       versions_[i] = 0;
       ++missed_;
       if (agents_[i].live) {
-        NodeLog("sim", "%s missed the deadline of episode %u step %u", Topics::Agent(i).c_str(), episode_, step);
+        NodeLog("sim", "%s missed the deadline of episode %u step %u", Topics::Agent(i).c_str(),
+                episode_, step);
       }
     }
   }
@@ -224,8 +227,12 @@ void SimNode::PublishWorld(const sim::Env& env, bool test, double reward, double
   const sim::World& w = env.world();
   for (int k = 0; k < env.num_entities(); ++k) {
     const sim::EntityState& st = w.state(k);
-    entities_[k] = {static_cast<uint8_t>(w.def(k).kind), st.pos.x(), st.pos.y(),
-                   st.vel.x(),  st.vel.y(),  w.def(k).radius};
+    entities_[k] = {static_cast<uint8_t>(w.def(k).kind),
+                    st.pos.x(),
+                    st.pos.y(),
+                    st.vel.x(),
+                    st.vel.y(),
+                    w.def(k).radius};
   }
   msg::WorldState m{};
   m.episode = episode_;
@@ -289,10 +296,11 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
 }
 
 void SimNode::Evaluate() {
-  const int episodes = options_.evaluate_episodes > 0 ? options_.evaluate_episodes
-                                                       : config_.learner.eval_episodes;
+  const int episodes =
+      options_.evaluate_episodes > 0 ? options_.evaluate_episodes : config_.learner.eval_episodes;
   std::vector<double> returns;
-  for (int e = 0; e < episodes && !StopRequested(); ++e) returns.push_back(RunEpisode(eval_env_, true));
+  for (int e = 0; e < episodes && !StopRequested(); ++e)
+    returns.push_back(RunEpisode(eval_env_, true));
   if (returns.empty() || StopRequested()) return;
   double sum = 0, sq = 0;
   for (double r : returns) sum += r, sq += r * r;
@@ -325,7 +333,8 @@ double SimNode::Run() {
     if (learner_.env_steps > 0) {  // a resumed learner: continue its count
       env_steps_ = static_cast<int64_t>(learner_.env_steps);
       train_episodes_ = env_steps_ / config_.env.episode_limit;
-      NodeLog("sim", "continuing the learner's run at %lld env steps", static_cast<long long>(env_steps_));
+      NodeLog("sim", "continuing the learner's run at %lld env steps",
+              static_cast<long long>(env_steps_));
     }
     const int64_t interval = config_.learner.eval_interval;
     next_eval_ = (env_steps_ + interval - 1) / interval * interval;
@@ -337,10 +346,11 @@ double SimNode::Run() {
     timed_steps_ = 0;
     Evaluate();
     if (timed_steps_ > 0) {
-      std::printf("%lld steps: %.1f env steps/s; per step %.3f ms, of which %.3f ms waiting for the "
-                  "agents' actions\n",
-                  static_cast<long long>(timed_steps_), timed_steps_ / step_seconds_,
-                  1e3 * step_seconds_ / timed_steps_, 1e3 * wait_seconds_ / timed_steps_);
+      std::printf(
+          "%lld steps: %.1f env steps/s; per step %.3f ms, of which %.3f ms waiting for the "
+          "agents' actions\n",
+          static_cast<long long>(timed_steps_), timed_steps_ / step_seconds_,
+          1e3 * step_seconds_ / timed_steps_, 1e3 * wait_seconds_ / timed_steps_);
     }
   } else {
     const LearnerSection& l = config_.learner;
@@ -360,14 +370,15 @@ double SimNode::Run() {
     // Stay until the learner has taken everything (it reports done), at most 60 s.
     const double until = MonotonicSeconds() + 60.0;
     while (MonotonicSeconds() < until && !StopRequested()) {
-      learner_status_.Take([&](const msg::NodeStatus& s) { learner_state_ = s.state ? s.state : ""; });
+      learner_status_.Take(
+          [&](const msg::NodeStatus& s) { learner_state_ = s.state ? s.state : ""; });
       if (learner_state_ == "done" || learner_status_.AliveWriters() == 0) break;
       std::this_thread::sleep_for(kSlice);
     }
   }
-  NodeLog("sim", "%s at %lld env steps; %llu missed actions, %llu rejected", StopRequested() ? "stopped" : "done",
-      static_cast<long long>(env_steps_), static_cast<unsigned long long>(missed_),
-      static_cast<unsigned long long>(rejected_));
+  NodeLog("sim", "%s at %lld env steps; %llu missed actions, %llu rejected",
+          StopRequested() ? "stopped" : "done", static_cast<long long>(env_steps_),
+          static_cast<unsigned long long>(missed_), static_cast<unsigned long long>(rejected_));
   return train ? NAN : eval_mean_;
 }
 

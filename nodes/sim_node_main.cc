@@ -7,7 +7,9 @@
 #include "nodes/sim_node.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"The simulator over DDS: publishes observations, world state and transitions in lockstep with the agent processes."};
+  CLI::App app{
+      "The simulator over DDS: publishes observations, world state and transitions in lockstep "
+      "with the agent processes."};
   rdh::nodes::RunArgs args;
   rdh::nodes::AddRunOptions(app, args, /*run_folder=*/false);
   rdh::nodes::SimNodeOptions options;
@@ -15,7 +17,8 @@ int main(int argc, char** argv) {
                  "no learner: run this many greedy episodes, print the mean return, exit")
       ->check(CLI::PositiveNumber);
   bool print_agents = false;
-  app.add_flag("--num-agents", print_agents, "print the task's number of agents and exit (for scripts)");
+  app.add_flag("--num-agents", print_agents,
+               "print the task's number of agents and exit (for scripts)");
   RDH_PARSE(app, argc, argv);
   return rdh::nodes::RunMain([&] {
     const rdh::nodes::RunConfig config = rdh::nodes::ResolveRun(args);

@@ -58,10 +58,13 @@ std::string Ros2TypeName(const std::string& dds) {
   const std::string mid = "::msg::dds_::";
   const size_t at = dds.find(mid);
   if (at == std::string::npos || dds.empty() || dds.back() != '_') return dds;
-  return dds.substr(0, at) + "/msg/" + dds.substr(at + mid.size(), dds.size() - at - mid.size() - 1);
+  return dds.substr(0, at) + "/msg/" +
+         dds.substr(at + mid.size(), dds.size() - at - mid.size() - 1);
 }
 
-std::string GuidKey(const dds_guid_t& g) { return std::string(reinterpret_cast<const char*>(g.v), 16); }
+std::string GuidKey(const dds_guid_t& g) {
+  return std::string(reinterpret_cast<const char*>(g.v), 16);
+}
 
 std::string QosText(const dds_qos_t* q, Endpoint& e) {
   dds_reliability_kind_t rel;
@@ -74,8 +77,8 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   if (dds_qget_durability(q, &dur)) {
     e.transient_local = dur == DDS_DURABILITY_TRANSIENT_LOCAL;
     e.durability = dur == DDS_DURABILITY_VOLATILE ? "volatile"
-                   : e.transient_local             ? "transient_local"
-                                                   : "transient/persistent";
+                   : e.transient_local            ? "transient_local"
+                                                  : "transient/persistent";
   }
   dds_history_kind_t hist;
   int32_t depth;
@@ -85,10 +88,11 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   dds_liveliness_kind_t live = DDS_LIVELINESS_AUTOMATIC;
   dds_duration_t lease = DDS_INFINITY;
   dds_qget_liveliness(q, &live, &lease);  // absent: the defaults, automatic and infinite
-  e.liveliness = std::string(live == DDS_LIVELINESS_AUTOMATIC ? "automatic"
-                             : live == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? "manual_by_participant"
-                                                                            : "manual_by_topic") +
-                 ", lease " + DurationText(lease);
+  e.liveliness =
+      std::string(live == DDS_LIVELINESS_AUTOMATIC               ? "automatic"
+                  : live == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? "manual_by_participant"
+                                                                 : "manual_by_topic") +
+      ", lease " + DurationText(lease);
   dds_duration_t deadline = DDS_INFINITY;
   dds_qget_deadline(q, &deadline);
   e.deadline = DurationText(deadline);
@@ -99,16 +103,23 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
 std::vector<Endpoint> Discover(dds::Participant& p, double wait) {
   dds_guid_t self;
   dds::Check(dds_get_guid(p.handle(), &self), "own guid");
-  const dds_entity_t parts = dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr), "participant reader");
-  const dds_entity_t pubs = dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr), "publication reader");
-  const dds_entity_t subs = dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr), "subscription reader");
+  const dds_entity_t parts =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
+                 "participant reader");
+  const dds_entity_t pubs =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+                 "publication reader");
+  const dds_entity_t subs = dds::Check(
+      dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
+      "subscription reader");
   std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(wait * 1000)));
   constexpr int kMax = 4096;
   std::vector<void*> buf(kMax, nullptr);
   std::vector<dds_sample_info_t> info(kMax);
-  std::map<std::string, std::string> names;  // participant guid -> name
+  std::map<std::string, std::string> names;    // participant guid -> name
   std::fill(buf.begin(), buf.end(), nullptr);  // loaned buffers
-  dds_return_t n = dds::Check(dds_read(parts, buf.data(), info.data(), kMax, kMax), "read participants");
+  dds_return_t n =
+      dds::Check(dds_read(parts, buf.data(), info.data(), kMax, kMax), "read participants");
   for (int i = 0; i < n; ++i) {
     if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE) continue;
     const auto* s = static_cast<const dds_builtintopic_participant_t*>(buf[i]);
@@ -142,7 +153,8 @@ std::vector<Endpoint> Discover(dds::Participant& p, double wait) {
   return out;
 }
 
-// ---- printing the project's types ----------------------------------------------------------------
+// ---- printing the project's types
+// ----------------------------------------------------------------
 
 struct Printer {
   std::ostringstream out;
@@ -290,16 +302,16 @@ const std::map<std::string, KnownType>& KnownTypes() {
 
 struct Options {
   std::string topic;
-  double wait = 1.5;       // [s] discovery time
-  double duration = 0;     // [s] hz/bw/echo: stop after this long (0 = until Ctrl-C)
-  int count = 0;           // echo: stop after this many samples (0 = unlimited)
-  int window = 10000;      // hz: samples in the rate window
-  bool full = false;       // echo: every value of long sequences
-  bool verbose = false;    // list: endpoint counts; info: every QoS policy
-  bool types = false;      // list: each topic's type
-  bool ros2 = false;       // print ROS 2 names and types
-  std::string field;       // echo: only this top-level field
-  std::string reliability; // echo/hz/bw: reliable | best_effort (default: what the writers offer)
+  double wait = 1.5;        // [s] discovery time
+  double duration = 0;      // [s] hz/bw/echo: stop after this long (0 = until Ctrl-C)
+  int count = 0;            // echo: stop after this many samples (0 = unlimited)
+  int window = 10000;       // hz: samples in the rate window
+  bool full = false;        // echo: every value of long sequences
+  bool verbose = false;     // list: endpoint counts; info: every QoS policy
+  bool types = false;       // list: each topic's type
+  bool ros2 = false;        // print ROS 2 names and types
+  std::string field;        // echo: only this top-level field
+  std::string reliability;  // echo/hz/bw: reliable | best_effort (default: what the writers offer)
   std::string TopicName(const std::string& dds) const { return ros2 ? Ros2TopicName(dds) : dds; }
   std::string TypeName(const std::string& dds) const { return ros2 ? Ros2TypeName(dds) : dds; }
 };
@@ -333,23 +345,28 @@ int Info(dds::Participant& p, const Options& o) {
     if (e.topic == o.topic) found.push_back(e);
   }
   if (found.empty()) {
-    std::fprintf(stderr, "topic '%s' not found in the domain (after %.1f s)\n", o.topic.c_str(), o.wait);
+    std::fprintf(stderr, "topic '%s' not found in the domain (after %.1f s)\n", o.topic.c_str(),
+                 o.wait);
     return 1;
   }
-  std::printf("Topic: %s\nType: %s\n", o.TopicName(o.topic).c_str(), o.TypeName(found[0].type).c_str());
+  std::printf("Topic: %s\nType: %s\n", o.TopicName(o.topic).c_str(),
+              o.TypeName(found[0].type).c_str());
   for (bool writer : {true, false}) {
-    const auto count = std::count_if(found.begin(), found.end(), [&](const Endpoint& e) { return e.writer == writer; });
+    const auto count = std::count_if(found.begin(), found.end(),
+                                     [&](const Endpoint& e) { return e.writer == writer; });
     std::printf("%s count: %ld\n", writer ? "Publisher" : "Subscription", static_cast<long>(count));
     for (const Endpoint& e : found) {
       if (e.writer != writer) continue;
       std::printf("  participant: %s\n", e.participant.c_str());
       if (o.verbose) {
-        std::printf("    Reliability: %s\n    Durability: %s\n    History: %s\n    Liveliness: %s\n"
-                    "    Deadline: %s\n",
-                    e.reliability.c_str(), e.durability.c_str(), e.history.c_str(), e.liveliness.c_str(),
-                    e.deadline.c_str());
+        std::printf(
+            "    Reliability: %s\n    Durability: %s\n    History: %s\n    Liveliness: %s\n"
+            "    Deadline: %s\n",
+            e.reliability.c_str(), e.durability.c_str(), e.history.c_str(), e.liveliness.c_str(),
+            e.deadline.c_str());
       } else {
-        std::printf("    QoS: %s, %s, %s\n", e.reliability.c_str(), e.durability.c_str(), e.history.c_str());
+        std::printf("    QoS: %s, %s, %s\n", e.reliability.c_str(), e.durability.c_str(),
+                    e.history.c_str());
       }
     }
   }
@@ -369,11 +386,14 @@ dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType*
   }
   const auto it = KnownTypes().find(writers[0].type);
   if (it == KnownTypes().end()) {
-    throw std::runtime_error("topic '" + o.topic + "' has type " + writers[0].type +
-                             ", which is not one of rdhnet's (echo, hz and bw read rdhnet_msgs types)");
+    throw std::runtime_error(
+        "topic '" + o.topic + "' has type " + writers[0].type +
+        ", which is not one of rdhnet's (echo, hz and bw read rdhnet_msgs types)");
   }
   *known = &it->second;
-  const bool latched = std::all_of(writers.begin(), writers.end(), [](const Endpoint& e) { return e.transient_local && e.reliable; });
+  const bool latched = std::all_of(writers.begin(), writers.end(), [](const Endpoint& e) {
+    return e.transient_local && e.reliable;
+  });
   const bool reliable = o.reliability.empty() ? latched : o.reliability == "reliable";
   dds_qos_t* q = dds_create_qos();
   if (reliable) {
@@ -385,8 +405,9 @@ dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType*
   if (latched && reliable) dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1000);
-  const dds_entity_t reader = dds::Check(
-      dds_create_reader(p.handle(), p.Topic(it->second.descriptor, o.topic), q, nullptr), "reader on " + o.topic);
+  const dds_entity_t reader =
+      dds::Check(dds_create_reader(p.handle(), p.Topic(it->second.descriptor, o.topic), q, nullptr),
+                 "reader on " + o.topic);
   dds_delete_qos(q);
   return reader;
 }
@@ -448,14 +469,16 @@ int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
     const double now = MonotonicSeconds();
     for (int i = 0; i < n; ++i) {
       if (info[i].valid_data) {
-        window.emplace_back(static_cast<double>(info[i].source_timestamp) / 1e9, ddsi_serdata_size(buf[i]));
+        window.emplace_back(static_cast<double>(info[i].source_timestamp) / 1e9,
+                            ddsi_serdata_size(buf[i]));
         if (static_cast<int>(window.size()) > o.window) window.pop_front();
         ++taken;
       }
       ddsi_serdata_unref(buf[i]);
     }
     // Several writers' samples may interleave out of time order: keep the window sorted.
-    if (n > 0 && !std::is_sorted(window.begin(), window.end())) std::sort(window.begin(), window.end());
+    if (n > 0 && !std::is_sorted(window.begin(), window.end()))
+      std::sort(window.begin(), window.end());
     if (now - last_print >= 1.0) {
       last_print = now;
       const bool fresh = taken > taken_at_print;  // a publisher that stopped shows no stale rate
@@ -471,16 +494,17 @@ int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
         }
         const double k = window.size() - 1, mean = sum / k;
         std::printf("average rate: %.3f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n",
-                    span > 0 ? k / span : 0.0, mn, mx, std::sqrt(std::max(0.0, sq / k - mean * mean)),
-                    window.size());
+                    span > 0 ? k / span : 0.0, mn, mx,
+                    std::sqrt(std::max(0.0, sq / k - mean * mean)), window.size());
       } else {
         const double span = window.back().first - window.front().first;
         double bytes = 0;
         uint32_t mn = UINT32_MAX, mx = 0;
         for (const auto& [t, b] : window) bytes += b, mn = std::min(mn, b), mx = std::max(mx, b);
-        std::printf("%.2f KB/s from %zu messages\n\tMessage size mean: %.2f KB min: %.2f KB max: %.2f KB\n",
-                    span > 0 ? bytes / span / 1000.0 : 0.0, window.size(), bytes / window.size() / 1000.0,
-                    mn / 1000.0, mx / 1000.0);
+        std::printf(
+            "%.2f KB/s from %zu messages\n\tMessage size mean: %.2f KB min: %.2f KB max: %.2f KB\n",
+            span > 0 ? bytes / span / 1000.0 : 0.0, window.size(), bytes / window.size() / 1000.0,
+            mn / 1000.0, mx / 1000.0);
       }
       std::fflush(stdout);
     }
@@ -494,14 +518,17 @@ int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
 
 int main(int argc, char** argv) {
   using namespace rdh::nodes;
-  CLI::App app{"Inspect the DDS domain like `ros2 topic` (domain: $ROS_DOMAIN_ID, config: $CYCLONEDDS_URI)."};
+  CLI::App app{
+      "Inspect the DDS domain like `ros2 topic` (domain: $ROS_DOMAIN_ID, config: "
+      "$CYCLONEDDS_URI)."};
   app.require_subcommand(1);
   Options o;
   auto* list = app.add_subcommand("list", "every topic in the domain");
   list->add_flag("-t,--show-types", o.types, "each topic's type");
   list->add_flag("-v,--verbose", o.verbose, "types, publisher and subscriber counts");
   auto* info = app.add_subcommand("info", "a topic's type, publishers, subscribers and their QoS");
-  info->add_flag("-v,--verbose", o.verbose, "every endpoint's reliability, durability, history, liveliness, deadline");
+  info->add_flag("-v,--verbose", o.verbose,
+                 "every endpoint's reliability, durability, history, liveliness, deadline");
   auto* echo = app.add_subcommand("echo", "print a topic's samples");
   echo->add_option("-n,--count", o.count, "stop after this many samples");
   bool once = false;
@@ -517,12 +544,14 @@ int main(int argc, char** argv) {
   }
   for (auto* c : {echo, hz, bw}) {
     c->add_option("--duration", o.duration, "stop after this many seconds");
-    c->add_option("--qos-reliability", o.reliability, "the reader's reliability (default: the writers')")
+    c->add_option("--qos-reliability", o.reliability,
+                  "the reader's reliability (default: the writers')")
         ->check(CLI::IsMember({"reliable", "best_effort"}));
   }
   for (auto* c : {list, info, echo, hz, bw}) {
     c->add_option("--wait", o.wait, "discovery time [s]");
-    c->add_flag("--ros2", o.ros2, "print ROS 2 names and types (/world/state, rdhnet_msgs/msg/WorldState)");
+    c->add_flag("--ros2", o.ros2,
+                "print ROS 2 names and types (/world/state, rdhnet_msgs/msg/WorldState)");
   }
   RDH_PARSE(app, argc, argv);
   if (once) o.count = 1;

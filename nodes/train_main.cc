@@ -1,16 +1,15 @@
 // rdh_train: trains in one process (simulator, agents and learner, no DDS) and writes a run folder.
 #include <CLI/CLI.hpp>
-
 #include <atomic>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 
 #include "nodes/cli.h"
-#include "nodes/progress.h"
 #include "nodes/main_guard.h"
+#include "nodes/progress.h"
 #include "nodes/run_config.h"
 #include "nodes/runtime.h"
 #include "nodes/trainer.h"
@@ -18,7 +17,8 @@
 
 int main(int argc, char** argv) {
   rdh::policy::KeepTensorMemoryInProcess();
-  CLI::App app{"Train in one process (no DDS): simulator, agents and learner; writes a run folder."};
+  CLI::App app{
+      "Train in one process (no DDS): simulator, agents and learner; writes a run folder."};
   rdh::nodes::RunArgs args;
   rdh::nodes::AddRunOptions(app, args, /*run_folder=*/true);
   rdh::nodes::AddVerboseFlag(app);

@@ -63,7 +63,8 @@ double Trainer::PlayEpisode(sim::Env& env, bool explore, learner::EpisodeBatch* 
   auto record_obs = [&](int t) {
     if (!record) return;
     env.State(state_);
-    std::memcpy(record->state[0][t].data_ptr<float>(), state_.data(), state_.size() * sizeof(float));
+    std::memcpy(record->state[0][t].data_ptr<float>(), state_.data(),
+                state_.size() * sizeof(float));
     const policy::ObsBatch obs = builder_.Batch(n);
     record->entity_pos[0][t].copy_(obs.entity_pos);
     record->entity_vel[0][t].copy_(obs.entity_vel);
@@ -162,9 +163,8 @@ void Trainer::SaveCheckpoint() {
   a.write("trainer.env_frame_rng", RngTensor(env_.frame_rng()));
   a.write("trainer.eval_env_frame_rng", RngTensor(eval_env_.frame_rng()));
   a.write("trainer.acting_rng", acting_.generator().get_state());
-  a.write("trainer.counters",
-          torch::tensor({env_steps_, episodes_, next_eval_, next_checkpoint_, rows_.episodes,
-                         rows_.updates, rows_.env_steps}));
+  a.write("trainer.counters", torch::tensor({env_steps_, episodes_, next_eval_, next_checkpoint_,
+                                             rows_.episodes, rows_.updates, rows_.env_steps}));
   a.write("trainer.sums", torch::tensor({rows_.return_sum, rows_.loss_sum, rows_.q_sum,
                                          rows_.grad_sum, wall_offset_ + Now()},
                                         torch::TensorOptions().dtype(torch::kFloat64)));

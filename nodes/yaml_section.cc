@@ -83,7 +83,8 @@ class DuplicateKeyFinder : public YAML::EventHandler {
       Frame& parent = stack_.back();
       if (parent.is_map) {
         // A collection as a key has no name; as a value it is the section of the last key.
-        if (!parent.at_key) path = parent.path.empty() ? parent.last_key : parent.path + "." + parent.last_key;
+        if (!parent.at_key)
+          path = parent.path.empty() ? parent.last_key : parent.path + "." + parent.last_key;
         parent.at_key = !parent.at_key;
       } else {
         path = parent.path + "[]";

@@ -14,7 +14,6 @@
 
 namespace rdh::nodes {
 
-
 // Throws ConfigError naming `file`, the key path and both lines when a mapping anywhere in
 // `yaml_text` holds the same key twice (yaml-cpp would keep one of the two without a word).
 void RejectDuplicateKeys(const std::string& yaml_text, const std::string& file);
@@ -52,7 +51,8 @@ class YamlSection {
   std::vector<std::string> read_;
 };
 
-// Applies "a.b.c=value" overrides (value parsed as YAML) to `root`; throws ConfigError if malformed.
+// Applies "a.b.c=value" overrides (value parsed as YAML) to `root`; throws ConfigError if
+// malformed.
 void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides);
 
 }  // namespace rdh::nodes

@@ -42,7 +42,8 @@ CemResult Cem::Maximize(const Objective& objective, int64_t rows, const torch::T
         mean.unsqueeze(1) + std.unsqueeze(1) * torch::randn({rows, s, a}, generator_, opts);
     torch::Tensor act = Squash(pre);  // [B, S, A]
     if (frame.defined()) {
-      const torch::Tensor c = frame.select(1, 0).view({rows, 1}), sn = frame.select(1, 1).view({rows, 1});
+      const torch::Tensor c = frame.select(1, 0).view({rows, 1}),
+                          sn = frame.select(1, 1).view({rows, 1});
       const torch::Tensor x = act.select(2, 0), y = act.select(2, 1);
       act = torch::stack({c * x - sn * y, sn * x + c * y}, 2);
     }
@@ -54,7 +55,7 @@ CemResult Cem::Maximize(const Objective& objective, int64_t rows, const torch::T
               q.gather(1, best).squeeze(1)};
     }
     // Refit mean and unbiased std of the elites' pre-squash values.
-    const torch::Tensor elite = std::get<1>(q.topk(config_.elites, 1));               // [B, N]
+    const torch::Tensor elite = std::get<1>(q.topk(config_.elites, 1));  // [B, N]
     const torch::Tensor chosen = pre.gather(1, elite.unsqueeze(-1).expand({rows, -1, a}));
     mean = chosen.mean(1);
     std = chosen.std(1, /*unbiased=*/true);

@@ -45,7 +45,8 @@ std::string HpnUtilityImpl::Architecture() const {
     s << (i ? "," : "") << config_.entity_classes[i];
   }
   s << "] dims=[";
-  for (size_t i = 0; i < config_.class_dims.size(); ++i) s << (i ? "," : "") << config_.class_dims[i];
+  for (size_t i = 0; i < config_.class_dims.size(); ++i)
+    s << (i ? "," : "") << config_.class_dims[i];
   s << "] hyper=" << config_.hyper_hidden << " embed=" << config_.embed << "x" << config_.heads
     << " head=" << config_.head_hidden;
   return s.str();

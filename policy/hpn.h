@@ -33,11 +33,11 @@ class HpnUtilityImpl : public UtilityNet {
  private:
   HpnConfig config_;
   std::vector<std::pair<int64_t, int64_t>> class_ranges_;
-  torch::nn::Linear own_{nullptr};   // Linear(own_dim, embed)
+  torch::nn::Linear own_{nullptr};        // Linear(own_dim, embed)
   std::vector<ClassHypernet> hypernets_;  // per class: d -> hyper_hidden -> (d+1) x heads*embed
-  torch::Tensor merge_weight_;       // [heads, embed]
-  torch::nn::Linear head1_{nullptr};  // Linear(embed + 2, head_hidden)
-  torch::nn::Linear head2_{nullptr};  // Linear(head_hidden, 1)
+  torch::Tensor merge_weight_;            // [heads, embed]
+  torch::nn::Linear head1_{nullptr};      // Linear(embed + 2, head_hidden)
+  torch::nn::Linear head2_{nullptr};      // Linear(head_hidden, 1)
 };
 TORCH_MODULE(HpnUtility);
 

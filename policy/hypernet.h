@@ -43,7 +43,8 @@ TORCH_MODULE(ClassHypernet);
 std::vector<std::pair<int64_t, int64_t>> ClassRanges(const std::vector<int>& classes,
                                                      int num_classes);
 
-// heads_sum [.., heads * embed], weight [heads, embed] -> sum_h softmax(weight)[h] * head_h [.., embed]
+// heads_sum [.., heads * embed], weight [heads, embed] -> sum_h softmax(weight)[h] * head_h [..,
+// embed]
 torch::Tensor MergeHeads(const torch::Tensor& heads_sum, const torch::Tensor& weight);
 
 }  // namespace rdh::policy

@@ -66,7 +66,8 @@ std::string MlpUtilityImpl::Architecture() const {
 
 torch::Tensor MlpUtilityImpl::Input(const ObsBatch& obs) const {
   Require(obs.flat.defined() && obs.flat.dim() == 2 && obs.flat.size(1) == config_.obs_dim,
-          "ObsBatch.flat must be [B, obs_dim]", obs.flat.defined() ? obs.flat.sizes() : c10::IntArrayRef{});
+          "ObsBatch.flat must be [B, obs_dim]",
+          obs.flat.defined() ? obs.flat.sizes() : c10::IntArrayRef{});
   if (config_.num_agents == 0) return obs.flat;
   return torch::cat({obs.flat, OneHot(obs.agent_id, config_.num_agents, obs.flat.options())}, -1);
 }
@@ -74,7 +75,8 @@ torch::Tensor MlpUtilityImpl::Input(const ObsBatch& obs) const {
 Encoding MlpUtilityImpl::Encode(const ObsBatch& obs) {
   const int64_t in = config_.obs_dim + config_.num_agents;
   Encoding enc;
-  enc.hidden = torch::linear(Input(obs), first_->weight.narrow(1, 0, in), first_->bias).unsqueeze(1);
+  enc.hidden =
+      torch::linear(Input(obs), first_->weight.narrow(1, 0, in), first_->bias).unsqueeze(1);
   return enc;
 }
 
@@ -126,7 +128,8 @@ torch::Tensor CentralCriticImpl::forward(const torch::Tensor& state, const torch
 
 std::string CentralCriticImpl::Architecture() const {
   std::ostringstream s;
-  s << "central_critic/1 state=" << state_dim_ << " agents=" << num_agents_ << " act=" << action_dim_;
+  s << "central_critic/1 state=" << state_dim_ << " agents=" << num_agents_
+    << " act=" << action_dim_;
   return s.str();
 }
 

@@ -36,16 +36,16 @@ ObsBatch ObsBatch::RepeatEach(int64_t times) const {
 }
 
 ObsBatch ObsBatch::To(torch::Dtype dtype) const {
-  return Map(*this, [dtype](const torch::Tensor& t) {
-    return t.is_floating_point() ? t.to(dtype) : t;
-  });
+  return Map(*this,
+             [dtype](const torch::Tensor& t) { return t.is_floating_point() ? t.to(dtype) : t; });
 }
 
 torch::Tensor NearestEntityFrame(const ObsBatch& obs, double eps) {
   torch::Tensor d = obs.entity_pos.norm(2, -1);  // [B, E]
   if (obs.entity_mask.defined()) d = d.masked_fill(obs.entity_mask <= 0, INFINITY);
   const torch::Tensor nearest = d.argmin(1, true);  // [B, 1]
-  const torch::Tensor p = obs.entity_pos.gather(1, nearest.unsqueeze(-1).expand({-1, 1, 2})).squeeze(1);
+  const torch::Tensor p =
+      obs.entity_pos.gather(1, nearest.unsqueeze(-1).expand({-1, 1, 2})).squeeze(1);
   return p / (p.norm(2, -1, true) + eps);
 }
 

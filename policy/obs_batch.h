@@ -17,11 +17,11 @@ struct ObsBatch {
   torch::Tensor flat;         // [B, D] float: the authors' flat layout (MLP baselines)
   torch::Tensor agent_id;     // [B] int64: the agent's index (one-hot input of the MLP baselines)
 
-  int64_t size() const;                       // B, from whichever field is defined
-  ObsBatch Index(const torch::Tensor& rows) const;      // the rows `rows` [R] int64
-  ObsBatch Rows(int64_t begin, int64_t count) const;    // rows [begin, begin + count), views
-  ObsBatch RepeatEach(int64_t times) const;             // every row `times` times in a row
-  ObsBatch To(torch::Dtype dtype) const;                // float fields converted (tests in double)
+  int64_t size() const;                               // B, from whichever field is defined
+  ObsBatch Index(const torch::Tensor& rows) const;    // the rows `rows` [R] int64
+  ObsBatch Rows(int64_t begin, int64_t count) const;  // rows [begin, begin + count), views
+  ObsBatch RepeatEach(int64_t times) const;           // every row `times` times in a row
+  ObsBatch To(torch::Dtype dtype) const;              // float fields converted (tests in double)
 };
 
 // [B, 2] unit vector from the agent to its nearest (unmasked) entity: a frame that turns with the

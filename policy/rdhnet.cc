@@ -14,17 +14,22 @@ using torch::indexing::Slice;
 
 std::string_view ReferenceModeName(ReferenceMode m) {
   switch (m) {
-    case ReferenceMode::kAll: return "all";
-    case ReferenceMode::kNearest: return "nearest";
-    case ReferenceMode::kRandom: return "random";
+    case ReferenceMode::kAll:
+      return "all";
+    case ReferenceMode::kNearest:
+      return "nearest";
+    case ReferenceMode::kRandom:
+      return "random";
   }
   return "unknown";
 }
 
 std::string_view StaticVelocityName(StaticVelocity v) {
   switch (v) {
-    case StaticVelocity::kZero: return "zero";
-    case StaticVelocity::kRelative: return "relative";
+    case StaticVelocity::kZero:
+      return "zero";
+    case StaticVelocity::kRelative:
+      return "relative";
   }
   return "unknown";
 }
@@ -119,7 +124,8 @@ torch::Tensor RdhNetImpl::References(const ObsBatch& obs) {
       return std::get<1>(d.topk(k, 1, /*largest=*/false, /*sorted=*/true));
     }
     case ReferenceMode::kRandom: {
-      torch::Tensor r = torch::rand({b, e}, generator_, torch::TensorOptions().dtype(torch::kFloat32));
+      torch::Tensor r =
+          torch::rand({b, e}, generator_, torch::TensorOptions().dtype(torch::kFloat32));
       if (obs.entity_mask.defined()) r = r.masked_fill(obs.entity_mask <= 0, -1.0);
       return std::get<1>(r.topk(k, 1, /*largest=*/true, /*sorted=*/false));
     }
@@ -135,7 +141,7 @@ torch::Tensor RdhNetImpl::EntityVelocity(const ObsBatch& obs) const {
           obs.own_vel.defined() ? obs.own_vel.sizes() : torch::IntArrayRef{});
   // v_j - own_vel for the static entities: a landmark moves towards an agent flying away from it.
   const torch::Tensor mask = static_mask_.to(obs.entity_vel.dtype());  // [E, 1]
-  return obs.entity_vel - mask * obs.own_vel.unsqueeze(1);            // [B, E, 2]
+  return obs.entity_vel - mask * obs.own_vel.unsqueeze(1);             // [B, E, 2]
 }
 
 RdhNetImpl::Geometry RdhNetImpl::Prepare(const ObsBatch& obs, const torch::Tensor& refs) const {
@@ -147,22 +153,22 @@ RdhNetImpl::Geometry RdhNetImpl::Prepare(const ObsBatch& obs, const torch::Tenso
   Require(obs.entity_vel.sizes() == obs.entity_pos.sizes(),
           "ObsBatch.entity_vel must have the shape of entity_pos", obs.entity_vel.sizes());
   const double eps = config_.eps;
-  const torch::Tensor& pos = obs.entity_pos;  // [B, E, 2]
+  const torch::Tensor& pos = obs.entity_pos;      // [B, E, 2]
   const torch::Tensor vel = EntityVelocity(obs);  // [B, E, 2]
   // Directions as unit vectors built from coordinates (no atan2): theta_j, alpha_j.
-  const torch::Tensor dist = pos.norm(2, -1);                      // [B, E]
-  const torch::Tensor dir = pos / (dist + eps).unsqueeze(-1);     // [B, E, 2]
+  const torch::Tensor dist = pos.norm(2, -1);                  // [B, E]
+  const torch::Tensor dir = pos / (dist + eps).unsqueeze(-1);  // [B, E, 2]
   const torch::Tensor vdir = vel / (vel.norm(2, -1) + eps).unsqueeze(-1);
   const torch::Tensor cos_t = dir.select(-1, 0), sin_t = dir.select(-1, 1);
   const torch::Tensor cos_a = vdir.select(-1, 0), sin_a = vdir.select(-1, 1);
 
   Geometry g;
-  g.ref_cos = cos_t.gather(1, refs);                                   // [B, K]
+  g.ref_cos = cos_t.gather(1, refs);  // [B, K]
   g.ref_sin = sin_t.gather(1, refs);
   const torch::Tensor ck = g.ref_cos.unsqueeze(2), sk = g.ref_sin.unsqueeze(2);  // [B, K, 1]
-  auto minus_ref = [&](const torch::Tensor& c, const torch::Tensor& s) {  // angle - theta_k
-    const torch::Tensor cj = c.unsqueeze(1), sj = s.unsqueeze(1);           // [B, 1, E]
-    return std::pair{sj * ck - cj * sk, cj * ck + sj * sk};                 // sin, cos [B, K, E]
+  auto minus_ref = [&](const torch::Tensor& c, const torch::Tensor& s) {         // angle - theta_k
+    const torch::Tensor cj = c.unsqueeze(1), sj = s.unsqueeze(1);                // [B, 1, E]
+    return std::pair{sj * ck - cj * sk, cj * ck + sj * sk};  // sin, cos [B, K, E]
   };
   const auto [sin_jt, cos_jt] = minus_ref(cos_t, sin_t);
   const auto [sin_ja, cos_ja] = minus_ref(cos_a, sin_a);
@@ -181,10 +187,10 @@ RdhNetImpl::Geometry RdhNetImpl::Prepare(const ObsBatch& obs, const torch::Tenso
   const torch::Tensor rbf =
       torch::exp(-config_.rbf_gamma * (dist.unsqueeze(-1) - centres).pow(2));  // [B, E, R]
   const int64_t k = refs.size(1);
-  g.pair = torch::cat({rbf.unsqueeze(1).expand({-1, k, -1, -1}), sin_jt.unsqueeze(-1),
-                       cos_jt.unsqueeze(-1), sin_ja.unsqueeze(-1), cos_ja.unsqueeze(-1),
-                       rel_x.unsqueeze(-1), rel_y.unsqueeze(-1)},
-                      -1);  // [B, K, E, F]
+  g.pair = torch::cat(
+      {rbf.unsqueeze(1).expand({-1, k, -1, -1}), sin_jt.unsqueeze(-1), cos_jt.unsqueeze(-1),
+       sin_ja.unsqueeze(-1), cos_ja.unsqueeze(-1), rel_x.unsqueeze(-1), rel_y.unsqueeze(-1)},
+      -1);  // [B, K, E, F]
   g.mask = obs.entity_mask;
   if (g.mask.defined()) {
     const torch::Tensor valid = g.mask.gather(1, refs);  // [B, K]
@@ -238,7 +244,7 @@ torch::Tensor RdhNetImpl::Evaluate(const Encoding& enc, const torch::Tensor& act
   Require(actions.dim() == 3 && actions.size(2) == 2, "RdhNet::Evaluate actions must be [B, S, 2]",
           actions.sizes());
   const double eps = config_.eps;
-  const torch::Tensor norm = actions.norm(2, -1);                         // [B, S]
+  const torch::Tensor norm = actions.norm(2, -1);  // [B, S]
   const torch::Tensor unit = actions / (norm + eps).unsqueeze(-1);
   const torch::Tensor cb = unit.select(-1, 0).unsqueeze(1), sb = unit.select(-1, 1).unsqueeze(1);
   const torch::Tensor ck = enc.ref_cos.unsqueeze(2), sk = enc.ref_sin.unsqueeze(2);  // [B, K, 1]
@@ -247,7 +253,8 @@ torch::Tensor RdhNetImpl::Evaluate(const Encoding& enc, const torch::Tensor& act
       {norm.unsqueeze(1).expand({-1, ck.size(1), -1}), sb * ck - cb * sk, cb * ck + sb * sk}, -1);
   if (config_.authors_compat) feat = torch::relu(feat);
   const torch::Tensor w_act = head1_->weight.narrow(1, config_.embed, 3);  // [H, 3]
-  const torch::Tensor hidden = torch::relu(enc.hidden.unsqueeze(2) + torch::matmul(feat, w_act.t()));
+  const torch::Tensor hidden =
+      torch::relu(enc.hidden.unsqueeze(2) + torch::matmul(feat, w_act.t()));
   const torch::Tensor q = head2_->forward(hidden).squeeze(-1);  // [B, K, S]
   return (q * enc.ref_weight.unsqueeze(2)).sum(1);              // mean over references -> [B, S]
 }

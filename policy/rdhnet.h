@@ -40,10 +40,10 @@ struct RdhNetConfig {
   int num_references = 3;           // K for kNearest / kRandom (clamped to E)
   std::vector<int> static_classes;  // classes whose entities never move (landmarks, obstacles)
   StaticVelocity static_velocity = StaticVelocity::kZero;  // what those entities' velocity is
-  bool authors_compat = false;      // the authors' two quirks: raw (unrotated) relative velocity,
-                                    // and a ReLU over the head's whole input (clips sin/cos at 0)
-  double eps = 1e-6;                // [m] added to norms before dividing (zero vectors -> 0)
-  uint64_t seed = 0;                // generator of the random references
+  bool authors_compat = false;  // the authors' two quirks: raw (unrotated) relative velocity,
+                                // and a ReLU over the head's whole input (clips sin/cos at 0)
+  double eps = 1e-6;            // [m] added to norms before dividing (zero vectors -> 0)
+  uint64_t seed = 0;            // generator of the random references
 
   // RBFs + sin/cos of two angles + the relative velocity: 9 with the default 3 RBFs.
   int pair_features() const { return rbf_count + 6; }
@@ -90,9 +90,9 @@ class RdhNetImpl : public UtilityNet {
   std::vector<std::pair<int64_t, int64_t>> class_ranges_;  // [begin, end) per class
   torch::Tensor static_mask_;  // [E, 1] float, 1 for entities of a static class (kRelative only)
   std::vector<ClassHypernet> hypernets_;  // per class: F -> hyper_hidden -> (F+1) x heads*embed
-  torch::Tensor merge_weight_;        // [heads, embed], initialised to 1
-  torch::nn::Linear head1_{nullptr};  // Linear(embed + 3, head_hidden)
-  torch::nn::Linear head2_{nullptr};  // Linear(head_hidden, 1)
+  torch::Tensor merge_weight_;            // [heads, embed], initialised to 1
+  torch::nn::Linear head1_{nullptr};      // Linear(embed + 3, head_hidden)
+  torch::nn::Linear head2_{nullptr};      // Linear(head_hidden, 1)
   at::Generator generator_;
 };
 TORCH_MODULE(RdhNet);

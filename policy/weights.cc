@@ -173,8 +173,8 @@ void LoadWeights(torch::nn::Module& net, const std::string& architecture,
   std::string arch;
   Reader r = Open(blob, &arch);
   if (arch != architecture) {
-    throw WeightsError("weights blob is for another architecture: blob '" + arch +
-                       "', network '" + architecture + "'");
+    throw WeightsError("weights blob is for another architecture: blob '" + arch + "', network '" +
+                       architecture + "'");
   }
   auto targets = Tensors(net);
   const uint32_t count = r.Get<uint32_t>("tensor count");
@@ -191,12 +191,15 @@ void LoadWeights(torch::nn::Module& net, const std::string& architecture,
     const uint8_t dtype = r.Get<uint8_t>("dtype");
     if (dtype > 1) throw WeightsError("weights blob tensor '" + name + "' has unknown dtype");
     const uint32_t ndim = r.Get<uint32_t>("ndim");
-    if (ndim > 8) throw WeightsError("weights blob tensor '" + name + "' has " + std::to_string(ndim) + " dimensions");
+    if (ndim > 8)
+      throw WeightsError("weights blob tensor '" + name + "' has " + std::to_string(ndim) +
+                         " dimensions");
     std::vector<int64_t> shape(ndim);
     int64_t numel = 1;
     for (auto& s : shape) {
       s = r.Get<int64_t>("shape");
-      if (s < 0 || s > (int64_t{1} << 32)) throw WeightsError("weights blob tensor '" + name + "' has a bad shape");
+      if (s < 0 || s > (int64_t{1} << 32))
+        throw WeightsError("weights blob tensor '" + name + "' has a bad shape");
       numel *= s;
     }
     const torch::Tensor& target = it->second;

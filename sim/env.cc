@@ -110,8 +110,8 @@ void Env::Observe(int agent, Observation* out) const {
   for (int j = 0; j < world_.size(); ++j) {
     if (j == agent) continue;
     const EntityState& s = world_.state(j);
-    out->others.push_back({world_.def(j).kind, ToAgent(agent, s.pos - me.pos), ToAgent(agent, s.vel),
-                           world_.def(j).radius});
+    out->others.push_back({world_.def(j).kind, ToAgent(agent, s.pos - me.pos),
+                           ToAgent(agent, s.vel), world_.def(j).radius});
   }
 }
 

@@ -22,12 +22,12 @@ std::string_view ObservationFrameName(ObservationFrame f);
 struct EnvConfig {
   std::string scenario = "navigation";  // a registered scenario name
   ScenarioParams params;
-  int episode_limit = 25;               // [steps] >= 1; reaching it ends the episode, not a terminal
+  int episode_limit = 25;  // [steps] >= 1; reaching it ends the episode, not a terminal
   ObservationFrame frame = ObservationFrame::kWorld;
   bool rotate_world = false;  // turn each episode's initial world about the origin by a random
                               // angle (positions and velocities): the rotation generalisation test
   PhysicsConfig physics;
-  uint64_t seed = 0;                    // seeds the world's RNG (resets, prey, headings)
+  uint64_t seed = 0;  // seeds the world's RNG (resets, prey, headings)
 
   void Validate() const;  // throws std::invalid_argument
 };

@@ -45,7 +45,8 @@ double Navigation::Reward(const World& world) const {
     reward -= nearest;
   }
   auto touching = [&world](int a, int b) {
-    return (world.state(a).pos - world.state(b).pos).norm() < world.def(a).radius + world.def(b).radius;
+    return (world.state(a).pos - world.state(b).pos).norm() <
+           world.def(a).radius + world.def(b).radius;
   };
   if (reward_ == NavigationReward::kAuthors) {
     // As the authors' code: agent 0's collision term, over every agent including itself.

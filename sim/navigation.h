@@ -1,5 +1,6 @@
 #pragma once
-// Cooperative navigation (MPE simple_spread as the RDHNet authors ran it): N agents cover N targets.
+// Cooperative navigation (MPE simple_spread as the RDHNet authors ran it): N agents cover N
+// targets.
 #include "sim/scenario.h"
 
 namespace rdh::sim {

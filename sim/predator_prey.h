@@ -1,6 +1,6 @@
 #pragma once
-// Predator-prey (MPE simple_tag as the RDHNet authors ran it): N learning predators, M scripted prey
-// that flee, K obstacles; the team scores 10 per predator-prey contact per step.
+// Predator-prey (MPE simple_tag as the RDHNet authors ran it): N learning predators, M scripted
+// prey that flee, K obstacles; the team scores 10 per predator-prey contact per step.
 #include "sim/scenario.h"
 
 namespace rdh::sim {

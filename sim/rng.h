@@ -1,7 +1,7 @@
 #pragma once
 // A small seeded generator owned by each world: xoshiro256** seeded through SplitMix64. Its output
-// and its uniform doubles are defined here bit for bit (unlike std:: distributions), so a seed gives
-// the same trajectory with any standard library, and its state can be saved in a checkpoint.
+// and its uniform doubles are defined here bit for bit (unlike std:: distributions), so a seed
+// gives the same trajectory with any standard library, and its state can be saved in a checkpoint.
 #include <array>
 #include <cstdint>
 
@@ -39,7 +39,8 @@ class Rng {
   double Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
   // Uniform in [lo, hi).
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
-  // Uniform integer in [0, n), n >= 1 (Lemire's multiply-shift; the bias is below 2^-32 for n < 2^32).
+  // Uniform integer in [0, n), n >= 1 (Lemire's multiply-shift; the bias is below 2^-32 for n <
+  // 2^32).
   uint64_t Below(uint64_t n) {
     return static_cast<uint64_t>((static_cast<unsigned __int128>(NextU64()) * n) >> 64);
   }

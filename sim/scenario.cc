@@ -22,9 +22,11 @@ void Scenario::ScriptedForces(const World&, Rng&, std::span<Vec2>) const {}
 
 const std::vector<ScenarioInfo>& RegisteredScenarios() {
   static const std::vector<ScenarioInfo> kScenarios = {
-      {"navigation", "cooperative navigation: N agents cover N landmarks (MPE simple_spread)",
+      {"navigation",
+       "cooperative navigation: N agents cover N landmarks (MPE simple_spread)",
        {"num_agents", "num_obstacles", "reward"}},
-      {"predator_prey", "N predators chase M scripted prey among K obstacles (MPE simple_tag)",
+      {"predator_prey",
+       "N predators chase M scripted prey among K obstacles (MPE simple_tag)",
        {"num_agents", "num_prey", "num_obstacles"}},
   };
   return kScenarios;
@@ -37,7 +39,8 @@ const ScenarioInfo& FindScenario(std::string_view name) {
   }
   std::string known;
   for (const auto& info : all) known += (known.empty() ? "" : ", ") + info.name;
-  throw std::invalid_argument("unknown scenario '" + std::string(name) + "' (known: " + known + ")");
+  throw std::invalid_argument("unknown scenario '" + std::string(name) + "' (known: " + known +
+                              ")");
 }
 
 std::unique_ptr<Scenario> MakeScenario(std::string_view name, const ScenarioParams& params) {

@@ -21,9 +21,10 @@ std::string_view NavigationRewardName(NavigationReward r);
 
 // Parameters of every scenario; each scenario uses the subset it lists in ScenarioInfo::params.
 struct ScenarioParams {
-  int num_agents = 3;     // learning agents (navigation: agents; predator_prey: predators), >= 1
-  int num_prey = -1;      // predator_prey: scripted prey, >= 1; -1 = the paper's table (N/3, >= 1)
-  int num_obstacles = -1; // immovable colliding obstacles, >= 0; -1 = default (cn 0, pp 2 per prey)
+  int num_agents = 3;  // learning agents (navigation: agents; predator_prey: predators), >= 1
+  int num_prey = -1;   // predator_prey: scripted prey, >= 1; -1 = the paper's table (N/3, >= 1)
+  int num_obstacles =
+      -1;  // immovable colliding obstacles, >= 0; -1 = default (cn 0, pp 2 per prey)
   NavigationReward reward = NavigationReward::kAuthors;  // navigation only
 };
 

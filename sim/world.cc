@@ -11,10 +11,14 @@ namespace rdh::sim {
 
 std::string_view EntityKindName(EntityKind kind) {
   switch (kind) {
-    case EntityKind::kAgent: return "agent";
-    case EntityKind::kPrey: return "prey";
-    case EntityKind::kLandmark: return "landmark";
-    case EntityKind::kObstacle: return "obstacle";
+    case EntityKind::kAgent:
+      return "agent";
+    case EntityKind::kPrey:
+      return "prey";
+    case EntityKind::kLandmark:
+      return "landmark";
+    case EntityKind::kObstacle:
+      return "obstacle";
   }
   return "unknown";
 }
@@ -22,7 +26,8 @@ std::string_view EntityKindName(EntityKind kind) {
 void EntityDef::Validate() const {
   Require(std::isfinite(radius) && radius > 0, "EntityDef.radius must be > 0", radius);
   Require(std::isfinite(mass) && mass > 0, "EntityDef.mass must be > 0", mass);
-  Require(std::isfinite(max_speed) && max_speed >= 0, "EntityDef.max_speed must be >= 0", max_speed);
+  Require(std::isfinite(max_speed) && max_speed >= 0, "EntityDef.max_speed must be >= 0",
+          max_speed);
   Require(std::isfinite(accel) && accel >= 0, "EntityDef.accel must be >= 0", accel);
 }
 

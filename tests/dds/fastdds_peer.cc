@@ -6,14 +6,6 @@
 // learner's status, checking what it decodes.
 //   fastdds_peer NAMESPACE --entities N --duration S --blob FILE
 // Prints one summary line per topic at the end; exits 1 if any decoded value was wrong.
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
@@ -22,6 +14,14 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fstream>
 #include <map>
 #include <string>
@@ -90,16 +90,20 @@ int main(int argc, char** argv) {
   std::string blob_path;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
-    if (k == "--entities") entities = std::stoul(argv[i + 1]);
-    else if (k == "--duration") duration = std::stod(argv[i + 1]);
-    else if (k == "--blob") blob_path = argv[i + 1];
+    if (k == "--entities")
+      entities = std::stoul(argv[i + 1]);
+    else if (k == "--duration")
+      duration = std::stod(argv[i + 1]);
+    else if (k == "--blob")
+      blob_path = argv[i + 1];
   }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const char* d = std::getenv("ROS_DOMAIN_ID");
   const int domain = d && *d ? std::atoi(d) : 0;
 
-  DomainParticipant* p = DomainParticipantFactory::get_instance()->create_participant(domain, LocalhostQos());
+  DomainParticipant* p =
+      DomainParticipantFactory::get_instance()->create_participant(domain, LocalhostQos());
   if (!p) {
     std::fprintf(stderr, "fastdds_peer: cannot create the participant\n");
     return 1;
@@ -112,13 +116,20 @@ int main(int argc, char** argv) {
     t->register_type(p);
   }
   const std::string rt = "rt/" + ns + "/";
-  Topic* obs_topic = p->create_topic(rt + "agent_0/observation", obs_t.get_type_name(), TOPIC_QOS_DEFAULT);
-  Topic* act_topic = p->create_topic(rt + "agent_0/action", act_t.get_type_name(), TOPIC_QOS_DEFAULT);
-  Topic* world_topic = p->create_topic(rt + "world/state", world_t.get_type_name(), TOPIC_QOS_DEFAULT);
-  Topic* weights_topic = p->create_topic(rt + "learner/policy_weights", weights_t.get_type_name(), TOPIC_QOS_DEFAULT);
-  Topic* status_topic = p->create_topic(rt + "learner/status", status_t.get_type_name(), TOPIC_QOS_DEFAULT);
-  Topic* episode_topic = p->create_topic(rt + "sim/episodes", episode_t.get_type_name(), TOPIC_QOS_DEFAULT);
-  Topic* eval_topic = p->create_topic(rt + "sim/evaluation", eval_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* obs_topic =
+      p->create_topic(rt + "agent_0/observation", obs_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* act_topic =
+      p->create_topic(rt + "agent_0/action", act_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* world_topic =
+      p->create_topic(rt + "world/state", world_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* weights_topic =
+      p->create_topic(rt + "learner/policy_weights", weights_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* status_topic =
+      p->create_topic(rt + "learner/status", status_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* episode_topic =
+      p->create_topic(rt + "sim/episodes", episode_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* eval_topic =
+      p->create_topic(rt + "sim/evaluation", eval_t.get_type_name(), TOPIC_QOS_DEFAULT);
   Subscriber* sub = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   Publisher* pub = p->create_publisher(PUBLISHER_QOS_DEFAULT);
   DataReader* obs_r = sub->create_datareader(obs_topic, Ros2ReaderQos(false, false));
@@ -195,7 +206,8 @@ int main(int argc, char** argv) {
         if (c.version() >= last_version || blobs == 0) {
           last_version = c.version();
           blob_bytes = blob.size();
-          std::ofstream(blob_path, std::ios::binary).write(reinterpret_cast<const char*>(blob.data()), blob.size());
+          std::ofstream(blob_path, std::ios::binary)
+              .write(reinterpret_cast<const char*>(blob.data()), blob.size());
         }
         ++blobs;
         partial.erase(c.version());
@@ -228,13 +240,15 @@ int main(int argc, char** argv) {
     }
     if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  std::printf("observations: %llu in %u episodes\n", static_cast<unsigned long long>(observations), episodes);
+  std::printf("observations: %llu in %u episodes\n", static_cast<unsigned long long>(observations),
+              episodes);
   std::printf("actions: %llu\n", static_cast<unsigned long long>(actions));
   std::printf("world states: %llu\n", static_cast<unsigned long long>(worlds));
   std::printf("weights: %llu chunks, %llu complete blobs, newest v%llu of %zu bytes\n",
               static_cast<unsigned long long>(chunks), static_cast<unsigned long long>(blobs),
               static_cast<unsigned long long>(last_version), blob_bytes);
-  std::printf("learner status: %llu samples, last env_steps %llu\n", static_cast<unsigned long long>(statuses),
+  std::printf("learner status: %llu samples, last env_steps %llu\n",
+              static_cast<unsigned long long>(statuses),
               static_cast<unsigned long long>(learner_steps));
   std::printf("episode summaries: %llu\n", static_cast<unsigned long long>(summaries));
   std::printf("evaluations: %llu\n", static_cast<unsigned long long>(evaluations));

@@ -14,8 +14,8 @@
 //       and the weights; it takes samples until stopped and prints the counts each second. Sent
 //       SIGSTOP, it stops acknowledging while its participant stays known for its lease.
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     auto wait_matched = [](const auto& writer) {
-      for (int i = 0; i < 100 && writer.Matched() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      for (int i = 0; i < 100 && writer.Matched() == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
     };
     if (*capture) {
@@ -98,9 +99,11 @@ int main(int argc, char** argv) {
         if (done) {
           std::ofstream out(file, std::ios::binary);
           out << done->version << "\n" << arch << "\n";
-          out.write(reinterpret_cast<const char*>(done->blob.data()), static_cast<std::streamsize>(done->blob.size()));
-          std::printf("captured weights v%llu (%zu bytes) from %s\n", static_cast<unsigned long long>(done->version),
-                      done->blob.size(), topic.c_str());
+          out.write(reinterpret_cast<const char*>(done->blob.data()),
+                    static_cast<std::streamsize>(done->blob.size()));
+          std::printf("captured weights v%llu (%zu bytes) from %s\n",
+                      static_cast<unsigned long long>(done->version), done->blob.size(),
+                      topic.c_str());
           return 0;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -115,7 +118,8 @@ int main(int argc, char** argv) {
       in >> captured;
       in.ignore(1);
       std::getline(in, arch);
-      const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)),
+                                      std::istreambuf_iterator<char>());
       if (arch.empty() || blob.empty()) throw std::runtime_error(file + ": not a captured blob");
       dds::Writer<msg::PolicyWeights> writer(p, topic, dds::Profile::kWeights);
       std::printf("replay: writer created on %s\n", topic.c_str());
@@ -123,8 +127,8 @@ int main(int argc, char** argv) {
       const uint64_t version = captured + version_offset;
       PublishWeights(writer, version, arch, blob);
       std::printf("replayed weights v%llu as v%llu (%zu bytes) to %u matched readers\n",
-                  static_cast<unsigned long long>(captured), static_cast<unsigned long long>(version),
-                  blob.size(), writer.Matched());
+                  static_cast<unsigned long long>(captured),
+                  static_cast<unsigned long long>(version), blob.size(), writer.Matched());
       std::fflush(stdout);
       std::this_thread::sleep_for(std::chrono::seconds(3));  // transient-local: late joiners too
       return 0;
@@ -143,7 +147,8 @@ int main(int argc, char** argv) {
       dds::Borrow(m.data, data);
       writer.Write(m);
     } else if (*a) {
-      dds::Writer<msg::Action> writer(p, topic, ros2_qos ? dds::Profile::kRos2Default : dds::Profile::kLockstep);
+      dds::Writer<msg::Action> writer(
+          p, topic, ros2_qos ? dds::Profile::kRos2Default : dds::Profile::kLockstep);
       wait_matched(writer);
       msg::Action m{};
       m.agent = agent;

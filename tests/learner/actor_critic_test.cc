@@ -9,7 +9,7 @@ namespace rdh::learner {
 namespace {
 
 constexpr int kAgents = 3, kSteps = 5, kFlat = 6, kEntities = 2;
-const EpisodeSpec kSpec{kAgents, kSteps, kAgents * kFlat, kEntities, kFlat, 2};
+const EpisodeSpec kSpec{kAgents, kSteps, kAgents* kFlat, kEntities, kFlat, 2};
 
 // A fixed random batch of 4 episodes (the last step of episode 3 is padding).
 EpisodeBatch RandomBatch(uint64_t seed) {
@@ -132,7 +132,9 @@ TEST_P(ActorCriticKinds, CheckpointsRoundTripExactly) {
 INSTANTIATE_TEST_SUITE_P(All, ActorCriticKinds,
                          ::testing::Values(ActorCriticKind::kFacmac, ActorCriticKind::kMaddpg,
                                            ActorCriticKind::kIddpg),
-                         [](const auto& info) { return std::string(ActorCriticKindName(info.param)); });
+                         [](const auto& info) {
+                           return std::string(ActorCriticKindName(info.param));
+                         });
 
 // The actor's gradient for a given batch, flattened.
 torch::Tensor ActorGradient(ActorCritic& ac, const EpisodeBatch& b) {
@@ -171,7 +173,8 @@ TEST(ActorCriticTest, IddpgActorGradientIsThatOfEachAgentsOwnCritic) {
   const torch::Tensor mu = ac->actor().forward(obs);
   const torch::Tensor q = ac->agent_critic()->Forward(obs, mu).view({4, kSteps, kAgents});
   const torch::Tensor mask = b.filled.unsqueeze(2).expand_as(q);
-  const torch::Tensor reg = (mu.pow(2).mean(-1).view({4, kSteps, kAgents}) * mask).sum() / mask.sum();
+  const torch::Tensor reg =
+      (mu.pow(2).mean(-1).view({4, kSteps, kAgents}) * mask).sum() / mask.sum();
   (-(q * mask).sum() / mask.sum() + ac->config().action_reg * reg).backward();
   std::vector<torch::Tensor> h;
   for (const auto& p : ac->actor().parameters()) h.push_back(p.grad().flatten());
@@ -200,7 +203,8 @@ TEST(ActorCriticTest, MaddpgCriticSeesEveryAgentsActionAndTheActorLossTheOthersB
   EXPECT_GT(std::abs(ac->ActorLoss(changed).item<double>() - before), 1e-6);
   for (ActorCriticKind k : {ActorCriticKind::kFacmac, ActorCriticKind::kIddpg}) {
     auto per_agent = Make(k, Config(k));
-    EXPECT_DOUBLE_EQ(per_agent->ActorLoss(b).item<double>(), per_agent->ActorLoss(changed).item<double>());
+    EXPECT_DOUBLE_EQ(per_agent->ActorLoss(b).item<double>(),
+                     per_agent->ActorLoss(changed).item<double>());
   }
 }
 
@@ -213,12 +217,15 @@ TEST(ActorCriticTest, TdTargetsBootstrapOnTheTargetNetworksAndStopAtTerminals) {
   const torch::Tensor y = ac->Targets(b);  // [B, T, n]
   ASSERT_EQ(y.sizes(), (std::vector<int64_t>{4, kSteps, kAgents}));
   // Terminal step: y = r for every agent.
-  for (int i = 0; i < kAgents; ++i) EXPECT_NEAR(y[0][1][i].item<double>(), b.reward[0][1].item<double>(), 1e-6);
+  for (int i = 0; i < kAgents; ++i)
+    EXPECT_NEAR(y[0][1][i].item<double>(), b.reward[0][1].item<double>(), 1e-6);
   // Otherwise r + gamma * Q'(o', mu'(o')) with the (initially identical) target networks.
   torch::NoGradGuard no_grad;
   const policy::ObsBatch next = b.Observations(1, kSteps);
-  const torch::Tensor q = ac->agent_critic()->Forward(next, ac->actor().forward(next)).view({4, kSteps, kAgents});
-  EXPECT_NEAR(y[2][3][1].item<double>(), b.reward[2][3].item<double>() + 0.5 * q[2][3][1].item<double>(), 1e-5);
+  const torch::Tensor q =
+      ac->agent_critic()->Forward(next, ac->actor().forward(next)).view({4, kSteps, kAgents});
+  EXPECT_NEAR(y[2][3][1].item<double>(),
+              b.reward[2][3].item<double>() + 0.5 * q[2][3][1].item<double>(), 1e-5);
 }
 
 TEST(ActorCriticTest, RejectsBadConfigs) {

@@ -49,7 +49,8 @@ ComixConfig VdnConfig() {
 }
 
 TEST(ComixTest, TdTargetMatchesAHandComputedExample) {
-  Comix comix(VdnConfig(), [] { return std::make_shared<LinearUtility>(); }, 2, 4, 0);
+  Comix comix(
+      VdnConfig(), [] { return std::make_shared<LinearUtility>(); }, 2, 4, 0);
   const EpisodeBatch b = TinyBatch();
   // y_0 = 1 + 0.5 * Qtot(slot 1) = 1 + 0.5 * 5 = 3.5; y_1 = -2 (terminal); y_2 = 7 + 0.5 * 13.
   const torch::Tensor y = comix.Targets(b);
@@ -66,7 +67,8 @@ TEST(ComixTest, SoftUpdateMovesTargetsByTau) {
   ComixConfig c = VdnConfig();
   c.target_update = TargetUpdate::kSoft;
   c.tau = 0.1;
-  Comix comix(c, [] { return std::make_shared<LinearUtility>(); }, 2, 4, 0);
+  Comix comix(
+      c, [] { return std::make_shared<LinearUtility>(); }, 2, 4, 0);
   const double before = comix.target_utility().named_parameters()["w"].item<double>();
   comix.Train(TinyBatch());
   const double online = comix.utility().named_parameters()["w"].item<double>();
@@ -78,7 +80,8 @@ TEST(ComixTest, SoftUpdateMovesTargetsByTau) {
 TEST(ComixTest, HardUpdateCopiesEveryIntervalSteps) {
   ComixConfig c = VdnConfig();
   c.target_update_interval = 2;
-  Comix comix(c, [] { return std::make_shared<LinearUtility>(); }, 2, 4, 0);
+  Comix comix(
+      c, [] { return std::make_shared<LinearUtility>(); }, 2, 4, 0);
   auto target_w = [&] { return comix.target_utility().named_parameters()["w"].item<double>(); };
   auto online_w = [&] { return comix.utility().named_parameters()["w"].item<double>(); };
   const double start = target_w();
@@ -119,7 +122,9 @@ TEST(ComixTest, RepeatedStepsOnAFixedBatchReduceTheLoss) {
   const Case cases[] = {
       {"rdhnet+qmix", [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }, MixerKind::kQmix},
       {"mlp+vdn",
-       [] { return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3}); },
+       [] {
+         return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
+       },
        MixerKind::kVdn}};
   for (const Case& c : cases) {
     ComixConfig cfg;
@@ -140,7 +145,8 @@ TEST(ComixTest, RejectsBadConfigs) {
   ComixConfig c;
   c.lr = -1;
   try {
-    Comix comix(c, [] { return std::make_shared<LinearUtility>(); }, 2, 4, 0);
+    Comix comix(
+        c, [] { return std::make_shared<LinearUtility>(); }, 2, 4, 0);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "ComixConfig.lr must be > 0, got -1");
@@ -164,7 +170,10 @@ TEST(ComixTest, LearnsTheBestActionOfAContextualBandit) {
   cfg.grad_clip = 10;
   torch::manual_seed(11);
   Comix comix(
-      cfg, [] { return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{2, 0}); },
+      cfg,
+      [] {
+        return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{2, 0});
+      },
       1, 2, 1);
   for (int step = 0; step < 400; ++step) {
     EpisodeBatch b = EpisodeBatch::Zeros(spec, 32);

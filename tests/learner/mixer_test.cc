@@ -23,7 +23,8 @@ TEST(MixerTest, QmixDependsOnTheState) {
   auto mixer = MakeMixer(MixerKind::kQmix, 3, 8);
   torch::NoGradGuard g;
   const torch::Tensor q = torch::randn({4, 3});
-  EXPECT_FALSE(torch::allclose(mixer->Mix(q, torch::zeros({4, 8})), mixer->Mix(q, torch::ones({4, 8}))));
+  EXPECT_FALSE(
+      torch::allclose(mixer->Mix(q, torch::zeros({4, 8})), mixer->Mix(q, torch::ones({4, 8}))));
 }
 
 TEST(MixerTest, VdnIsTheSum) {

@@ -13,9 +13,10 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Scratch() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("rdh_checkpoint_test_" +
-                        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("rdh_checkpoint_test_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -58,7 +59,8 @@ TEST(CheckpointTest, EveryDamageIsOneLineNamingTheFileAndTheReason) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_GT(bytes.size(), 200u);
 
-  EXPECT_EQ(ErrorOf(dir / "none.pt"), (dir / "none.pt").string() + ": no checkpoint to resume from");
+  EXPECT_EQ(ErrorOf(dir / "none.pt"),
+            (dir / "none.pt").string() + ": no checkpoint to resume from");
   EXPECT_EQ(ErrorOf(dir), dir.string() + ": is not a regular file");
   Write(dir / "empty.pt", "");
   EXPECT_EQ(ErrorOf(dir / "empty.pt"), (dir / "empty.pt").string() + ": is empty (0 bytes)");
@@ -67,11 +69,12 @@ TEST(CheckpointTest, EveryDamageIsOneLineNamingTheFileAndTheReason) {
             (dir / "text.pt").string() + ": is not a checkpoint (not a LibTorch archive)");
   Write(dir / "cut.pt", bytes.substr(0, bytes.size() / 2));
   EXPECT_EQ(ErrorOf(dir / "cut.pt"), (dir / "cut.pt").string() + ": is truncated or damaged (" +
-                                          std::to_string(bytes.size() / 2) +
-                                          " bytes; its archive cannot be read)");
+                                         std::to_string(bytes.size() / 2) +
+                                         " bytes; its archive cannot be read)");
   EXPECT_EQ(ErrorOf(p, "learner.steps"),
-            p.string() + ": lacks a tensor this run needs, so it was written by another "
-                         "algorithm or network");
+            p.string() +
+                ": lacks a tensor this run needs, so it was written by another "
+                "algorithm or network");
   for (const std::string& m : {ErrorOf(dir / "cut.pt"), ErrorOf(p, "learner.steps")}) {
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
     EXPECT_EQ(m.find("frame #"), std::string::npos) << m;

@@ -23,9 +23,9 @@ std::shared_ptr<policy::AgentPolicy> Fresh(const RunConfig& c) {
 TEST(RotationEvaluationTest, RdhNetWithAnEquivariantCemScoresTheSameInEveryCondition) {
   // All references, CEM in the nearest entity's frame and squashed into the disk (no box clamp):
   // the policy is exactly rotation-equivariant, so every condition plays the same episodes.
-  const RunConfig c = LoadRunConfig(RDH_SOURCE_DIR "/config/cn3.yaml",
-                                    {"policy.references=all", "policy.cem.frame=nearest",
-                                     "policy.cem.squash=disk"});
+  const RunConfig c = LoadRunConfig(
+      RDH_SOURCE_DIR "/config/cn3.yaml",
+      {"policy.references=all", "policy.cem.frame=nearest", "policy.cem.squash=disk"});
   auto policy = Fresh(c);
   const auto results = EvaluateRotations(c, *policy, 4);
   ASSERT_EQ(results.size(), 4u);
@@ -34,7 +34,8 @@ TEST(RotationEvaluationTest, RdhNetWithAnEquivariantCemScoresTheSameInEveryCondi
   for (const auto& r : results) {
     ASSERT_EQ(r.returns.size(), 4u);
     for (size_t k = 0; k < 4; ++k) {
-      EXPECT_NEAR(r.returns[k], results[0].returns[k], 1e-3) << r.condition.name << " episode " << k;
+      EXPECT_NEAR(r.returns[k], results[0].returns[k], 1e-3)
+          << r.condition.name << " episode " << k;
     }
   }
   // The episodes differ from each other (the test is not trivially met by a constant).
@@ -47,7 +48,8 @@ TEST(RotationEvaluationTest, AnMlpUtilityIsNotInvariant) {
   const auto results = EvaluateRotations(c, *policy, 4);
   double largest = 0;
   for (const auto& r : results) {
-    for (size_t k = 0; k < 4; ++k) largest = std::max(largest, std::abs(r.returns[k] - results[0].returns[k]));
+    for (size_t k = 0; k < 4; ++k)
+      largest = std::max(largest, std::abs(r.returns[k] - results[0].returns[k]));
   }
   EXPECT_GT(largest, 0.1);
 }
@@ -79,7 +81,8 @@ TEST(RotationEvaluationTest, TheTableNamesEveryConditionAndThePairedChange) {
   const auto results = EvaluateRotations(c, *policy, 2);
   const std::string t = RotationTable(results);
   EXPECT_EQ(t.substr(0, t.find('\n')), "condition\tepisodes\tmean\tstd\tchange");
-  for (const char* name : {"\nworld\t2\t", "\nrotated\t2\t", "\nbody\t2\t", "\nrotated_body\t2\t"}) {
+  for (const char* name :
+       {"\nworld\t2\t", "\nrotated\t2\t", "\nbody\t2\t", "\nrotated_body\t2\t"}) {
     EXPECT_NE(t.find(name), std::string::npos) << name;
   }
 }
@@ -114,8 +117,7 @@ TEST(TransferTest, RdhNetAndHpnWeightsActInATeamOfAnotherSize) {
   for (const char* preset : {"cn3", "cn3_hpn", "pp3"}) {
     const RunConfig run = LoadRunConfig(RDH_SOURCE_DIR "/config/" + std::string(preset) + ".yaml");
     const std::string bigger = std::string(preset).substr(0, 2) == "pp" ? "pp6" : "cn5";
-    const RunConfig target =
-        TransferConfig(run, RDH_SOURCE_DIR "/config/" + bigger + ".yaml", {});
+    const RunConfig target = TransferConfig(run, RDH_SOURCE_DIR "/config/" + bigger + ".yaml", {});
     const auto model = ModelOf(run, preset);
     auto trained = LoadTransferPolicy(run, target, model, /*untrained=*/false);
     auto untrained = LoadTransferPolicy(run, target, model, /*untrained=*/true);

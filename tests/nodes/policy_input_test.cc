@@ -13,11 +13,13 @@ TEST(PolicyInputTest, LayoutsGiveOneClassPerKindPresent) {
   EXPECT_EQ(cn3.entity_classes, (std::vector<int>{0, 0, 1, 1, 1}));
   EXPECT_EQ(cn3.class_dims, (std::vector<int>{4, 2}));
   EXPECT_EQ(cn3.flat_dim, 18);
-  const PolicyLayout pp3 = MakePolicyLayout(sim::Env(rdh::testing::TaskConfig("predator_prey", 3, 0)));
+  const PolicyLayout pp3 =
+      MakePolicyLayout(sim::Env(rdh::testing::TaskConfig("predator_prey", 3, 0)));
   EXPECT_EQ(pp3.entity_classes, (std::vector<int>{0, 0, 1, 2, 2}));
   EXPECT_EQ(pp3.class_dims, (std::vector<int>{4, 4, 2}));
   EXPECT_EQ(pp3.class_kinds[1], sim::EntityKind::kPrey);
-  const PolicyLayout solo = MakePolicyLayout(sim::Env(rdh::testing::TaskConfig("navigation", 1, 0)));
+  const PolicyLayout solo =
+      MakePolicyLayout(sim::Env(rdh::testing::TaskConfig("navigation", 1, 0)));
   EXPECT_EQ(solo.entity_classes, (std::vector<int>{0}));  // no allies: landmarks are class 0
 }
 

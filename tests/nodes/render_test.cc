@@ -37,8 +37,8 @@ TEST(Render, ViewportHoldsEveryEntityWithYUp) {
       EXPECT_LT(v.Y(p.y()), Viewport::kBand + 600);
     }
   }
-  EXPECT_LT(v.Y(1.0), v.Y(0.0));                        // up on screen
-  EXPECT_NEAR(v.X(1.0) - v.X(0.0), v.Scale(), 1e-9);    // one scale on both axes
+  EXPECT_LT(v.Y(1.0), v.Y(0.0));                      // up on screen
+  EXPECT_NEAR(v.X(1.0) - v.X(0.0), v.Scale(), 1e-9);  // one scale on both axes
   EXPECT_NEAR(v.Y(0.0) - v.Y(1.0), v.Scale(), 1e-9);
 }
 
@@ -63,7 +63,8 @@ TEST(Render, StillFrameIsThatFrameOnlyAtTheTsvsPixels) {
   EXPECT_NE(svg.find("step 2  return -1.00"), std::string::npos);
   const Viewport v = FitViewport(r, o.size);
   char cx[64];
-  std::snprintf(cx, sizeof cx, "cx=\"%.1f\" cy=\"%.1f\"", v.X(0.0), v.Y(0.5));  // the agent at step 2
+  std::snprintf(cx, sizeof cx, "cx=\"%.1f\" cy=\"%.1f\"", v.X(0.0),
+                v.Y(0.5));  // the agent at step 2
   EXPECT_NE(svg.find(cx), std::string::npos) << cx;
   const std::string tsv = PositionsTsv(r, o);
   EXPECT_EQ(Count(tsv, "\n"), 1 + 4 * 2);

@@ -22,8 +22,8 @@ void Write(const fs::path& p, const std::string& text) {
 // `first` to `last` over three evaluations.
 fs::path Run(const fs::path& root, const std::string& preset, int seed, double first, double last) {
   const fs::path dir = root / (preset + "_s" + std::to_string(seed));
-  Write(dir / "config.yaml",
-        ToYaml(LoadRunConfig(RDH_SOURCE_DIR "/config/" + preset + ".yaml", {"seed=" + std::to_string(seed)})));
+  Write(dir / "config.yaml", ToYaml(LoadRunConfig(RDH_SOURCE_DIR "/config/" + preset + ".yaml",
+                                                  {"seed=" + std::to_string(seed)})));
   std::ostringstream log;
   log << "env_steps,episodes,test_return_mean,test_return_std,train_return,loss,mean_q,grad_norm,"
          "updates_per_s,env_steps_per_s,wall_time\n";
@@ -57,9 +57,10 @@ void ExpectPng(const fs::path& p, uint32_t width, uint32_t height) {
 
 // Each test its own folder: ctest runs the tests of this file in parallel.
 fs::path Fixture() {
-  const fs::path root = fs::temp_directory_path() /
-                        ("rdh_report_test_" +
-                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  const fs::path root =
+      fs::temp_directory_path() /
+      ("rdh_report_test_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::remove_all(root);
   Run(root / "runs", "cn3_comix", 0, -150, -40);
   Run(root / "runs", "cn3_comix", 1, -160, -42);
@@ -67,9 +68,10 @@ fs::path Fixture() {
   const fs::path r1 = Run(root / "runs", "cn3", 1, -150, -37);
   Run(root / "runs", "cn3_hpn", 0, -150, -45);
   Run(root / "runs", "pp3_facmac", 0, 0, 20);
-  Write(r1 / "rotation.tsv",
-        "condition\tepisodes\tmean\tstd\tchange\nworld\t5\t-36.0\t1\t0\nrotated\t5\t-36.5\t1\t-0.5\n"
-        "body\t5\t-37.0\t1\t-1\nrotated_body\t5\t-36.0\t1\t0\n");
+  Write(
+      r1 / "rotation.tsv",
+      "condition\tepisodes\tmean\tstd\tchange\nworld\t5\t-36.0\t1\t0\nrotated\t5\t-36.5\t1\t-0.5\n"
+      "body\t5\t-37.0\t1\t-1\nrotated_body\t5\t-36.0\t1\t0\n");
   Write(r1 / "transfer_pp3.tsv",  // not a transfer rdh_evaluate allows; only the table is tested
         "condition\tepisodes\tmean\tstd\tchange\ntransferred\t5\t7.5\t1\t0\n"
         "untrained\t5\t1.5\t1\t-6\n");
@@ -102,12 +104,15 @@ TEST(ReportTest, TableOneHoldsMeanAndStdOverSeedsBesideThePaper) {
             std::string::npos)
       << md;
   // The mean of the last 5 tests (here all 3): RDHNet -87.5 and -93.5, COMIX -95 and -101.
-  EXPECT_NE(md.find("| cn3 | -90.50 ± 4.24 | -98.00 ± 4.24 |  | -97.50 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| cn3 | -90.50 ± 4.24 | -98.00 ± 4.24 |  | -97.50 |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("6 runs, 2000 env steps each"), std::string::npos);
   EXPECT_NE(md.find("total training wall time 3.0 min"), std::string::npos) << md;
   // The ablation row and the rotation row of the one run that has it.
   EXPECT_NE(md.find("| cn3 | -41.00 ± 1.41 | -45.00 | -36.00 ± 1.41 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| cn3 | RDHNet | -36.00 | -36.50 | -37.00 | -36.00 | 0.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| cn3 | RDHNet | -36.00 | -36.50 | -37.00 | -36.00 | 0.00 |"),
+            std::string::npos)
+      << md;
   // The transfer row: trained, untrained, and no RDHNet run on pp3 to compare with.
   EXPECT_NE(md.find("| cn3 | RDHNet | pp3 | 7.50 | 1.50 |  |"), std::string::npos) << md;
   ExpectPng(o.out / "curves_cn3.png", 900, 560);

@@ -21,8 +21,8 @@ std::string ErrorOf(const std::string& yaml, const std::vector<std::string>& ove
 
 TEST(RunConfigTest, EveryPresetLoadsWithItsDimensions) {
   const std::map<std::string, int> expected = {
-      {"cn3", 18}, {"cn5", 30}, {"cn7", 42}, {"pp3", 20}, {"pp6", 40}, {"pp9", 60},
-      {"cn3_obstacles", 22}, {"cn5_obstacles", 36}};
+      {"cn3", 18}, {"cn5", 30}, {"cn7", 42},           {"pp3", 20},
+      {"pp6", 40}, {"pp9", 60}, {"cn3_obstacles", 22}, {"cn5_obstacles", 36}};
   int found = 0;
   for (const auto& entry : std::filesystem::directory_iterator(RDH_SOURCE_DIR "/config")) {
     if (entry.path().extension() != ".yaml") continue;
@@ -48,13 +48,15 @@ TEST(RunConfigTest, MissingKeysKeepTheDefaults) {
 }
 
 TEST(RunConfigTest, RuntimeSectionIsCheckedBeforeAnythingStarts) {
-  const RunConfig c = ParseRunConfig("runtime:\n  namespace: exp_1/robots\n  step_timeout_ms: 250\n", "t.yaml");
+  const RunConfig c =
+      ParseRunConfig("runtime:\n  namespace: exp_1/robots\n  step_timeout_ms: 250\n", "t.yaml");
   EXPECT_EQ(c.runtime.ns, "exp_1/robots");
   EXPECT_EQ(c.runtime.step_timeout_ms, 250);
   EXPECT_EQ(c.runtime.max_episode_lag, 1);
   EXPECT_NE(ErrorOf("runtime:\n  namespace: a-b\n").find("runtime.namespace"), std::string::npos);
   EXPECT_NE(ErrorOf("runtime:\n  namespace: a//b\n").find("runtime.namespace"), std::string::npos);
-  EXPECT_NE(ErrorOf("runtime:\n  step_timeout_ms: 0\n").find("runtime.step_timeout_ms"), std::string::npos);
+  EXPECT_NE(ErrorOf("runtime:\n  step_timeout_ms: 0\n").find("runtime.step_timeout_ms"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("runtime:\n  weights_every: 3\n").find("unknown key 'runtime.weights_every'"),
             std::string::npos);
 }
@@ -63,10 +65,12 @@ TEST(RunConfigTest, UnknownKeysAreErrorsListingTheValidOnes) {
   EXPECT_EQ(ErrorOf("sim:\n  num_agent: 3\n"),
             "test.yaml: unknown key 'sim.num_agent' (valid keys of sim: scenario, num_agents, "
             "num_obstacles, reward, episode_limit, frame, rotate_world, physics)");
-  EXPECT_EQ(ErrorOf("simm: {}\n"), "test.yaml: unknown key 'simm' (valid keys: seed, sim, policy, learner, runtime)");
+  EXPECT_EQ(ErrorOf("simm: {}\n"),
+            "test.yaml: unknown key 'simm' (valid keys: seed, sim, policy, learner, runtime)");
   // num_prey is a predator_prey parameter, not a navigation one.
-  EXPECT_NE(ErrorOf("sim:\n  scenario: navigation\n  num_prey: 2\n").find("unknown key 'sim.num_prey'"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("sim:\n  scenario: navigation\n  num_prey: 2\n").find("unknown key 'sim.num_prey'"),
+      std::string::npos);
   EXPECT_NE(ErrorOf("sim:\n  physics:\n    dtt: 0.1\n").find("unknown key 'sim.physics.dtt'"),
             std::string::npos);
 }
@@ -187,7 +191,8 @@ namespace {
 
 TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
   EXPECT_EQ(ErrorOf("learner:\n  algorithm: ppo\n"),
-            "test.yaml: learner.algorithm must be one of {comix, covdn, facmac, maddpg, iddpg}, got 'ppo'");
+            "test.yaml: learner.algorithm must be one of {comix, covdn, facmac, maddpg, iddpg}, "
+            "got 'ppo'");
   EXPECT_EQ(ErrorOf("learner:\n  batch_size: 64\n  buffer_size: 32\n"),
             "test.yaml: learner.batch_size must be <= learner.buffer_size (32), got 64");
   EXPECT_EQ(ErrorOf("learner:\n  lr: -0.01\n"),
@@ -198,10 +203,12 @@ TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
             "test.yaml: policy.network must be one of {rdhnet, mlp, hpn}, got 'transformer'");
   EXPECT_EQ(ErrorOf("policy:\n  cem:\n    samples: 4\n    elites: 6\n"),
             "test.yaml: policy.cem.elites must be <= policy.cem.samples (4), got 6");
-  EXPECT_EQ(ErrorOf("learner:\n  gamma: 1.5\n"), "test.yaml: learner.gamma must be in [0, 1], got '1.5'");
-  EXPECT_EQ(ErrorOf("learner:\n  algorithm: facmac\n"),
-            "test.yaml: policy.network must be mlp for learner.algorithm facmac (its actor is an MLP, "
-            "README \"Algorithms and presets\"), got rdhnet");
+  EXPECT_EQ(ErrorOf("learner:\n  gamma: 1.5\n"),
+            "test.yaml: learner.gamma must be in [0, 1], got '1.5'");
+  EXPECT_EQ(
+      ErrorOf("learner:\n  algorithm: facmac\n"),
+      "test.yaml: policy.network must be mlp for learner.algorithm facmac (its actor is an MLP, "
+      "README \"Algorithms and presets\"), got rdhnet");
   EXPECT_EQ(ErrorOf("policy:\n  network: mlp\nlearner:\n  algorithm: iddpg\n  critic_lr: 0\n"),
             "test.yaml: learner.critic_lr must be in [1e-12, 10], got '0'");
 }
@@ -211,7 +218,8 @@ TEST(RunConfigTest, AlgorithmChoosesTheMixer) {
             learner::MixerKind::kVdn);
   EXPECT_EQ(ParseRunConfig("{}", "t").learner.comix.mixer, learner::MixerKind::kQmix);
   const RunConfig m = ParseRunConfig(
-      "policy:\n  network: mlp\nlearner:\n  algorithm: maddpg\n  lr: 0.005\n  critic_lr: 0.02\n", "t");
+      "policy:\n  network: mlp\nlearner:\n  algorithm: maddpg\n  lr: 0.005\n  critic_lr: 0.02\n",
+      "t");
   EXPECT_TRUE(m.learner.actor_critic_algorithm());
   EXPECT_EQ(m.learner.actor_critic.kind, learner::ActorCriticKind::kMaddpg);
   EXPECT_DOUBLE_EQ(m.learner.actor_critic.actor_lr, 0.005);

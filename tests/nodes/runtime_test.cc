@@ -1,15 +1,17 @@
 // The weights stream's reassembly and the topic names, without a network.
-#include <gtest/gtest.h>
-
 #include "nodes/runtime.h"
+
+#include <gtest/gtest.h>
 
 namespace rdh::nodes {
 namespace {
 
 // The chunks PublishWeights would write for `blob`.
-std::vector<msg::PolicyWeights> Chunks(uint64_t version, std::string& arch, std::vector<uint8_t>& blob) {
+std::vector<msg::PolicyWeights> Chunks(uint64_t version, std::string& arch,
+                                       std::vector<uint8_t>& blob) {
   std::vector<msg::PolicyWeights> out;
-  const uint32_t total = blob.size(), n = std::max<uint32_t>(1, (total + kWeightsChunkBytes - 1) / kWeightsChunkBytes);
+  const uint32_t total = blob.size(),
+                 n = std::max<uint32_t>(1, (total + kWeightsChunkBytes - 1) / kWeightsChunkBytes);
   for (uint32_t c = 0; c < n; ++c) {
     msg::PolicyWeights m{};
     m.version = version;

@@ -46,14 +46,13 @@ std::filesystem::path Fresh(const std::string& name) {
 // maddpg, iddpg: an MLP actor).
 RunConfig Small(const std::string& what, int64_t t_max) {
   const bool actor_critic = what == "facmac" || what == "maddpg" || what == "iddpg";
-  return LoadRunConfig(RDH_SOURCE_DIR "/config/cn3.yaml",
-                       {"policy.network=" + std::string(actor_critic ? "mlp" : what),
-                        "learner.algorithm=" + std::string(actor_critic ? what : "comix"),
-                        "learner.t_max=" + std::to_string(t_max),
-                        "learner.batch_size=4", "learner.buffer_size=50",
-                        "learner.eval_interval=100", "learner.eval_episodes=2",
-                        "learner.checkpoint_interval=100", "policy.references=random",
-                        "policy.num_references=2", "seed=3"});
+  return LoadRunConfig(
+      RDH_SOURCE_DIR "/config/cn3.yaml",
+      {"policy.network=" + std::string(actor_critic ? "mlp" : what),
+       "learner.algorithm=" + std::string(actor_critic ? what : "comix"),
+       "learner.t_max=" + std::to_string(t_max), "learner.batch_size=4", "learner.buffer_size=50",
+       "learner.eval_interval=100", "learner.eval_episodes=2", "learner.checkpoint_interval=100",
+       "policy.references=random", "policy.num_references=2", "seed=3"});
 }
 
 class TrainerResumeTest : public ::testing::TestWithParam<std::string> {};
@@ -77,7 +76,8 @@ TEST_P(TrainerResumeTest, AResumedRunReproducesTheUninterruptedRun) {
     t.Run(stop);
   }
   EXPECT_EQ(Read(whole / "model.rdhw"), Read(split / "model.rdhw"));
-  std::vector<std::string> a = Deterministic(whole / "log.csv"), b = Deterministic(split / "log.csv");
+  std::vector<std::string> a = Deterministic(whole / "log.csv"),
+                           b = Deterministic(split / "log.csv");
   // Every evaluation row (steps 0, 100, ..., 400) is the same, losses and test returns included.
   ASSERT_EQ(a.size(), 5u);
   EXPECT_EQ(a, b);
@@ -127,9 +127,10 @@ TEST(TrainerLearningTest, ComixOnCn3BeatsTheUntrainedPolicy) {
   torch::set_num_threads(1);
   std::atomic<bool> stop{false};
   const auto dir = Fresh("learning");
-  Trainer t(LoadRunConfig(RDH_SOURCE_DIR "/config/cn3_comix.yaml",
-                          {"learner.t_max=10000", "learner.tau=0.05", "learner.eval_interval=1000"}),
-            dir, false);
+  Trainer t(
+      LoadRunConfig(RDH_SOURCE_DIR "/config/cn3_comix.yaml",
+                    {"learner.t_max=10000", "learner.tau=0.05", "learner.eval_interval=1000"}),
+      dir, false);
   t.Run(stop);
   std::vector<double> tests;
   std::istringstream in(Read(dir / "log.csv"));

@@ -15,7 +15,8 @@ Cem::Objective Bowl(const torch::Tensor& targets) {
 }
 
 TEST(CemTest, FindsTheMaximumOfAConcaveFunction) {
-  const torch::Tensor targets = torch::tensor({{0.3f, -0.5f}, {-0.8f, 0.1f}, {0.0f, 0.0f}, {0.6f, 0.6f}});
+  const torch::Tensor targets =
+      torch::tensor({{0.3f, -0.5f}, {-0.8f, 0.1f}, {0.0f, 0.0f}, {0.6f, 0.6f}});
   Cem cem(CemConfig{}, 1);
   const CemResult r = cem.Maximize(Bowl(targets), 4);
   EXPECT_LT((r.actions - targets).norm(2, 1).max().item<float>(), 0.2);

@@ -53,7 +53,8 @@ torch::Tensor RandomActions(int64_t rows, uint64_t seed) {
 
 torch::Tensor RotateActions(const torch::Tensor& a, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
-  return torch::stack({c * a.select(1, 0) - s * a.select(1, 1), s * a.select(1, 0) + c * a.select(1, 1)}, 1);
+  return torch::stack(
+      {c * a.select(1, 0) - s * a.select(1, 1), s * a.select(1, 0) + c * a.select(1, 1)}, 1);
 }
 
 // Q of every agent in `env` for `actions`, with the references drawn from `seed`.
@@ -144,7 +145,8 @@ ObsBatch HandBuiltObservation() {
   return b;
 }
 
-RdhNet HandBuiltNet(StaticVelocity v, ReferenceMode refs = ReferenceMode::kAll, bool compat = false) {
+RdhNet HandBuiltNet(StaticVelocity v, ReferenceMode refs = ReferenceMode::kAll,
+                    bool compat = false) {
   RdhNetConfig c;
   c.entity_classes = {0, 1};
   c.static_classes = {1};
@@ -174,9 +176,9 @@ TEST(RdhNetTest, PairFeaturesOfAHandBuiltWorldEqualHandComputedValues) {
   // Reference k = 0 (the ally, theta_k = 0) and k = 1 (the landmark, theta_k = pi/2: a vector
   // (x, y) in its frame is (y, -x)).
   const std::vector<std::vector<double>> relative = {
-      row(1, {0, 1, 1, 0, 0, 0}),            // k=0, j=0: the pair j = k; alpha_0 = pi/2
+      row(1, {0, 1, 1, 0, 0, 0}),             // k=0, j=0: the pair j = k; alpha_0 = pi/2
       row(2, {1, 0, 0.8, -0.6, -0.3, -0.1}),  // k=0, j=1: v_1 - v_0 = (-0.3, -0.1)
-      row(1, {-1, 0, 0, 1, 0.1, -0.3}),      // k=1, j=0: v_0 - v_1 = (0.3, 0.1) -> (0.1, -0.3)
+      row(1, {-1, 0, 0, 1, 0.1, -0.3}),       // k=1, j=0: v_0 - v_1 = (0.3, 0.1) -> (0.1, -0.3)
       row(2, {0, 1, 0.6, 0.8, 0, 0}),         // k=1, j=1: alpha_1 - pi/2 has sin 0.6, cos 0.8
   };
   const std::vector<std::vector<double>> zero = {
@@ -187,8 +189,8 @@ TEST(RdhNetTest, PairFeaturesOfAHandBuiltWorldEqualHandComputedValues) {
   };
   const ObsBatch obs = HandBuiltObservation();
   const torch::Tensor refs = torch::tensor({int64_t{0}, int64_t{1}}).view({1, 2});
-  for (const auto& [mode, expected] : {std::pair{StaticVelocity::kRelative, relative},
-                                       std::pair{StaticVelocity::kZero, zero}}) {
+  for (const auto& [mode, expected] :
+       {std::pair{StaticVelocity::kRelative, relative}, std::pair{StaticVelocity::kZero, zero}}) {
     RdhNet net = HandBuiltNet(mode);
     const torch::Tensor f = net->PairFeatures(obs, refs);  // [1, K=2, E=2, 9]
     ASSERT_EQ(f.sizes(), (torch::IntArrayRef{1, 2, 2, 9}));
@@ -314,8 +316,8 @@ TEST(BaselineTest, MlpUtilityIsNotRotationInvariant) {
       MlpUtility mlp(MlpUtilityConfig{.obs_dim = env.flat_obs_dim(), .num_agents = task.agents});
       const torch::Tensor a = RandomActions(env.num_agents(), w);
       const double diff = MaxRelativeDiff(
-          Q(*mlp, nullptr, env, a), Q(*mlp, nullptr, Transformed(env, 1.0, sim::Vec2(0.5, 0)),
-                                      RotateActions(a, 1.0)));
+          Q(*mlp, nullptr, env, a),
+          Q(*mlp, nullptr, Transformed(env, 1.0, sim::Vec2(0.5, 0)), RotateActions(a, 1.0)));
       changed += diff > 1e-3;
     }
   }
@@ -325,7 +327,8 @@ TEST(BaselineTest, MlpUtilityIsNotRotationInvariant) {
 TEST(BaselineTest, HpnIsPermutationInvariantButNotRotationInvariant) {
   const sim::Env env = RandomWorld("predator_prey", 6, 4);
   const auto layout = nodes::MakePolicyLayout(env);
-  HpnUtility hpn(HpnConfig{.entity_classes = layout.entity_classes, .class_dims = layout.class_dims});
+  HpnUtility hpn(
+      HpnConfig{.entity_classes = layout.entity_classes, .class_dims = layout.class_dims});
   torch::NoGradGuard no_grad;
   const ObsBatch obs = AllAgents(env);
   const torch::Tensor a = RandomActions(6, 3);

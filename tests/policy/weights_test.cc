@@ -25,7 +25,8 @@ bool SameWeights(torch::nn::Module& a, torch::nn::Module& b) {
   return true;
 }
 
-std::string LoadError(torch::nn::Module& net, const std::string& arch, std::span<const uint8_t> blob) {
+std::string LoadError(torch::nn::Module& net, const std::string& arch,
+                      std::span<const uint8_t> blob) {
   try {
     LoadWeights(net, arch, blob);
   } catch (const WeightsError& e) {
@@ -53,7 +54,8 @@ TEST(WeightsTest, AnotherArchitectureIsRejectedAndNothingChanges) {
                 "', network '" + other->Architecture() + "'");
   EXPECT_TRUE(SameWeights(*other, *before));
   MlpUtility mlp(MlpUtilityConfig{.obs_dim = 18, .num_agents = 3});
-  EXPECT_NE(LoadError(*mlp, mlp->Architecture(), blob).find("another architecture"), std::string::npos);
+  EXPECT_NE(LoadError(*mlp, mlp->Architecture(), blob).find("another architecture"),
+            std::string::npos);
 }
 
 TEST(WeightsTest, TruncatedAndCorruptedBlobsAreRejectedAndNothingChanges) {

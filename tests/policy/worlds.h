@@ -86,7 +86,9 @@ struct Task {
   int agents;
 };
 inline std::vector<Task> Tasks() {
-  return {{"cn3", "navigation", 3}, {"cn5", "navigation", 5}, {"pp3", "predator_prey", 3},
+  return {{"cn3", "navigation", 3},
+          {"cn5", "navigation", 5},
+          {"pp3", "predator_prey", 3},
           {"pp6", "predator_prey", 6}};
 }
 

@@ -25,11 +25,14 @@ int main(int argc, char** argv) {
   }
   for (int a = 2; a + 1 < argc; a += 2) {
     const long x = std::strtol(argv[a], nullptr, 10), y = std::strtol(argv[a + 1], nullptr, 10);
-    if (x < 0 || y < 0 || x >= static_cast<long>(image.width) || y >= static_cast<long>(image.height)) {
-      std::fprintf(stderr, "png_probe: (%ld, %ld) outside the %ux%u image\n", x, y, image.width, image.height);
+    if (x < 0 || y < 0 || x >= static_cast<long>(image.width) ||
+        y >= static_cast<long>(image.height)) {
+      std::fprintf(stderr, "png_probe: (%ld, %ld) outside the %ux%u image\n", x, y, image.width,
+                   image.height);
       return 1;
     }
-    const png_byte* p = &pixels[3 * (static_cast<size_t>(y) * image.width + static_cast<size_t>(x))];
+    const png_byte* p =
+        &pixels[3 * (static_cast<size_t>(y) * image.width + static_cast<size_t>(x))];
     std::printf("%ld %ld %d %d %d\n", x, y, p[0], p[1], p[2]);
   }
   return 0;

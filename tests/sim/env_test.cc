@@ -30,9 +30,12 @@ EnvConfig Make(const std::string& scenario, int agents, int obstacles = -1, int 
 
 // Mirrors config/*.yaml (tests/nodes checks that the files load to these).
 std::vector<Preset> Presets() {
-  return {{"cn3", Make("navigation", 3), 18},          {"cn5", Make("navigation", 5), 30},
-          {"cn7", Make("navigation", 7), 42},          {"pp3", Make("predator_prey", 3), 20},
-          {"pp6", Make("predator_prey", 6), 40},       {"pp9", Make("predator_prey", 9), 60},
+  return {{"cn3", Make("navigation", 3), 18},
+          {"cn5", Make("navigation", 5), 30},
+          {"cn7", Make("navigation", 7), 42},
+          {"pp3", Make("predator_prey", 3), 20},
+          {"pp6", Make("predator_prey", 6), 40},
+          {"pp9", Make("predator_prey", 9), 60},
           {"cn3_obstacles", Make("navigation", 3, 2), 22},
           {"cn5_obstacles", Make("navigation", 5, 3), 36}};
 }
@@ -142,12 +145,12 @@ TEST(EnvTest, FlatLayoutIsTheAuthors) {
   const Vec2 me = w.state(1).pos;
   expect(0, w.state(1).vel);
   expect(2, me);
-  expect(4, w.state(4).pos - me);   // obstacles first
+  expect(4, w.state(4).pos - me);  // obstacles first
   expect(6, w.state(5).pos - me);
-  expect(8, w.state(0).pos - me);   // then other predators and the prey
+  expect(8, w.state(0).pos - me);  // then other predators and the prey
   expect(10, w.state(2).pos - me);
   expect(12, w.state(3).pos - me);
-  expect(14, w.state(0).vel);       // then their velocities
+  expect(14, w.state(0).vel);  // then their velocities
   expect(16, w.state(2).vel);
   expect(18, w.state(3).vel);
 }

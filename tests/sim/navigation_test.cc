@@ -49,8 +49,8 @@ TEST(NavigationTest, AuthorsRewardCountsAgentZeroItself) {
 }
 
 TEST(NavigationTest, PairsRewardCountsEveryCollidingPairOnce) {
-  Navigation nav(ScenarioParams{.num_agents = 3, .num_obstacles = 1,
-                                .reward = NavigationReward::kPairs});
+  Navigation nav(
+      ScenarioParams{.num_agents = 3, .num_obstacles = 1, .reward = NavigationReward::kPairs});
   World w = MakeWorld(nav);
   Place(w, {Vec2(0, 0), Vec2(0.2, 0), Vec2(0.1, 0.25), Vec2(0, 0), Vec2(0.2, 0), Vec2(0.1, 0.25)});
   w.state(6).pos = Vec2(5, 5);  // obstacle far away

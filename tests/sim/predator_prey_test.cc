@@ -39,11 +39,11 @@ TEST(PredatorPreyTest, RewardCountsEverySimultaneousCapture) {
   w.state(1).pos = Vec2(0, -0.12);   // touches prey 0
   w.state(2).pos = Vec2(5.05, 5.0);  // touches prey 1
   EXPECT_DOUBLE_EQ(pp.Reward(w), 30.0);
-  w.state(1).pos = Vec2(0, -0.13);   // just outside 0.125
+  w.state(1).pos = Vec2(0, -0.13);  // just outside 0.125
   EXPECT_DOUBLE_EQ(pp.Reward(w), 20.0);
-  w.state(1).pos = Vec2(5.0, 5.1);   // a second predator on prey 1
+  w.state(1).pos = Vec2(5.0, 5.1);  // a second predator on prey 1
   EXPECT_DOUBLE_EQ(pp.Reward(w), 30.0);
-  w.state(2).pos = Vec2(0.05, 0.05); // prey 0 now has two predators, prey 1 one
+  w.state(2).pos = Vec2(0.05, 0.05);  // prey 0 now has two predators, prey 1 one
   EXPECT_DOUBLE_EQ(pp.Reward(w), 30.0);
 }
 
@@ -56,14 +56,16 @@ TEST(PredatorPreyTest, PreyPicksTheBestFreeCandidate) {
   for (int trial = 0; trial < 300; ++trial) {
     w.state(6).pos = Vec2(placement.Uniform(-1, 1), placement.Uniform(-1, 1));
     for (int p = 0; p < 6; ++p) {
-      w.state(p).pos = w.state(6).pos + Vec2(placement.Uniform(-0.8, 0.8), placement.Uniform(-0.8, 0.8));
+      w.state(p).pos =
+          w.state(6).pos + Vec2(placement.Uniform(-0.8, 0.8), placement.Uniform(-0.8, 0.8));
     }
     Rng replay = rng;
     const Vec2 force = pp.PreyForce(w, 6, rng);
     ASSERT_LE(force.norm(), 1.0);
     int closest = 0;
     for (int p = 1; p < 6; ++p) {
-      if ((w.state(p).pos - w.state(6).pos).norm() < (w.state(closest).pos - w.state(6).pos).norm()) {
+      if ((w.state(p).pos - w.state(6).pos).norm() <
+          (w.state(closest).pos - w.state(6).pos).norm()) {
         closest = p;
       }
     }
@@ -102,7 +104,8 @@ TEST(PredatorPreyTest, PreyStandsStillWhenEveryCandidateIsCovered) {
   PredatorPrey pp(ScenarioParams{.num_agents = side * side, .num_prey = 1, .num_obstacles = 0});
   World w(PhysicsConfig{}, pp.entities());
   for (int i = 0; i < side; ++i) {
-    for (int j = 0; j < side; ++j) w.state(i * side + j).pos = Vec2(-1.05 + 0.15 * i, -1.05 + 0.15 * j);
+    for (int j = 0; j < side; ++j)
+      w.state(i * side + j).pos = Vec2(-1.05 + 0.15 * i, -1.05 + 0.15 * j);
   }
   w.state(side * side).pos = Vec2(0.0, 0.0);
   Rng rng(3);
