@@ -13,13 +13,7 @@ for alg in facmac maddpg iddpg hpn; do
   grep -q "ready: actor/1" "$out/logs/learner.log" && kind=actor || kind=utility
   [[ "$alg" == hpn ]] && want=utility || want=actor
   check "$alg: the learner publishes the $want ($kind)" test "$kind" = "$want"
-  sim_steps=$(sed -n 's/.*done at \([0-9]*\) env steps.*/\1/p' "$out/logs/sim.log")
-  received=$(sed -n 's/.* \([0-9]*\) transitions,.*/\1/p' "$out/logs/learner.log")
-  check "$alg: the learner received every transition ($received of $sim_steps)" test "$received" = "${sim_steps:-x}"
-  for i in 0 1 2; do
-    v=$(sed -n 's/.*stopped: .* weights v\([0-9]*\),.*/\1/p' "$out/logs/agent_$i.log")
-    check "$alg: agent_$i acted with a newer weights version than v0 (v$v)" test "${v:-0}" -gt 0
-  done
+  check_trained "$out" 250 2 "$alg"
   "$BUILD/nodes/rdh_evaluate" "$out" --episodes 2 > "$WORK/eval_$alg.out" 2>&1
   check "$alg: rdh_evaluate reads the model" grep -q "^rotated_body	2	" "$WORK/eval_$alg.out"
   check "$alg: no process left" test -z "$(leftovers)"

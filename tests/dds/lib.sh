@@ -48,6 +48,26 @@ status() { "$TOPIC" echo "rt/$NS/$1/status" -n 1 --duration 5 | sed -n "s/^$2: /
 # A train.sh run that must end on its own: stopped with SIGINT after SECONDS, and then its exit
 # status is timeout's 124, so a hang fails the test with the logs instead of hitting ctest's limit.
 train_within() { local s="$1"; shift; timeout -s INT "$s" "$SRC/launch_scripts/train.sh" "$@"; }
+# What a run's logs say at its end (RUN is the run folder): the simulator's env steps (`done`, or
+# `stopped` after a SIGINT), the transitions the learner received, agent I's last weights version.
+sim_steps() { sed -n "s/.*${2:-done} at \([0-9]*\) env steps.*/\1/p" "$1/logs/sim.log"; }
+learner_transitions() { sed -n 's/.* \([0-9]*\) transitions,.*/\1/p' "$1/logs/learner.log"; }
+agent_version() { sed -n 's/.*stopped: .* weights v\([0-9]*\),.*/\1/p' "$1/logs/agent_$2.log"; }
+# check_trained RUN STEPS ROWS [LABEL]: a 3-agent run that ended at its budget as it should: the
+# simulator took STEPS steps, the learner received each transition, log.csv has ROWS evaluations,
+# and every agent ended on weights newer than v0.
+check_trained() {
+  local run="$1" steps="$2" rows="$3" label="${4:+$4: }" got received i v
+  got=$(sim_steps "$run") received=$(learner_transitions "$run")
+  check "${label}the simulator took $steps steps (got '$got')" test "$got" = "$steps"
+  check "${label}the learner received every transition ($received of $got)" test "$received" = "$got"
+  got=$(($(wc -l < "$run/log.csv") - 1))
+  check "${label}log.csv has the $rows evaluations (got $got)" test "$got" = "$rows"
+  for i in 0 1 2; do
+    v=$(agent_version "$run" "$i")
+    check "${label}agent_$i acted with a newer weights version than v0 (v$v)" test "${v:-0}" -gt 0
+  done
+}
 # Starts train.sh in the background with default SIGINT handling (job control).
 start_train() {
   set -m

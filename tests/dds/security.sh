@@ -77,7 +77,7 @@ wait "$TRAIN"
 check "the attacked run stops cleanly" grep -q "\[learner\] stopped at" "$WORK/attacked/logs/learner.log"
 check "the simulator got no action from anyone else (0 rejected)" grep -q "missed actions, 0 rejected" "$WORK/attacked/logs/sim.log"
 for i in 0 1 2; do
-  v=$(sed -n 's/.*stopped: .* weights v\([0-9]*\),.*/\1/p' "$WORK/attacked/logs/agent_$i.log")
+  v=$(agent_version "$WORK/attacked" "$i")
   check "agent_$i acted with the learner's weights, never the replayed blob (v$v)" test -n "$v" -a "${v:-0}" -lt 1000000
   check "agent_$i rejected nothing: nothing forged reached it" grep -q " 0 messages rejected" "$WORK/attacked/logs/agent_$i.log"
 done
@@ -88,16 +88,7 @@ train_within 150 --secure "$KS" "${SMALL[@]}" --set learner.t_max=500 --set lear
   --out "$WORK/run" > "$WORK/train_full.out" 2>&1
 rc=$?
 check "the secure train.sh run finishes (exit $rc)" test "$rc" = 0
-sim_steps=$(sed -n 's/.*done at \([0-9]*\) env steps.*/\1/p' "$WORK/run/logs/sim.log")
-received=$(sed -n 's/.* \([0-9]*\) transitions,.*/\1/p' "$WORK/run/logs/learner.log")
-check "the simulator took 500 steps (got '$sim_steps')" test "$sim_steps" = 500
-check "the learner received every transition ($received of $sim_steps)" test "$received" = "$sim_steps"
-rows=$(($(wc -l < "$WORK/run/log.csv") - 1))
-check "log.csv has the 3 evaluations (got $rows)" test "$rows" = 3
-for i in 0 1 2; do
-  v=$(sed -n 's/.*stopped: .* weights v\([0-9]*\),.*/\1/p' "$WORK/run/logs/agent_$i.log")
-  check "agent_$i acted with a newer weights version than v0 (v$v)" test "${v:-0}" -gt 0
-done
+check_trained "$WORK/run" 500 3
 "$SRC/launch_scripts/evaluate.sh" "$WORK/run" --secure "$KS" --episodes 2 --set "runtime.namespace=$NS" > "$WORK/evaluate.out" 2>&1
 check "evaluate.sh --secure runs the trained model" grep -Eq "^mean return over 2 greedy episodes: -?[0-9]" "$WORK/evaluate.out"
 check "no process left after the runs" none_left

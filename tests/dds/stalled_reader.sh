@@ -38,8 +38,8 @@ rc=$?
 check "SIGINT: train.sh exits 0 (got $rc)" test "$rc" = 0
 # Every transition reached the learner: it drops (and counts) any episode with a hole, and only
 # the episodes in flight at SIGINT may be short.
-sim_steps=$(sed -n 's/.*stopped at \([0-9]*\) env steps.*/\1/p' "$L/sim.log")
-received=$(sed -n 's/.* \([0-9]*\) transitions,.*/\1/p' "$L/learner.log")
+sim_steps=$(sim_steps "$WORK/run" stopped)
+received=$(learner_transitions "$WORK/run")
 check "the learner dropped no episode" grep -q " 0 episodes dropped" "$L/learner.log"
 check "the learner received every transition but the last episodes' ($received of $sim_steps)" \
   test $(( ${sim_steps:-0} - ${received:-0} )) -ge 0 -a $(( ${sim_steps:-0} - ${received:-0} )) -le 52

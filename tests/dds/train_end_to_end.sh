@@ -7,16 +7,7 @@ train_within 150 "${SMALL[@]}" --set learner.t_max=500 --set learner.eval_interv
   --out "$WORK/run" > "$WORK/train.out" 2>&1
 rc=$?
 check "train.sh exits 0 (got $rc)" test "$rc" = 0
-sim_steps=$(sed -n 's/.*done at \([0-9]*\) env steps.*/\1/p' "$WORK/run/logs/sim.log")
-received=$(sed -n 's/.* \([0-9]*\) transitions,.*/\1/p' "$WORK/run/logs/learner.log")
-check "the simulator took 500 steps (got '$sim_steps')" test "$sim_steps" = 500
-check "the learner received every transition ($received of $sim_steps)" test "$received" = "$sim_steps"
-for i in 0 1 2; do
-  v=$(sed -n 's/.*stopped: .* weights v\([0-9]*\),.*/\1/p' "$WORK/run/logs/agent_$i.log")
-  check "agent_$i acted with a newer weights version than v0 (v$v)" test "${v:-0}" -gt 0
-done
-rows=$(($(wc -l < "$WORK/run/log.csv") - 1))
-check "log.csv has the 3 evaluations at 0, 250, 500 steps (got $rows)" test "$rows" = 3
+check_trained "$WORK/run" 500 3
 check "checkpoint written" test -s "$WORK/run/checkpoint.pt"
 check "model written" test -s "$WORK/run/model.rdhw"
 check "config written" test -s "$WORK/run/config.yaml"
