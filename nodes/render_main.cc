@@ -15,6 +15,7 @@
 #include "nodes/main_guard.h"
 #include "nodes/policy_input.h"
 #include "nodes/render.h"
+#include "nodes/report.h"
 #include "nodes/run_config.h"
 #include "policy/allocator.h"
 #include "policy/cem.h"
@@ -68,9 +69,8 @@ int main(int argc, char** argv) {
       if (auto* g = u->random_generator()) g->set_current_seed(config.seed * 7919);
     }
     nodes::Rendering r;
-    r.title = config.env.scenario + " " + std::to_string(env.num_agents()) + " agents, " +
-              std::string(nodes::NetworkKindName(config.policy.network)) + " (" +
-              config.learner.algorithm + "), seed " + std::to_string(config.seed);
+    r.title = config.env.scenario + ", " + std::to_string(env.num_agents()) +
+              " agents: " + nodes::AlgorithmLabel(config) + ", seed " + std::to_string(config.seed);
     r.entities = env.world().defs();
     const auto record = [&](int episode, double ret) {
       nodes::RenderFrame f{episode, env.episode_step(), ret, {}};
