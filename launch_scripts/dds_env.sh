@@ -27,6 +27,7 @@ done
 # process starts; a bad or missing file stops the script with a message naming it.
 check_enclaves() {
   [[ "${ROS_SECURITY_ENABLE:-}" == true ]] || return 0
+  unset ROS_SECURITY_ENCLAVE_OVERRIDE  # each process started here is its own role
   local names=() r
   for r in "$@"; do names+=("/rdh/$r"); done
   "$BIN/rdh_security" check "${names[@]}" > /dev/null || exit 2

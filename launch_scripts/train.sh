@@ -25,7 +25,7 @@ while (($#)); do
     --resume) resume="$2"; shift 2 ;;
     --seed|--set) common+=("$1" "$2"); shift 2 ;;
     --no-respawn) respawn=0; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) echo "train.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done

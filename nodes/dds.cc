@@ -105,7 +105,10 @@ Participant::Participant(const std::string& name, uint32_t domain, const std::st
     : name_(name) {
   const std::optional<Enclave> secure =
       EnclaveFromEnvironment(enclave.empty() ? "/rdh/" + name : enclave);
-  if (secure) CheckEnclave(*secure);
+  if (secure) {
+    CheckEnclave(*secure);
+    enclave_ = secure->name;
+  }
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, name.c_str());
   if (secure) SetSecurityProperties(*secure, qos);
@@ -137,8 +140,12 @@ void Participant::WriteFailed(const std::string& topic, dds_return_t rc) {
 }
 
 dds_entity_t Participant::Topic(const dds_topic_descriptor_t* type, const std::string& name) {
-  return Check(dds_create_topic(handle_, type, name.c_str(), nullptr, nullptr),
-               "create topic " + name);
+  const dds_entity_t topic = dds_create_topic(handle_, type, name.c_str(), nullptr, nullptr);
+  if (topic == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) {
+    throw DdsError("DDS: create topic " + name + ": " + dds_strretcode(topic) + " (enclave " +
+                   enclave_ + "'s permissions grant no publication or subscription of it)");
+  }
+  return Check(topic, "create topic " + name);
 }
 
 WaitSet::WaitSet(Participant& p)

@@ -90,6 +90,7 @@ class Participant {
  private:
   dds_entity_t handle_;
   std::string name_;
+  std::string enclave_;  // the DDS Security enclave, empty when security is off
   uint64_t write_failures_ = 0;
   double last_log_ = -1e9;
 };
