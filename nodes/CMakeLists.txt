@@ -7,6 +7,7 @@ add_library(rdh_nodes STATIC
   cli.cc
   dds.cc
   dds_security.cc
+  episode_assembler.cc
   evaluation.cc
   input_error.cc
   latent.cc

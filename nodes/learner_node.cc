@@ -14,17 +14,6 @@
 namespace rdh::nodes {
 namespace {
 
-bool AllFinite(const dds_sequence_float& s) {
-  for (uint32_t i = 0; i < s._length; ++i) {
-    if (!std::isfinite(s._buffer[i])) return false;
-  }
-  return true;
-}
-
-void CopyInto(const torch::Tensor& dst, const dds_sequence_float& src) {
-  std::memcpy(dst.data_ptr<float>(), src._buffer, src._length * sizeof(float));
-}
-
 // Chunks of this run's weights blob: the weights writer's history holds exactly the newest blob.
 int32_t WeightsChunks(learner::Algorithm& algorithm) {
   const policy::AgentPolicy& p = algorithm.policy();
@@ -42,6 +31,7 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
       layout_(MakePolicyLayout(env_)),
       spec_(EpisodeSpecOf(env_)),
       buffer_(spec_, config.learner.buffer_size, config.seed + 1),
+      assembler_(spec_),
       algorithm_(MakeAlgorithm(config, layout_, env_)),
       folder_(out, resume),
       participant_("learner", dds::DomainFromEnvironment()),
@@ -64,110 +54,26 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
   waitset_.Attach(sim_status_.handle());
 }
 
-bool LearnerNode::Valid(const msg::Transition& m, std::string* why) const {
-  const uint32_t n = spec_.num_agents, e = spec_.num_entities;
-  auto size_is = [&](const auto& seq, uint32_t want, const char* field) {
-    if (seq._length == want) return true;
-    *why = std::string(field) + " has " + std::to_string(seq._length) + " values, expected " +
-           std::to_string(want);
-    return false;
-  };
-  if (m.step > static_cast<uint32_t>(spec_.episode_limit) ||
-      m.last != (m.step == static_cast<uint32_t>(spec_.episode_limit))) {
-    *why =
-        "step " + std::to_string(m.step) + (m.last ? " marked last" : "") + " outside the episode";
-    return false;
-  }
-  if (!size_is(m.state, spec_.state_dim, "state") ||
-      !size_is(m.entity_pos, n * e * 2, "entity_pos") ||
-      !size_is(m.entity_vel, n * e * 2, "entity_vel") || !size_is(m.own_vel, n * 2, "own_vel") ||
-      !size_is(m.own_pos, n * 2, "own_pos") || !size_is(m.flat, n * spec_.flat_dim, "flat")) {
-    return false;
-  }
-  if (!m.last && (!size_is(m.actions, n * spec_.action_dim, "actions") ||
-                  !size_is(m.versions, n, "versions") || !size_is(m.missed, n, "missed"))) {
-    return false;
-  }
-  for (const dds_sequence_float* s :
-       {&m.state, &m.entity_pos, &m.entity_vel, &m.own_vel, &m.own_pos, &m.flat, &m.actions}) {
-    if (!AllFinite(*s)) {
-      *why = "a non-finite value";
-      return false;
-    }
-  }
-  if (!std::isfinite(m.reward)) {
-    *why = "a non-finite reward";
-    return false;
-  }
-  return true;
-}
-
-void LearnerNode::Store(const msg::Transition& m) {
-  auto it = partial_.find(m.episode);
-  if (it == partial_.end()) {
-    Partial p{learner::EpisodeBatch::Zeros(spec_, 1), std::vector<bool>(spec_.episode_limit + 1),
-              0};
-    it = partial_.emplace(m.episode, std::move(p)).first;
-  }
-  Partial& p = it->second;
-  const int t = static_cast<int>(m.step);
-  learner::EpisodeBatch& d = p.data;
-  CopyInto(d.state[0][t], m.state);
-  CopyInto(d.entity_pos[0][t], m.entity_pos);
-  CopyInto(d.entity_vel[0][t], m.entity_vel);
-  CopyInto(d.own_vel[0][t], m.own_vel);
-  CopyInto(d.own_pos[0][t], m.own_pos);
-  CopyInto(d.flat[0][t], m.flat);
-  if (!m.last) {
-    CopyInto(d.actions[0][t], m.actions);
-    d.reward[0][t] = m.reward;
-    d.terminal[0][t] = m.terminal ? 1.0 : 0.0;
-    d.filled[0][t] = 1.0;
-    // The oldest weights among the agents that acted.
-    uint64_t version = UINT64_MAX;
-    for (uint32_t i = 0; i < m.versions._length; ++i) {
-      if (!m.missed._buffer[i]) version = std::min(version, m.versions._buffer[i]);
-    }
-    d.version[0][t] = static_cast<int64_t>(version == UINT64_MAX ? 0 : version);
-    ++slots_;
-  }
-  if (!p.got[t]) {
-    p.got[t] = true;
-    ++p.have;
-  }
-  if (p.have == spec_.episode_limit + 1) {
-    learner::EpisodeBatch data = std::move(p.data);
-    partial_.erase(it);
-    Learn(m.episode, data);
-  }
-}
-
 void LearnerNode::TakeTransitions() {
-  std::vector<uint32_t> seen;
+  std::optional<uint32_t> newest;
+  std::vector<EpisodeAssembler::Complete> complete;
   transitions_.Take([&](const msg::Transition& m) {
-    std::string why;
-    if (!Valid(m, &why)) {
-      ++rejected_;
+    const uint64_t rejected = assembler_.rejected();
+    std::optional<EpisodeAssembler::Complete> done = assembler_.Add(m);
+    if (assembler_.rejected() != rejected) {
       NodeLog("learner", "rejected a transition (episode %u step %u): %s", m.episode, m.step,
-              why.c_str());
+              assembler_.last_error().c_str());
       return;
     }
-    Store(m);
-    seen.push_back(m.episode);
+    newest = std::max(newest.value_or(0), m.episode);
+    if (done) complete.push_back(std::move(*done));
   });
+  for (EpisodeAssembler::Complete& c : complete) Learn(c.episode, c.data);
   // An episode older than the newest by more than two can no longer complete (a restart lost
   // part of it): drop it.
-  if (!seen.empty()) {
-    const uint32_t newest = *std::max_element(seen.begin(), seen.end());
-    for (auto it = partial_.begin(); it != partial_.end();) {
-      if (it->first + 2 < newest) {
-        ++dropped_;
-        NodeLog("learner", "dropped episode %u: %d of %d slots arrived", it->first, it->second.have,
-                spec_.episode_limit + 1);
-        it = partial_.erase(it);
-      } else {
-        ++it;
-      }
+  if (newest) {
+    for (const std::string& d : assembler_.DropStale(*newest)) {
+      NodeLog("learner", "dropped %s", d.c_str());
     }
   }
 }
@@ -217,9 +123,9 @@ void LearnerNode::UpdateStatus() {
   s.policy_version = static_cast<uint64_t>(algorithm_->gradient_steps());
   s.episode = last_episode_;
   s.env_steps = static_cast<uint64_t>(env_steps_);
-  s.received = slots_;
-  s.rejected = rejected_;
-  s.missed = dropped_;
+  s.received = assembler_.slots();
+  s.rejected = assembler_.rejected();
+  s.missed = assembler_.dropped();
   s.gradient_steps = static_cast<uint64_t>(algorithm_->gradient_steps());
   status_.Publish();
 }
@@ -255,10 +161,11 @@ void LearnerNode::Finish() {
           "published, "
           "%llu rejected, %llu episodes dropped",
           StopRequested() ? "stopped" : "done", static_cast<long long>(env_steps_),
-          static_cast<unsigned long long>(slots_),
+          static_cast<unsigned long long>(assembler_.slots()),
           static_cast<long long>(algorithm_->gradient_steps()),
-          static_cast<unsigned long long>(published_), static_cast<unsigned long long>(rejected_),
-          static_cast<unsigned long long>(dropped_));
+          static_cast<unsigned long long>(published_),
+          static_cast<unsigned long long>(assembler_.rejected()),
+          static_cast<unsigned long long>(assembler_.dropped()));
   UpdateStatus();
   status_.SetState(StopRequested() ? "stopping" : "done");
 }

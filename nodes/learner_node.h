@@ -1,16 +1,16 @@
 #pragma once
-// The central learner process: reassembles the simulator's transitions into episodes (rejecting
-// and counting malformed slots, dropping incomplete episodes), fills the replay buffer, takes one
-// gradient step per training episode as the in-process trainer does, publishes versioned weights
-// every runtime.weights_interval steps, logs the simulator's evaluations, checkpoints, and writes
-// the same run folder as rdh_train.
+// The central learner process: reassembles the simulator's transitions into episodes
+// (EpisodeAssembler: malformed slots rejected, incomplete episodes dropped, both counted), fills
+// the replay buffer, takes one gradient step per training episode as the in-process trainer does,
+// publishes versioned weights every runtime.weights_interval steps, logs the simulator's
+// evaluations, checkpoints, and writes the same run folder as rdh_train.
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <optional>
 
 #include "learner/algorithm.h"
 #include "learner/replay_buffer.h"
+#include "nodes/episode_assembler.h"
 #include "nodes/policy_input.h"
 #include "nodes/progress.h"
 #include "nodes/run_config.h"
@@ -26,17 +26,10 @@ class LearnerNode {
   void Run();
 
   int64_t env_steps() const { return env_steps_; }
-  uint64_t transitions() const { return slots_; }
+  uint64_t transitions() const { return assembler_.slots(); }
 
  private:
-  struct Partial {
-    learner::EpisodeBatch data;
-    std::vector<bool> got;
-    int have = 0;
-  };
   void TakeTransitions();
-  bool Valid(const msg::Transition& m, std::string* why) const;
-  void Store(const msg::Transition& m);
   void Learn(uint32_t episode, learner::EpisodeBatch& data);
   void TakeEvaluations();
   void Publish();
@@ -51,6 +44,7 @@ class LearnerNode {
   PolicyLayout layout_;
   learner::EpisodeSpec spec_;
   learner::ReplayBuffer buffer_;
+  EpisodeAssembler assembler_;
   std::unique_ptr<learner::Algorithm> algorithm_;
   RunFolder folder_;
   dds::Participant participant_;
@@ -61,11 +55,10 @@ class LearnerNode {
   dds::WaitSet waitset_;
   StatusPublisher status_;
   Progress progress_;
-  std::map<uint32_t, Partial> partial_;
   std::string sim_state_;
 
   int64_t env_steps_ = 0, episodes_ = 0, next_checkpoint_ = 0, last_episode_ = -1;
-  uint64_t slots_ = 0, rejected_ = 0, dropped_ = 0, published_ = 0;
+  uint64_t published_ = 0;
   double start_ = 0, wall_offset_ = 0;
   RowAccumulator rows_;
 };

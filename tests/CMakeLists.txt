@@ -22,6 +22,7 @@ rdh_test_binary(sim_tests
 rdh_test_binary(nodes_tests
   SOURCES
     nodes/checkpoint_test.cc
+    nodes/episode_assembler_test.cc
     nodes/evaluation_test.cc
     nodes/latent_test.cc
     nodes/policy_input_test.cc
