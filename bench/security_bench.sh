@@ -6,7 +6,7 @@
 #   bench/security_bench.sh [EPISODES=20] [ROUNDS=3] [TRAIN_STEPS=3000]
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-source "$ROOT/launch_scripts/dds_env.sh"
+source "$ROOT/launch_scripts/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 episodes="${1:-20}" rounds="${2:-3}" train_steps="${3:-3000}"
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-78}"
 work="$(mktemp -d)"
@@ -29,6 +29,17 @@ in_mode() {
 }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
+# summary WHAT FILE: per mode, the median of the figures in $work/FILE_<mode> (one per round),
+# the rounds, and the ratio to off.
+summary() {
+  local base med m
+  base=$(median < "$work/$2_off")
+  for m in "${modes[@]}"; do
+    med=$(median < "$work/$2_$m")
+    printf '%s, %s: median %s over %d rounds (%s), %sx off\n' "$1" "$m" "$med" "$rounds" \
+      "$(paste -sd' ' "$work/$2_$m")" "$(ratio "$med" "$base")"
+  done
+}
 
 # One closed-loop evaluation over DDS: prints env steps/s.
 closed_loop() {  # closed_loop CONFIG MODEL
@@ -51,12 +62,7 @@ for task in cn3 cn7; do
       in_mode "$m" closed_loop "$work/$task/config.yaml" "$work/$task/model.rdhw" >> "$work/loop_${task}_$m"
     done
   done
-  base=$(median < "$work/loop_${task}_off")
-  for m in "${modes[@]}"; do
-    med=$(median < "$work/loop_${task}_$m")
-    printf '%s closed loop, %s: median %s env steps/s over %d rounds (%s), %sx off\n' "$task" "$m" "$med" \
-      "$rounds" "$(paste -sd' ' "$work/loop_${task}_$m")" "$(ratio "$med" "$base")"
-  done
+  summary "$task closed loop [env steps/s]" "loop_$task"
 done
 
 # Training over DDS: the whole train.sh run (learner, simulator, 3 agents) on cn3.
@@ -72,9 +78,5 @@ for ((r = 0; r < rounds; r++)); do
     sed -n 's/.*| \([0-9.]*\) steps\/s |.*/\1/p' "$work/train_${m}_$r.out" | tail -1 >> "$work/train_rate_$m"
   done
 done
-base=$(median < "$work/train_rate_off")
-for m in "${modes[@]}"; do
-  med=$(median < "$work/train_rate_$m")
-  printf 'cn3 train.sh %d steps, %s: median %s env steps/s (%s), median wall %s s, %sx off\n' "$train_steps" "$m" "$med" \
-    "$(paste -sd' ' "$work/train_rate_$m")" "$(median < "$work/train_$m")" "$(ratio "$med" "$base")"
-done
+summary "cn3 train.sh $train_steps steps [env steps/s]" train_rate
+summary "cn3 train.sh $train_steps steps, whole run [s]" train

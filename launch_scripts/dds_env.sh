@@ -11,18 +11,22 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
 export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$ROOT/config/cyclonedds.xml}"
 ARGS=()
-while (($#)); do
-  if [[ "$1" == --secure ]]; then
-    [[ $# -ge 2 && -n "$2" ]] || { echo "$(basename "$0"): --secure needs a KEYSTORE" >&2; exit 2; }
-    [[ -d "$2/enclaves" ]] || { echo "$(basename "$0"): --secure $2: not a keystore (no $2/enclaves; create one with launch_scripts/keystore.sh)" >&2; exit 2; }
-    ROS_SECURITY_KEYSTORE="$(cd "$2" && pwd)"
+secure_next=0  # the loop reads "$@" without shifting it: sourced with no arguments, the
+               # caller's own are left as they are
+for arg in "$@"; do
+  if ((secure_next)); then
+    secure_next=0
+    [[ -d "$arg/enclaves" ]] || { echo "$(basename "$0"): --secure $arg: not a keystore (no $arg/enclaves; create one with launch_scripts/keystore.sh)" >&2; exit 2; }
+    ROS_SECURITY_KEYSTORE="$(cd "$arg" && pwd)"
     export ROS_SECURITY_KEYSTORE ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce
-    shift 2
+  elif [[ "$arg" == --secure ]]; then
+    secure_next=1
   else
-    ARGS+=("$1")
-    shift
+    ARGS+=("$arg")
   fi
 done
+((secure_next == 0)) || { echo "$(basename "$0"): --secure needs a KEYSTORE" >&2; exit 2; }
+unset secure_next arg
 # check_enclaves ROLE...: with security on, checks each role's enclave (/rdh/ROLE) before any
 # process starts; a bad or missing file stops the script with a message naming it.
 check_enclaves() {
