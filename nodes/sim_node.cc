@@ -8,6 +8,8 @@ namespace rdh::nodes {
 namespace {
 
 constexpr auto kSlice = std::chrono::milliseconds(50);
+// [s] the longest wait for an agent's first action after it joins (CollectActions).
+constexpr double kFirstActionSeconds = 5.0;
 
 }  // namespace
 
@@ -60,6 +62,7 @@ bool SimNode::Live(int i) {
     NodeLog("sim", "%s %s", Topics::Agent(i).c_str(),
             live ? "joined" : "lost (its steps get a zero force)");
     a.live = live;
+    a.answered = false;
   }
   return live;
 }
@@ -179,9 +182,16 @@ void SimNode::PublishSlot(uint32_t step, bool last, double reward, bool terminal
 
 void SimNode::CollectActions(uint32_t step) {
   std::fill(got_.begin(), got_.end(), false);
-  const double deadline = MonotonicSeconds() + config_.runtime.step_timeout_ms / 1000.0;
+  const double start = MonotonicSeconds(), timeout = config_.runtime.step_timeout_ms / 1000.0;
+  // An agent's first action after it joins may take longer than the step timeout: its first
+  // inference warms LibTorch up, and with DDS Security the keys of its data may still be on
+  // their way (measured: a step-0 miss in about one secure run in four).
+  const auto deadline = [&](int i) {
+    return start + (agents_[i].answered ? timeout : std::max(timeout, kFirstActionSeconds));
+  };
   for (;;) {
     int pending = 0;
+    double until = start;
     for (int i = 0; i < n_; ++i) {
       agents_[i].action.Take([&](const msg::Action& a) {
         ++received_;
@@ -199,10 +209,14 @@ void SimNode::CollectActions(uint32_t step) {
         actions_[i] = sim::Vec2(a.force[0], a.force[1]);
         versions_[i] = a.policy_version;
         got_[i] = true;
+        agents_[i].answered = true;
       });
-      if (!got_[i] && agents_[i].live) ++pending;
+      if (!got_[i] && agents_[i].live && MonotonicSeconds() < deadline(i)) {
+        ++pending;
+        until = std::max(until, deadline(i));
+      }
     }
-    const double left = deadline - MonotonicSeconds();
+    const double left = until - MonotonicSeconds();
     if (pending == 0 || left <= 0 || StopRequested()) break;
     actions_waitset_.Wait(std::min(kSlice, std::chrono::milliseconds(1 + int64_t(left * 1000))));
     for (int i = 0; i < n_; ++i) {

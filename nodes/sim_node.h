@@ -35,6 +35,7 @@ class SimNode {
     dds::Writer<msg::Observation> observation;
     dds::Reader<msg::Action> action;
     bool live = false;
+    bool answered = false;  // an action arrived since the agent (re)joined
   };
   bool Live(int agent);
   bool WaitForAgents();
