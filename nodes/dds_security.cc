@@ -71,20 +71,23 @@ Cert ReadCert(const std::string& file) {
   return cert;
 }
 
+// What was written into a memory BIO.
+std::string Contents(BIO* mem) {
+  char* data = nullptr;
+  const long n = BIO_get_mem_data(mem, &data);
+  return std::string(data, static_cast<size_t>(n));
+}
+
 std::string Text(const ASN1_TIME* t) {
   Bio mem(BIO_new(BIO_s_mem()));
   ASN1_TIME_print(mem.get(), t);
-  char* data = nullptr;
-  const long n = BIO_get_mem_data(mem.get(), &data);
-  return std::string(data, static_cast<size_t>(n));
+  return Contents(mem.get());
 }
 
 std::string Subject(X509* cert) {
   Bio mem(BIO_new(BIO_s_mem()));
   X509_NAME_print_ex(mem.get(), X509_get_subject_name(cert), 0, XN_FLAG_RFC2253);
-  char* data = nullptr;
-  const long n = BIO_get_mem_data(mem.get(), &data);
-  return std::string(data, static_cast<size_t>(n));
+  return Contents(mem.get());
 }
 
 void CheckValidity(X509* cert, const std::string& file) {
@@ -136,9 +139,7 @@ std::string VerifySigned(const std::string& file, X509* permissions_ca,
                           ? " (its text was changed after it was signed)"
                           : " (" + reason + ")"));
   }
-  char* data = nullptr;
-  const long n = BIO_get_mem_data(out.get(), &data);
-  return std::string(data, static_cast<size_t>(n));
+  return Contents(out.get());
 }
 
 }  // namespace

@@ -34,18 +34,18 @@ std::string EpisodeAssembler::Check(const msg::Transition& m) const {
     const char* name;
     uint32_t length, want;
   };
-  std::vector<Field> fields = {{"state", m.state._length, static_cast<uint32_t>(spec_.state_dim)},
-                               {"entity_pos", m.entity_pos._length, n * e * 2},
-                               {"entity_vel", m.entity_vel._length, n * e * 2},
-                               {"own_vel", m.own_vel._length, n * 2},
-                               {"own_pos", m.own_pos._length, n * 2},
-                               {"flat", m.flat._length, n * spec_.flat_dim}};
-  if (!m.last) {  // the last observation carries no action
-    fields.push_back({"actions", m.actions._length, n * spec_.action_dim});
-    fields.push_back({"versions", m.versions._length, n});
-    fields.push_back({"missed", m.missed._length, n});
-  }
-  for (const Field& f : fields) {
+  // The last three only for a step slot: the last observation carries no action.
+  const Field fields[] = {{"state", m.state._length, static_cast<uint32_t>(spec_.state_dim)},
+                          {"entity_pos", m.entity_pos._length, n * e * 2},
+                          {"entity_vel", m.entity_vel._length, n * e * 2},
+                          {"own_vel", m.own_vel._length, n * 2},
+                          {"own_pos", m.own_pos._length, n * 2},
+                          {"flat", m.flat._length, n * spec_.flat_dim},
+                          {"actions", m.actions._length, n * spec_.action_dim},
+                          {"versions", m.versions._length, n},
+                          {"missed", m.missed._length, n}};
+  for (size_t k = 0; k < (m.last ? 6u : 9u); ++k) {
+    const Field& f = fields[k];
     if (f.length != f.want) {
       return std::string(f.name) + " has " + std::to_string(f.length) + " values, expected " +
              std::to_string(f.want);

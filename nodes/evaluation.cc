@@ -15,18 +15,21 @@
 namespace rdh::nodes {
 
 double GreedyEpisode(sim::Env& env, policy::AgentPolicy& policy, policy::Cem& cem,
-                     ObsBatchBuilder& builder) {
+                     ObsBatchBuilder& builder,
+                     const std::function<void(const sim::Env&, double)>& on_step) {
   torch::NoGradGuard no_grad;
   const int n = env.num_agents();
   std::vector<sim::Vec2> actions(n);
   env.Reset();
   double ret = 0;
+  if (on_step) on_step(env, ret);
   while (!env.done()) {
     for (int i = 0; i < n; ++i) builder.Set(i, env, i);
     const torch::Tensor a = policy.Greedy(builder.Batch(n), cem).contiguous();
     const float* p = a.data_ptr<float>();
     for (int i = 0; i < n; ++i) actions[i] = sim::Vec2(p[2 * i], p[2 * i + 1]);
     ret += env.Step(actions).reward;
+    if (on_step) on_step(env, ret);
   }
   return ret;
 }

@@ -4,6 +4,7 @@
 // angle per episode, with body-frame observations (a random heading per agent: no compass), and
 // with both. A rotation-invariant policy scores the same in every condition.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,9 +16,11 @@
 
 namespace rdh::nodes {
 
-// One greedy episode of `policy` on `env` (every agent acts at once); its return.
+// One greedy episode of `policy` on `env` (every agent acts at once); its return. `on_step`, if
+// given, sees the world after the reset and after every step, with the return so far.
 double GreedyEpisode(sim::Env& env, policy::AgentPolicy& policy, policy::Cem& cem,
-                     ObsBatchBuilder& builder);
+                     ObsBatchBuilder& builder,
+                     const std::function<void(const sim::Env&, double)>& on_step = {});
 
 struct RotationCondition {
   std::string name;  // world | rotated | body | rotated_body

@@ -72,28 +72,14 @@ int main(int argc, char** argv) {
     r.title = config.env.scenario + ", " + std::to_string(env.num_agents()) +
               " agents: " + nodes::AlgorithmLabel(config) + ", seed " + std::to_string(config.seed);
     r.entities = env.world().defs();
-    const auto record = [&](int episode, double ret) {
-      nodes::RenderFrame f{episode, env.episode_step(), ret, {}};
-      for (const auto& s : env.world().states()) f.pos.push_back(s.pos);
-      r.frames.push_back(std::move(f));
-    };
-    torch::NoGradGuard no_grad;
-    const int n = env.num_agents();
-    std::vector<rdh::sim::Vec2> actions(n);
     double total = 0;
     for (int e = 0; e < episodes; ++e) {
-      env.Reset();
-      double ret = 0;
-      record(e, ret);
-      while (!env.done()) {
-        for (int i = 0; i < n; ++i) builder.Set(i, env, i);
-        const torch::Tensor a = policy->Greedy(builder.Batch(n), cem).contiguous();
-        const float* p = a.data_ptr<float>();
-        for (int i = 0; i < n; ++i) actions[i] = rdh::sim::Vec2(p[2 * i], p[2 * i + 1]);
-        ret += env.Step(actions).reward;
-        record(e, ret);
-      }
-      total += ret;
+      total +=
+          nodes::GreedyEpisode(env, *policy, cem, builder, [&](const rdh::sim::Env& w, double ret) {
+            nodes::RenderFrame f{e, w.episode_step(), ret, {}};
+            for (const auto& s : w.world().states()) f.pos.push_back(s.pos);
+            r.frames.push_back(std::move(f));
+          });
     }
     svg.still = still;
     if (still >= static_cast<int>(r.frames.size())) {
