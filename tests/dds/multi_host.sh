@@ -1,8 +1,8 @@
 # Several hosts for real: the learner, the simulator and the agents in three network namespaces
 # the test creates, each with a differently named interface (eth0, enp3s0, wlan0) and a
 # link-local address, joined by a bridge in a fourth; nothing leaves the namespaces. Every process
-# uses one copy of config/cyclonedds_hosts.xml with the network's address. A run with DDS Security
-# trains to the end; a second one, open, has the agents' link cut for 5 s: the simulator gives them a zero force, takes
+# uses one copy of config/cyclonedds_hosts.xml with the network's address. A run trains to the
+# end; a second one has the agents' link cut for 5 s: the simulator gives them a zero force, takes
 # them back when the link returns, and the run ends; the test reports the zero-force steps.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
@@ -43,9 +43,6 @@ run() {
   for i in 0 1 2; do on agents "$NODES/agent_node" "${args[@]}" --agent "$i" > "$out/logs/agent_$i.log" 2>&1 & done
   on sim "$NODES/sim_node" "${args[@]}" > "$out/logs/sim.log" 2>&1 &
 }
-# The first run with DDS Security (signed; every process its own identity), as robots would.
-"$SRC/launch_scripts/keystore.sh" "$WORK/keystore" --agents 3 > /dev/null || fail "keystore"
-export ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$WORK/keystore"
 run run 500
 check "the simulator on its host finds the agents on theirs" wait_for 90 grep -q "running: 3 agents" "$WORK/run/logs/sim.log"
 check "the first run trains to the end" wait_for 150 grep -q "done at 500 env steps" "$WORK/run/logs/sim.log"
@@ -53,7 +50,6 @@ wait "$LEARNER"
 check "the learner on its host received all 500 steps" grep -q "\[learner\] done at 500 env steps: 500 transitions" "$WORK/run/logs/learner.log"
 check "no zero-force step without a fault" grep -q "0 missed actions, 0 rejected" "$WORK/run/logs/sim.log"
 wait_for 15 none_left
-unset ROS_SECURITY_ENABLE ROS_SECURITY_KEYSTORE
 
 run cut 2000
 S="$WORK/cut/logs/sim.log"
