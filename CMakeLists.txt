@@ -22,7 +22,7 @@ find_package(Torch REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-# libcrypto: the DDS Security enclave checks (nodes/dds_security.cc) read the certificates Cyclone's
+# libcrypto: the DDS Security enclave checks (nodes/dds/security.cc) read the certificates Cyclone's
 # security plugins, themselves built on OpenSSL, will read, to name a bad file before they refuse it.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 if(RDH_BUILD_TESTS)
@@ -33,12 +33,25 @@ if(RDH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# The link graph is the architecture:
-#   rdh_sim     -> Eigen                      (particle world, scenarios)
-#   rdh_policy  -> LibTorch, Eigen            (RDHNet, baselines, CEM; no sim headers)
-#   rdh_learner -> rdh_policy                 (replay, mixers, algorithms)
-#   rdh_msgs    -> CycloneDDS                 (the generated message types of idl/)
-#   rdh_nodes   -> rdh_sim, rdh_learner, rdh_msgs, yaml-cpp   (the only DDS/YAML user)
+# The link graph is the architecture (each library links only what is drawn below it):
+#
+#   tools (nodes/tools/, one thin main per program, all in build/nodes/)
+#     rdh_train rdh_rollout ---------------------------------> rdh_run
+#     rdh_evaluate rdh_report rdh_render ----> rdh_analysis -> rdh_run
+#     sim_node agent_node learner_node ------> rdh_runtime --> rdh_run, rdh_dds
+#     rdh_topic rdh_security --------------------------------> rdh_dds
+#
+#   rdh_runtime  nodes/runtime/   the three DDS processes: conversion, reassembly, weights stream
+#   rdh_analysis nodes/analysis/  report, rendered episodes, latent compactness
+#   rdh_run      nodes/run/       config (YAML), run folders, checkpoints, TrainingLoop, trainer,
+#                                 evaluation -> rdh_sim, rdh_learner, rdh_base, yaml-cpp   (no DDS)
+#   rdh_dds      nodes/dds/       participant, QoS, typed readers/writers, topics, security
+#                                 -> rdh_msgs, rdh_base, libcrypto          (no LibTorch, no YAML)
+#   rdh_base     nodes/base/      errors and exit codes, signals, clock, files, stats -> CLI11
+#   rdh_learner  learner/         replay, mixers, COMIX, actor-critics -> rdh_policy
+#   rdh_policy   policy/          RDHNet, baselines, CEM -> LibTorch, Eigen     (no sim headers)
+#   rdh_sim      sim/             particle world, scenarios -> Eigen
+#   rdh_msgs     idl/             the generated message types -> CycloneDDS
 add_subdirectory(idl)
 add_subdirectory(sim)
 add_subdirectory(policy)

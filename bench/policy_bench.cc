@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-#include "nodes/policy_input.h"
+#include "nodes/run/policy_input.h"
 #include "policy/cem.h"
 #include "policy/rdhnet.h"
 

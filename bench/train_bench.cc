@@ -5,8 +5,8 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-#include "nodes/agent_factory.h"
-#include "nodes/run_config.h"
+#include "nodes/run/agent_factory.h"
+#include "nodes/run/run_config.h"
 
 namespace {
 

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "policy/check.h"
+
 namespace rdh::learner {
 policy::ActorConfig AgentActorConfig(const ActorCriticConfig& c, int num_agents, int obs_dim,
                                      int action_dim) {
@@ -30,16 +32,16 @@ std::string_view ActorCriticKindName(ActorCriticKind kind) {
 }
 
 void ActorCriticConfig::Validate() const {
-  Need(actor_lr > 0, "ActorCriticConfig.actor_lr must be > 0", actor_lr);
-  Need(critic_lr > 0, "ActorCriticConfig.critic_lr must be > 0", critic_lr);
-  Need(adam_eps > 0, "ActorCriticConfig.adam_eps must be > 0", adam_eps);
-  Need(gamma >= 0 && gamma <= 1, "ActorCriticConfig.gamma must be in [0, 1]", gamma);
-  Need(grad_clip > 0, "ActorCriticConfig.grad_clip must be > 0", grad_clip);
-  Need(action_reg >= 0, "ActorCriticConfig.action_reg must be >= 0", action_reg);
-  Need(tau > 0 && tau <= 1, "ActorCriticConfig.tau must be in (0, 1]", tau);
-  Need(target_update_interval >= 1, "ActorCriticConfig.target_update_interval must be >= 1",
-       target_update_interval);
-  Need(!hidden.empty(), "ActorCriticConfig.hidden must name at least one layer", 0);
+  policy::Require(actor_lr > 0, "ActorCriticConfig.actor_lr must be > 0", actor_lr);
+  policy::Require(critic_lr > 0, "ActorCriticConfig.critic_lr must be > 0", critic_lr);
+  policy::Require(adam_eps > 0, "ActorCriticConfig.adam_eps must be > 0", adam_eps);
+  policy::Require(gamma >= 0 && gamma <= 1, "ActorCriticConfig.gamma must be in [0, 1]", gamma);
+  policy::Require(grad_clip > 0, "ActorCriticConfig.grad_clip must be > 0", grad_clip);
+  policy::Require(action_reg >= 0, "ActorCriticConfig.action_reg must be >= 0", action_reg);
+  policy::Require(tau > 0 && tau <= 1, "ActorCriticConfig.tau must be in (0, 1]", tau);
+  policy::Require(target_update_interval >= 1,
+                  "ActorCriticConfig.target_update_interval must be >= 1", target_update_interval);
+  policy::Require(!hidden.empty(), "ActorCriticConfig.hidden must name at least one layer", 0);
 }
 
 ActorCritic::ActorCritic(const ActorCriticConfig& config, int num_agents, int obs_dim,
@@ -70,21 +72,26 @@ ActorCritic::ActorCritic(const ActorCriticConfig& config, int num_agents, int ob
   for (torch::nn::Module* m : critic_modules()) {
     for (auto& p : m->parameters()) critic_params_.push_back(p);
   }
-  CopyWeights(*actor_, *target_actor_);
-  if (critic_) CopyWeights(*critic_, *target_critic_);
-  if (central_) CopyWeights(*central_, *target_central_);
-  if (mixer_) CopyWeights(*mixer_, *target_mixer_);
+  for (const Network& n : Networks()) CopyWeights(*n.online, *n.target);
   actor_opt_ = std::make_unique<torch::optim::Adam>(
       actor_params_, torch::optim::AdamOptions(config_.actor_lr).eps(config_.adam_eps));
   critic_opt_ = std::make_unique<torch::optim::Adam>(
       critic_params_, torch::optim::AdamOptions(config_.critic_lr).eps(config_.adam_eps));
 }
 
+std::vector<ActorCritic::Network> ActorCritic::Networks() {
+  std::vector<Network> n = {{"actor", actor_.get(), target_actor_.get()}};
+  if (critic_) n.push_back({"critic", critic_.get(), target_critic_.get()});
+  if (central_) n.push_back({"central_critic", central_.get(), target_central_.get()});
+  if (mixer_) n.push_back({"mixer", mixer_.get(), target_mixer_.get()});
+  return n;
+}
+
 std::vector<torch::nn::Module*> ActorCritic::critic_modules() {
   std::vector<torch::nn::Module*> out;
-  if (critic_) out.push_back(critic_.get());
-  if (central_) out.push_back(central_.get());
-  if (mixer_) out.push_back(mixer_.get());
+  for (const Network& n : Networks()) {
+    if (n.online != actor_.get()) out.push_back(n.online);
+  }
   return out;
 }
 
@@ -206,33 +213,13 @@ void ActorCritic::UpdateTargets() {
       CopyWeights(from, to);
     }
   };
-  update(*actor_, *target_actor_);
-  if (critic_) update(*critic_, *target_critic_);
-  if (central_) update(*central_, *target_central_);
-  if (mixer_) update(*mixer_, *target_mixer_);
-}
-
-std::vector<std::pair<std::string, torch::nn::Module*>> ActorCritic::Modules() {
-  std::vector<std::pair<std::string, torch::nn::Module*>> m = {
-      {"actor.", actor_.get()}, {"target_actor.", target_actor_.get()}};
-  if (critic_) {
-    m.emplace_back("critic.", critic_.get());
-    m.emplace_back("target_critic.", target_critic_.get());
-  }
-  if (central_) {
-    m.emplace_back("central_critic.", central_.get());
-    m.emplace_back("target_central_critic.", target_central_.get());
-  }
-  if (mixer_) {
-    m.emplace_back("mixer.", mixer_.get());
-    m.emplace_back("target_mixer.", target_mixer_.get());
-  }
-  return m;
+  for (const Network& n : Networks()) update(*n.online, *n.target);
 }
 
 void ActorCritic::Save(torch::serialize::OutputArchive& archive) const {
-  for (const auto& [prefix, module] : const_cast<ActorCritic*>(this)->Modules()) {
-    WriteModule(archive, prefix, *module);
+  for (const Network& n : const_cast<ActorCritic*>(this)->Networks()) {
+    WriteModule(archive, n.name + ".", *n.online);
+    WriteModule(archive, "target_" + n.name + ".", *n.target);
   }
   torch::serialize::OutputArchive actor_opt, critic_opt;
   actor_opt_->save(actor_opt);
@@ -243,13 +230,16 @@ void ActorCritic::Save(torch::serialize::OutputArchive& archive) const {
 }
 
 void ActorCritic::Load(torch::serialize::InputArchive& archive) {
-  for (const auto& [prefix, module] : Modules()) ReadModule(archive, prefix, *module);
+  for (const Network& n : Networks()) {
+    ReadModule(archive, n.name + ".", *n.online);
+    ReadModule(archive, "target_" + n.name + ".", *n.target);
+  }
   torch::serialize::InputArchive actor_opt, critic_opt;
   archive.read("actor_optimizer", actor_opt);
   archive.read("critic_optimizer", critic_opt);
   actor_opt_->load(actor_opt);
   critic_opt_->load(critic_opt);
-  steps_ = ReadFresh(archive, "learner.steps")[0].item<int64_t>();
+  steps_ = ReadTensor(archive, "learner.steps")[0].item<int64_t>();
 }
 
 }  // namespace rdh::learner

@@ -82,7 +82,13 @@ class ActorCritic : public Algorithm {
   // FACMAC and MADDPG (mixed / central), [B, T, n] for IDDPG.
   torch::Tensor Value(bool target, const policy::ObsBatch& obs, const torch::Tensor& actions,
                       const torch::Tensor& state, int64_t b, int64_t t);
-  std::vector<std::pair<std::string, torch::nn::Module*>> Modules();
+  // Every network with its target, under its checkpoint name ("target_" + name for the target):
+  // the actor, then the critic's modules.
+  struct Network {
+    std::string name;
+    torch::nn::Module *online, *target;
+  };
+  std::vector<Network> Networks();
 
   ActorCriticConfig config_;
   int num_agents_, action_dim_;

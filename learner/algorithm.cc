@@ -42,18 +42,10 @@ void ReadModule(torch::serialize::InputArchive& a, const std::string& prefix,
   }
 }
 
-torch::Tensor ReadFresh(torch::serialize::InputArchive& a, const std::string& key) {
+torch::Tensor ReadTensor(torch::serialize::InputArchive& a, const std::string& key) {
   torch::Tensor t;
   a.read(key, t);
   return t;
-}
-
-void Need(bool ok, const char* what, double got) {
-  if (!ok) {
-    std::ostringstream s;
-    s << what << ", got " << got;
-    throw std::invalid_argument(s.str());
-  }
 }
 
 torch::Tensor MaskedMean(const torch::Tensor& x, const torch::Tensor& mask) {

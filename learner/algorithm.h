@@ -50,9 +50,7 @@ void WriteModule(torch::serialize::OutputArchive& archive, const std::string& pr
 void ReadModule(torch::serialize::InputArchive& archive, const std::string& prefix,
                 torch::nn::Module& module);
 // A fresh tensor per read (reading into a defined tensor would resize its storage).
-torch::Tensor ReadFresh(torch::serialize::InputArchive& archive, const std::string& key);
-// Config validation: throws std::invalid_argument("<what>, got <value>") unless `ok`.
-void Need(bool ok, const char* what, double got);
+torch::Tensor ReadTensor(torch::serialize::InputArchive& archive, const std::string& key);
 // Masked mean of `x` over the cells where `mask` (same shape or broadcastable) is 1.
 torch::Tensor MaskedMean(const torch::Tensor& x, const torch::Tensor& mask);
 

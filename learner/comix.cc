@@ -4,15 +4,17 @@
 
 #include <stdexcept>
 
+#include "policy/check.h"
+
 namespace rdh::learner {
 void ComixConfig::Validate() const {
-  Need(lr > 0, "ComixConfig.lr must be > 0", lr);
-  Need(adam_eps > 0, "ComixConfig.adam_eps must be > 0", adam_eps);
-  Need(gamma >= 0 && gamma <= 1, "ComixConfig.gamma must be in [0, 1]", gamma);
-  Need(grad_clip > 0, "ComixConfig.grad_clip must be > 0", grad_clip);
-  Need(tau > 0 && tau <= 1, "ComixConfig.tau must be in (0, 1]", tau);
-  Need(target_update_interval >= 1, "ComixConfig.target_update_interval must be >= 1",
-       target_update_interval);
+  policy::Require(lr > 0, "ComixConfig.lr must be > 0", lr);
+  policy::Require(adam_eps > 0, "ComixConfig.adam_eps must be > 0", adam_eps);
+  policy::Require(gamma >= 0 && gamma <= 1, "ComixConfig.gamma must be in [0, 1]", gamma);
+  policy::Require(grad_clip > 0, "ComixConfig.grad_clip must be > 0", grad_clip);
+  policy::Require(tau > 0 && tau <= 1, "ComixConfig.tau must be in (0, 1]", tau);
+  policy::Require(target_update_interval >= 1, "ComixConfig.target_update_interval must be >= 1",
+                  target_update_interval);
   cem.Validate();
 }
 
@@ -123,7 +125,7 @@ void Comix::Load(torch::serialize::InputArchive& archive) {
   torch::serialize::InputArchive opt;
   archive.read("optimizer", opt);
   optimizer_->load(opt);
-  auto read = [&archive](const std::string& key) { return ReadFresh(archive, key); };
+  auto read = [&archive](const std::string& key) { return ReadTensor(archive, key); };
   steps_ = read("learner.steps")[0].item<int64_t>();
   cem_.generator().set_state(read("learner.cem_rng"));
   if (auto* g = utility_->random_generator()) g->set_state(read("utility.rng"));

@@ -1,55 +1,82 @@
-# The process layer: configuration loading, the sim <-> policy boundary, the in-process trainer
-# and the DDS nodes. The only folder that sees YAML and DDS.
-add_library(rdh_nodes STATIC
-  agent_factory.cc
-  agent_node.cc
-  checkpoint.cc
-  cli.cc
-  dds.cc
-  dds_security.cc
-  episode_assembler.cc
-  evaluation.cc
-  input_error.cc
-  latent.cc
-  learner_node.cc
-  main_guard.cc
-  policy_input.cc
-  progress.cc
-  render.cc
-  report.cc
-  run_config.cc
-  run_folder.cc
-  runtime.cc
-  sim_node.cc
-  trainer.cc
-  yaml_section.cc
+# The process layer, one library per role; the link lines below are the layering (the top-level
+# CMakeLists.txt draws the whole graph).
+
+# base: what every process shares, no dependency but CLI11: input errors and the exit-code
+# contract, stop signals and the clock, atomic file writes, mean/std, ROS 2 topic names.
+add_library(rdh_base STATIC
+  base/files.cc
+  base/input_error.cc
+  base/main_guard.cc
+  base/process.cc
+  base/ros_names.cc
+  base/stats.cc
 )
-target_include_directories(rdh_nodes PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rdh_nodes PUBLIC rdh_sim rdh_learner rdh_msgs yaml-cpp CLI11::CLI11
-  PRIVATE OpenSSL::Crypto)
-target_precompile_headers(rdh_nodes REUSE_FROM rdh_policy)
+target_include_directories(rdh_base PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rdh_base PUBLIC CLI11::CLI11)
 
-add_executable(rdh_rollout rollout_main.cc)
-target_link_libraries(rdh_rollout PRIVATE rdh_nodes CLI11::CLI11)
+# dds: the transport. Participant, QoS profiles, typed readers and writers over the idl/ types,
+# topic names, DDS Security. No LibTorch, no YAML.
+add_library(rdh_dds STATIC
+  dds/dds.cc
+  dds/security.cc
+)
+target_link_libraries(rdh_dds PUBLIC rdh_base rdh_msgs PRIVATE OpenSSL::Crypto)
 
-add_executable(rdh_evaluate evaluate_main.cc)
-target_link_libraries(rdh_evaluate PRIVATE rdh_nodes CLI11::CLI11)
+# run: a training run without DDS. Configuration (YAML), CLI options, run folders, checkpoints,
+# the sim <-> policy boundary, the shared TrainingLoop, the in-process trainer, evaluation.
+add_library(rdh_run STATIC
+  run/agent_factory.cc
+  run/checkpoint.cc
+  run/cli.cc
+  run/evaluation.cc
+  run/network_main.cc
+  run/policy_input.cc
+  run/progress.cc
+  run/run_config.cc
+  run/run_folder.cc
+  run/seeds.cc
+  run/trainer.cc
+  run/training_loop.cc
+  run/yaml_section.cc
+)
+target_link_libraries(rdh_run PUBLIC rdh_base rdh_sim rdh_learner yaml-cpp)
+target_precompile_headers(rdh_run REUSE_FROM rdh_policy)
 
-add_executable(rdh_report report_main.cc)
-target_link_libraries(rdh_report PRIVATE rdh_nodes CLI11::CLI11)
+# analysis: what reads finished runs. The report, rendered episodes, latent compactness.
+add_library(rdh_analysis STATIC
+  analysis/latent.cc
+  analysis/render.cc
+  analysis/report.cc
+)
+target_link_libraries(rdh_analysis PUBLIC rdh_run)
+target_precompile_headers(rdh_analysis REUSE_FROM rdh_policy)
 
-add_executable(rdh_render render_main.cc)
-target_link_libraries(rdh_render PRIVATE rdh_nodes CLI11::CLI11)
+# runtime: the three DDS processes over run/ and dds/. Message conversion and validation,
+# transition reassembly, the weights stream, status heartbeats.
+add_library(rdh_runtime STATIC
+  runtime/agent_node.cc
+  runtime/episode_assembler.cc
+  runtime/learner_node.cc
+  runtime/sim_node.cc
+  runtime/status.cc
+  runtime/weights_stream.cc
+)
+target_link_libraries(rdh_runtime PUBLIC rdh_run rdh_dds)
+target_precompile_headers(rdh_runtime REUSE_FROM rdh_policy)
 
-add_executable(rdh_train train_main.cc)
-target_link_libraries(rdh_train PRIVATE rdh_nodes CLI11::CLI11)
-
-# The DDS runtime: one process per role, and the topic tool.
-foreach(node sim_node agent_node learner_node)
-  add_executable(${node} ${node}_main.cc)
-  target_link_libraries(${node} PRIVATE rdh_nodes)
-endforeach()
-add_executable(rdh_topic topic_main.cc)
-target_link_libraries(rdh_topic PRIVATE rdh_nodes)
-add_executable(rdh_security security_main.cc)
-target_link_libraries(rdh_security PRIVATE rdh_nodes)
+# tools: one thin main per program, all in build/nodes/ where the launch scripts find them.
+function(rdh_tool name source)
+  add_executable(${name} tools/${source})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+rdh_tool(rdh_train train_main.cc rdh_run)
+rdh_tool(rdh_evaluate evaluate_main.cc rdh_analysis)
+rdh_tool(rdh_rollout rollout_main.cc rdh_run)
+rdh_tool(rdh_report report_main.cc rdh_analysis)
+rdh_tool(rdh_render render_main.cc rdh_analysis)
+rdh_tool(sim_node sim_node_main.cc rdh_runtime)
+rdh_tool(agent_node agent_node_main.cc rdh_runtime)
+rdh_tool(learner_node learner_node_main.cc rdh_runtime)
+rdh_tool(rdh_topic topic_main.cc rdh_dds)
+rdh_tool(rdh_security security_main.cc rdh_dds)

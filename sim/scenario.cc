@@ -24,10 +24,18 @@ const std::vector<ScenarioInfo>& RegisteredScenarios() {
   static const std::vector<ScenarioInfo> kScenarios = {
       {"navigation",
        "cooperative navigation: N agents cover N landmarks (MPE simple_spread)",
-       {"num_agents", "num_obstacles", "reward"}},
+       {"num_agents", "num_obstacles", "reward"},
+       "cn",
+       [](const ScenarioParams& p) -> std::unique_ptr<Scenario> {
+         return std::make_unique<Navigation>(p);
+       }},
       {"predator_prey",
        "N predators chase M scripted prey among K obstacles (MPE simple_tag)",
-       {"num_agents", "num_prey", "num_obstacles"}},
+       {"num_agents", "num_prey", "num_obstacles"},
+       "pp",
+       [](const ScenarioParams& p) -> std::unique_ptr<Scenario> {
+         return std::make_unique<PredatorPrey>(p);
+       }},
   };
   return kScenarios;
 }
@@ -44,9 +52,7 @@ const ScenarioInfo& FindScenario(std::string_view name) {
 }
 
 std::unique_ptr<Scenario> MakeScenario(std::string_view name, const ScenarioParams& params) {
-  const ScenarioInfo& info = FindScenario(name);
-  if (info.name == "navigation") return std::make_unique<Navigation>(params);
-  return std::make_unique<PredatorPrey>(params);
+  return FindScenario(name).make(params);
 }
 
 }  // namespace rdh::sim

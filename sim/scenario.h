@@ -51,10 +51,13 @@ class Scenario {
 };
 
 // The registry: scenarios are created by name.
+// The one list of scenarios: every name, label and constructor comes from here.
 struct ScenarioInfo {
   std::string name;
   std::string description;
   std::vector<std::string> params;  // the ScenarioParams fields this scenario reads
+  std::string task_prefix;          // the paper's task label before the team size: cn3, pp6
+  std::unique_ptr<Scenario> (*make)(const ScenarioParams&);
 };
 const std::vector<ScenarioInfo>& RegisteredScenarios();
 const ScenarioInfo& FindScenario(std::string_view name);  // throws, listing the known names

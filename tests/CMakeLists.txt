@@ -1,10 +1,19 @@
 include(GoogleTest)
 
-# One test binary per source folder (each links its folder's library); every TEST is its own ctest.
+# One test binary per source folder, linking that folder's library (every TEST is its own ctest).
+# TORCH: the binary's main also sets up the allocator as the product's network processes do; the
+# others (sim, base, dds) link no LibTorch at all.
 function(rdh_test_binary name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES} test_main.cc)
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} rdh_policy GTest::gtest)
+  cmake_parse_arguments(ARG "TORCH" "" "SOURCES;LIBS" ${ARGN})
+  if(ARG_TORCH)
+    add_executable(${name} ${ARG_SOURCES} torch_test_main.cc)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} rdh_policy GTest::gtest)
+    # Test files include <torch/torch.h>: reuse the policy library's precompiled header.
+    target_precompile_headers(${name} REUSE_FROM rdh_policy)
+  else()
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  endif()
   target_compile_definitions(${name} PRIVATE RDH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -18,62 +27,72 @@ rdh_test_binary(sim_tests
     sim/scripted_policy_test.cc
     sim/world_test.cc
   LIBS rdh_sim)
-
-rdh_test_binary(nodes_tests
-  SOURCES
-    nodes/checkpoint_test.cc
-    nodes/episode_assembler_test.cc
-    nodes/evaluation_test.cc
-    nodes/latent_test.cc
-    nodes/policy_input_test.cc
-    nodes/render_test.cc
-    nodes/report_test.cc
-    nodes/run_config_test.cc
-    nodes/runtime_test.cc
-    nodes/trainer_test.cc
-  LIBS rdh_nodes)
-
-rdh_test_binary(policy_tests
+rdh_test_binary(policy_tests TORCH
   SOURCES
     policy/cem_test.cc
     policy/rdhnet_test.cc
     policy/weights_test.cc
-  LIBS rdh_policy rdh_nodes)
-rdh_test_binary(learner_tests
+  LIBS rdh_policy rdh_run)
+rdh_test_binary(learner_tests TORCH
   SOURCES
     learner/actor_critic_test.cc
     learner/comix_test.cc
     learner/mixer_test.cc
     learner/replay_buffer_test.cc
   LIBS rdh_learner)
+rdh_test_binary(base_tests
+  SOURCES
+    nodes/base/files_test.cc
+    nodes/base/stats_test.cc
+  LIBS rdh_base)
+rdh_test_binary(dds_tests
+  SOURCES
+    nodes/dds/topics_test.cc
+  LIBS rdh_dds)
+rdh_test_binary(run_tests TORCH
+  SOURCES
+    nodes/run/checkpoint_test.cc
+    nodes/run/evaluation_test.cc
+    nodes/run/policy_input_test.cc
+    nodes/run/run_config_test.cc
+    nodes/run/trainer_test.cc
+    nodes/run/training_loop_test.cc
+  LIBS rdh_run)
+rdh_test_binary(analysis_tests TORCH
+  SOURCES
+    nodes/analysis/latent_test.cc
+    nodes/analysis/render_test.cc
+    nodes/analysis/report_test.cc
+  LIBS rdh_analysis)
+rdh_test_binary(runtime_tests TORCH
+  SOURCES
+    nodes/runtime/episode_assembler_test.cc
+    nodes/runtime/weights_stream_test.cc
+  LIBS rdh_runtime)
 
-# Test files include <torch/torch.h>: reuse the policy library's precompiled header.
-target_precompile_headers(policy_tests REUSE_FROM rdh_policy)
-target_precompile_headers(nodes_tests REUSE_FROM rdh_policy)
-target_precompile_headers(learner_tests REUSE_FROM rdh_policy)
-
-# The DDS runtime: real processes on loopback, each test in its own network namespace when it can
-# (root + unshare), else its own domain id and topic namespace.
-add_executable(rdh_fault dds/fault_main.cc)
-target_link_libraries(rdh_fault PRIVATE rdh_nodes)
+# End to end (tests/end_to_end/): real processes and the launch scripts, in shell.
+# Dds.*: the DDS runtime on loopback, each test in its own network namespace when it can (root +
+# unshare), else its own domain id and topic namespace.
+add_executable(rdh_fault end_to_end/fault_main.cc)
+target_link_libraries(rdh_fault PRIVATE rdh_runtime)
 foreach(t train_end_to_end topic_tools faults learning many_processes algorithms late_join
           stalled_reader multi_host security)
   add_test(NAME Dds.${t}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   # Above the scripts' own limits (train_within), which fail with the logs instead.
   set_tests_properties(Dds.${t} PROPERTIES TIMEOUT 420)
 endforeach()
 # It compares the run's rate before and during a stall: alone, so no neighbour's load skews it.
 set_tests_properties(Dds.stalled_reader PROPERTIES RUN_SERIAL TRUE)
 
-# The launch scripts that are not DDS, and the programs' answers to bad input. Scripts.render
+# Scripts.*: the launch scripts that are not DDS, and the programs' answers to bad input. Scripts.render
 # screenshots an SVG in headless Chromium and reads the PNG's pixels (libpng).
 find_package(PNG REQUIRED)
-add_executable(png_probe scripts/png_probe.cc)
+add_executable(png_probe end_to_end/png_probe.cc)
 target_link_libraries(png_probe PRIVATE PNG::PNG)
 foreach(t reproduce bad_input render format)
   add_test(NAME Scripts.${t}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Scripts.${t} PROPERTIES TIMEOUT 300)
 endforeach()
 
@@ -103,12 +122,12 @@ if(RDH_FASTDDS_TEST)
     COMMAND ${FASTDDSGEN} -d ${gen} -I ${PROJECT_SOURCE_DIR}/idl/dds -replace ${idl_files} > ${gen}/fastddsgen.log
     DEPENDS ${idl_files}
     COMMENT "fastddsgen: Fast DDS types from idl/dds/")
-  add_executable(fastdds_peer dds/fastdds_peer.cc ${gen_sources})
+  add_executable(fastdds_peer end_to_end/fastdds_peer.cc ${gen_sources})
   target_include_directories(fastdds_peer PRIVATE ${gen})
   target_link_libraries(fastdds_peer PRIVATE fastrtps fastcdr)
   # Generated code: not ours to keep warning-free.
   set_source_files_properties(${gen_sources} PROPERTIES COMPILE_OPTIONS "-w")
   add_test(NAME Dds.fastdds
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/fastdds.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/fastdds.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Dds.fastdds PROPERTIES TIMEOUT 420)
 endif()

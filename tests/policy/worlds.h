@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "nodes/policy_input.h"
+#include "nodes/run/policy_input.h"
 #include "sim/env.h"
 #include "sim/scripted_policy.h"
 

@@ -1,0 +1,150 @@
+#include "nodes/dds/dds.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+
+#include "nodes/base/process.h"
+#include "nodes/dds/security.h"
+
+namespace rdh::nodes::dds {
+
+dds_entity_t Check(dds_entity_t rc, const std::string& what) {
+  if (rc < 0) throw DdsError("DDS: " + what + ": " + dds_strretcode(rc));
+  return rc;
+}
+
+uint32_t DomainFromEnvironment() {
+  const char* v = std::getenv("ROS_DOMAIN_ID");
+  if (!v || !*v) return 0;
+  char* end = nullptr;
+  const long d = std::strtol(v, &end, 10);
+  if (*end != '\0' || d < 0 || d > 232) {
+    throw std::invalid_argument(std::string("ROS_DOMAIN_ID='") + v + "': expected 0..232");
+  }
+  return static_cast<uint32_t>(d);
+}
+
+Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qos()) {
+  switch (profile) {
+    case Profile::kLockstep:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 8);
+      dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
+      break;
+    case Profile::kLossless:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, 0);
+      dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
+      break;
+    case Profile::kLatched:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
+      break;
+    case Profile::kWeights:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, kWeightsHistory);
+      dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
+      break;
+    case Profile::kRos2Default:
+    case Profile::kRos2Latched:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 10);
+      dds_qset_durability(qos_, profile == Profile::kRos2Latched ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                                                 : DDS_DURABILITY_VOLATILE);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
+      break;
+    case Profile::kSensorData:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_BEST_EFFORT, 0);
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 5);
+      dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+      break;
+  }
+  if (depth > 0) dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth);
+  // What a late-joining reader gets from a transient-local writer is set by the durability
+  // service history, not the writer's own history, and Cyclone defaults it to keep-last 1: a
+  // reader that matched after the learner published got only the last chunk of the weights and
+  // never a whole blob. Keep as much history for late joiners as for live readers.
+  dds_durability_kind_t durability;
+  dds_history_kind_t history;
+  int32_t kept = 1;
+  if (endpoint == Endpoint::kWriter && dds_qget_durability(qos_, &durability) &&
+      durability == DDS_DURABILITY_TRANSIENT_LOCAL && dds_qget_history(qos_, &history, &kept)) {
+    dds_qset_durability_service(qos_, 0, history, kept, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED);
+  }
+  if (endpoint == Endpoint::kReader) {
+    dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
+  }
+}
+
+Qos::~Qos() { dds_delete_qos(qos_); }
+
+Participant::Participant(const std::string& name, uint32_t domain, const std::string& enclave)
+    : name_(name) {
+  const std::optional<Enclave> secure =
+      EnclaveFromEnvironment(enclave.empty() ? "/rdh/" + name : enclave);
+  if (secure) {
+    CheckEnclave(*secure);
+    enclave_ = secure->name;
+  }
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_entity_name(qos, name.c_str());
+  if (secure) SetSecurityProperties(*secure, qos);
+  handle_ = dds_create_participant(domain, qos, nullptr);
+  dds_delete_qos(qos);
+  if (handle_ < 0 && secure) {
+    throw DdsError(
+        "DDS: create participant '" + name + "' with DDS Security (enclave " + secure->name + ", " +
+        secure->dir + "): " + dds_strretcode(handle_) +
+        "; Cyclone's reason is above (are the security plugins installed: libddsc0debian?)");
+  }
+  Check(handle_, "create participant '" + name + "' on domain " + std::to_string(domain) +
+                     " (is CYCLONEDDS_URI a valid config file?)");
+}
+
+Participant::~Participant() { dds_delete(handle_); }
+
+void Participant::WriteFailed(const std::string& topic, dds_return_t rc) {
+  ++write_failures_;
+  const double now = MonotonicSeconds();
+  if (now - last_log_ < 10.0) return;
+  last_log_ = now;
+  std::fprintf(stderr,
+               "[%s] write to %s skipped (%s): a matched reader does not acknowledge; %llu "
+               "writes skipped so far, going on\n",
+               name_.c_str(), topic.c_str(), dds_strretcode(rc),
+               static_cast<unsigned long long>(write_failures_));
+}
+
+dds_entity_t Participant::Topic(const dds_topic_descriptor_t* type, const std::string& name) {
+  const dds_entity_t topic = dds_create_topic(handle_, type, name.c_str(), nullptr, nullptr);
+  if (topic == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) {
+    throw DdsError("DDS: create topic " + name + ": " + dds_strretcode(topic) + " (enclave " +
+                   enclave_ + "'s permissions grant no publication or subscription of it)");
+  }
+  return Check(topic, "create topic " + name);
+}
+
+WaitSet::WaitSet(Participant& p)
+    : handle_(Check(dds_create_waitset(p.handle()), "create waitset")) {}
+
+void WaitSet::Attach(dds_entity_t reader) {
+  const dds_entity_t cond =
+      Check(dds_create_readcondition(reader, DDS_ANY_STATE), "read condition");
+  Check(dds_waitset_attach(handle_, cond, cond), "waitset attach");
+}
+
+bool WaitSet::Wait(std::chrono::milliseconds timeout) {
+  const dds_return_t n = dds_waitset_wait(handle_, nullptr, 0, DDS_MSECS(timeout.count()));
+  Check(n, "waitset wait");
+  return n > 0;
+}
+
+}  // namespace rdh::nodes::dds

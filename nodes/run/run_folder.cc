@@ -1,0 +1,59 @@
+#include "nodes/run/run_folder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace rdh::nodes {
+
+RunFolder::RunFolder(std::filesystem::path dir, bool resume) : dir_(std::move(dir)) {
+  std::filesystem::create_directories(dir_);
+  const bool had_log = std::filesystem::exists(log());
+  if (!resume && had_log) {
+    throw std::runtime_error(dir_.string() +
+                             " already holds a run (log.csv); use --resume to continue it or "
+                             "another --out");
+  }
+  log_.open(log(), std::ios::app);
+  if (!log_) throw std::runtime_error(log().string() + ": cannot open for writing");
+  if (!had_log) log_ << CsvHeader() << "\n" << std::flush;
+}
+
+std::string RunFolder::CsvHeader() {
+  return "env_steps,episodes,test_return_mean,test_return_std,train_return,loss,mean_q,grad_norm,"
+         "updates_per_s,env_steps_per_s,wall_time";
+}
+
+void RunFolder::WriteConfig(const std::string& yaml) const { WriteFileAtomically(config(), yaml); }
+
+void RunFolder::Append(const LogRow& r) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%lld,%lld,%.4f,%.4f,%.4f,%.6g,%.6g,%.6g,%.3f,%.2f,%.1f",
+                static_cast<long long>(r.env_steps), static_cast<long long>(r.episodes),
+                r.test_return_mean, r.test_return_std, r.train_return, r.loss, r.mean_q,
+                r.grad_norm, r.updates_per_s, r.env_steps_per_s, r.wall_time);
+  log_ << line << "\n" << std::flush;
+}
+
+LogRow RowAccumulator::Take(int64_t total_env_steps, int64_t total_episodes, double test_mean,
+                            double test_std, double now, double wall_time) {
+  const double dt = std::max(now - start, 1e-9);
+  LogRow r;
+  r.env_steps = total_env_steps;
+  r.episodes = total_episodes;
+  r.test_return_mean = test_mean;
+  r.test_return_std = test_std;
+  r.train_return = episodes ? return_sum / episodes : NAN;
+  r.loss = updates ? loss_sum / updates : NAN;
+  r.mean_q = updates ? q_sum / updates : NAN;
+  r.grad_norm = updates ? grad_sum / updates : NAN;
+  r.updates_per_s = updates / dt;
+  r.env_steps_per_s = env_steps / dt;
+  r.wall_time = wall_time;
+  *this = RowAccumulator{};
+  start = now;
+  return r;
+}
+
+}  // namespace rdh::nodes

@@ -1,0 +1,208 @@
+#include "nodes/runtime/agent_node.h"
+
+#include <torch/torch.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "nodes/run/agent_factory.h"
+#include "nodes/run/checkpoint.h"
+#include "nodes/run/seeds.h"
+#include "policy/weights.h"
+
+namespace rdh::nodes {
+namespace {
+
+PolicyLayout LayoutOf(const RunConfig& c) { return MakePolicyLayout(sim::Env(c.env)); }
+
+}  // namespace
+
+AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
+    : config_(config),
+      options_(options),
+      topics_{config.runtime.ns},
+      layout_(LayoutOf(config)),
+      builder_(layout_, 1),
+      cem_(config.policy.cem, seeds::AgentActing(config.seed, options.agent)),
+      participant_(Topics::Agent(options.agent), dds::DomainFromEnvironment()),
+      observations_(participant_, topics_.Observation(options.agent), dds::Profile::kLockstep),
+      weights_(participant_, topics_.Weights(), dds::Profile::kWeights),
+      waitset_(participant_),
+      status_(participant_, topics_, Topics::Agent(options.agent)),
+      assembler_("") {
+  if (options.agent < 0 || options.agent >= layout_.num_agents) {
+    throw ConfigError("--agent " + std::to_string(options.agent) + ": the task has agents 0.." +
+                      std::to_string(layout_.num_agents - 1));
+  }
+  torch::set_num_threads(1);
+  const policy::PolicyFactory make = MakePolicyFactory(config, layout_);
+  net_ = options.model.empty() ? make() : LoadRunPolicy(config, options.model);
+  spare_ = make();
+  architecture_ = net_->Architecture();
+  assembler_ = WeightsAssembler(architecture_);
+  for (auto* n : {net_.get(), spare_.get()}) {
+    n->module().eval();
+    seeds::SeedReferences(*n, seeds::References(config.seed, options.agent));
+  }
+  flat_.assign(layout_.flat_dim, 0.0f);
+  waitset_.Attach(observations_.handle());
+  waitset_.Attach(weights_.handle());
+  status_.SetState("waiting_for_weights");
+  if (!options.model.empty()) {
+    version_ = 0;
+    actions_.emplace(participant_, topics_.Action(options_.agent), dds::Profile::kLockstep);
+    status_.SetState("ready");
+  }
+}
+
+bool AgentNode::Install(uint64_t version, const std::vector<uint8_t>& blob) {
+  try {
+    policy::LoadWeights(spare_->module(), architecture_,
+                        blob);  // verifies everything before writing
+  } catch (const policy::WeightsError& e) {
+    assembler_.Reject(e.what());
+    NodeLog(Topics::Agent(options_.agent), "rejected weights v%llu: %s",
+            static_cast<unsigned long long>(version), e.what());
+    return false;
+  }
+  std::swap(net_, spare_);  // between steps: the next observation sees the new network whole
+  version_ = version;
+  return true;
+}
+
+void AgentNode::TakeWeights() {
+  if (!options_.model.empty()) {
+    weights_.Take([](const msg::PolicyWeights&) {});  // a fixed model ignores the learner
+    return;
+  }
+  const uint64_t rejected_before = assembler_.rejected();
+  std::optional<WeightsAssembler::Complete> latest;  // the last blob completed in this batch
+  weights_.Take([&](const msg::PolicyWeights& m) {
+    ++received_;
+    ++chunks_received_;
+    if (auto done = assembler_.Add(m, latest ? latest->version : version_))
+      latest = std::move(done);
+  });
+  if (assembler_.rejected() > rejected_before && !assembler_.last_error().empty()) {
+    NodeLog(Topics::Agent(options_.agent), "rejected weights: %s", assembler_.last_error().c_str());
+  }
+  if (!latest || !Install(latest->version, latest->blob)) {
+    if (assembler_.rejected() > rejected_before) UpdateStatus();
+    return;
+  }
+  if (!actions_) {
+    actions_.emplace(participant_, topics_.Action(options_.agent), dds::Profile::kLockstep);
+    NodeLog(Topics::Agent(options_.agent), "ready with weights v%llu",
+            static_cast<unsigned long long>(*version_));
+  }
+  status_.SetState("ready");
+  UpdateStatus();
+}
+
+void AgentNode::Act(const msg::Observation& o) {
+  const size_t e = layout_.num_entities;
+  const bool flat_ok = o.flat._length == 0 || o.flat._length == flat_.size();
+  const bool pos_ok = o.own_position._length == 0 || o.own_position._length == 2;
+  bool finite = std::isfinite(o.own_velocity[0]) && std::isfinite(o.own_velocity[1]);
+  for (uint32_t j = 0; j < o.others._length && finite; ++j) {
+    const msg::ObservedEntity& x = o.others._buffer[j];
+    finite = std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.vx) && std::isfinite(x.vy);
+  }
+  if (o.agent != static_cast<uint32_t>(options_.agent) || o.others._length != e || !flat_ok ||
+      !pos_ok || !finite) {
+    ++rejected_;
+    NodeLog(Topics::Agent(options_.agent),
+            "rejected an observation (agent %u, %u entities, %u flat values)", o.agent,
+            o.others._length, o.flat._length);
+    UpdateStatus();
+    return;
+  }
+  obs_.own_vel = sim::Vec2(o.own_velocity[0], o.own_velocity[1]);
+  obs_.own_pos = o.own_position._length == 2
+                     ? sim::Vec2(o.own_position._buffer[0], o.own_position._buffer[1])
+                     : sim::Vec2::Zero();
+  obs_.others.resize(e);
+  for (size_t j = 0; j < e; ++j) {
+    const msg::ObservedEntity& x = o.others._buffer[j];
+    obs_.others[j].kind = static_cast<sim::EntityKind>(x.kind);
+    obs_.others[j].pos = sim::Vec2(x.x, x.y);
+    obs_.others[j].vel = sim::Vec2(x.vx, x.vy);
+  }
+  const double start = MonotonicSeconds();
+  if (o.flat._length) std::copy(o.flat._buffer, o.flat._buffer + o.flat._length, flat_.begin());
+  builder_.Set(0, obs_, flat_, options_.agent);
+
+  torch::NoGradGuard no_grad;
+  torch::Tensor a = net_->Greedy(builder_.Batch(1), cem_);
+  if (!o.test) a = cem_.Explore(a);
+  a = a.contiguous();
+  msg::Action m{};
+  m.agent = static_cast<uint32_t>(options_.agent);
+  m.episode = o.episode;
+  m.step = o.step;
+  m.policy_version = *version_;
+  m.force[0] = a.data_ptr<float>()[0];
+  m.force[1] = a.data_ptr<float>()[1];
+  actions_->Write(m);
+  ++acted_;
+  act_seconds_ += MonotonicSeconds() - start;
+}
+
+void AgentNode::TakeObservations() {
+  // Answer only the newest observation: older ones belong to steps the simulator has closed.
+  std::optional<msg::Observation> newest;
+  std::vector<msg::ObservedEntity> others;
+  std::vector<float> pos, flat;
+  observations_.Take([&](const msg::Observation& o) {
+    ++received_;
+    newest = o;
+    others.assign(o.others._buffer, o.others._buffer + o.others._length);
+    pos.assign(o.own_position._buffer, o.own_position._buffer + o.own_position._length);
+    flat.assign(o.flat._buffer, o.flat._buffer + o.flat._length);
+  });
+  if (!newest || !version_) return;  // no weights yet: the simulator does not wait for us
+  dds::Borrow(newest->others, others);
+  dds::Borrow(newest->own_position, pos);
+  dds::Borrow(newest->flat, flat);
+  Act(*newest);
+}
+
+void AgentNode::UpdateStatus() {
+  msg::NodeStatus& s = status_.status();
+  s.policy_version = version_.value_or(0);
+  s.received = received_;
+  s.rejected = rejected();
+  s.env_steps = acted_;
+  status_.Publish();
+}
+
+void AgentNode::Run() {
+  NodeLog(Topics::Agent(options_.agent), "%s on %s; %s", architecture_.c_str(),
+          topics_.Observation(options_.agent).c_str(),
+          version_ ? "model file loaded" : "waiting for weights");
+  double last_log = MonotonicSeconds();
+  while (!StopRequested()) {
+    waitset_.Wait(std::chrono::milliseconds(100));
+    TakeWeights();
+    TakeObservations();
+    status_.Tick();
+    if (!version_ && MonotonicSeconds() - last_log > 10.0) {  // say what is missing
+      const std::string pending = assembler_.Pending();
+      NodeLog(Topics::Agent(options_.agent),
+              "still waiting for weights on %s (%llu chunks received%s%s)",
+              topics_.Weights().c_str(), static_cast<unsigned long long>(chunks_received_),
+              pending.empty() ? "" : "; incomplete ", pending.c_str());
+      last_log = MonotonicSeconds();
+    }
+  }
+  status_.SetState("stopping");
+  NodeLog(Topics::Agent(options_.agent),
+          "stopped: %llu actions, weights v%llu, %llu messages rejected, %.3f ms per action",
+          static_cast<unsigned long long>(acted_),
+          static_cast<unsigned long long>(version_.value_or(0)),
+          static_cast<unsigned long long>(rejected()), acted_ ? 1e3 * act_seconds_ / acted_ : 0.0);
+}
+
+}  // namespace rdh::nodes

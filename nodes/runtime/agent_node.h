@@ -1,0 +1,66 @@
+#pragma once
+// One agent's policy process. It reads only its own observation topic and the weights topic, runs
+// the configured policy (a utility with CEM, or an actor) plus exploration noise in training
+// episodes, and publishes its force. Weights of another version (a restarted learner may publish
+// an older one) are reassembled, validated and loaded into a spare network, then swapped in
+// between two steps; anything malformed is rejected and counted, and the agent keeps acting with
+// its last good weights (also when the learner is gone).
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "nodes/base/process.h"
+#include "nodes/dds/topics.h"
+#include "nodes/run/policy_input.h"
+#include "nodes/run/run_config.h"
+#include "nodes/runtime/status.h"
+#include "nodes/runtime/weights_stream.h"
+#include "policy/agent_policy.h"
+#include "policy/cem.h"
+
+namespace rdh::nodes {
+
+struct AgentNodeOptions {
+  int agent = 0;
+  std::filesystem::path model;  // load these weights instead of waiting for the learner's
+};
+
+class AgentNode {
+ public:
+  AgentNode(const RunConfig& config, const AgentNodeOptions& options);
+  void Run();  // until a stop signal
+
+  std::optional<uint64_t> version() const { return version_; }
+  uint64_t rejected() const { return rejected_ + assembler_.rejected(); }
+
+ private:
+  void TakeWeights();
+  bool Install(uint64_t version, const std::vector<uint8_t>& blob);
+  void TakeObservations();
+  void Act(const msg::Observation& obs);
+  void UpdateStatus();
+
+  RunConfig config_;
+  AgentNodeOptions options_;
+  Topics topics_;
+  PolicyLayout layout_;
+  ObsBatchBuilder builder_;
+  std::shared_ptr<policy::AgentPolicy> net_, spare_;
+  std::string architecture_;
+  policy::Cem cem_;
+  dds::Participant participant_;
+  dds::Reader<msg::Observation> observations_;
+  dds::Reader<msg::PolicyWeights> weights_;
+  std::optional<dds::Writer<msg::Action>> actions_;  // created once the agent holds weights
+  dds::WaitSet waitset_;
+  StatusPublisher status_;
+  WeightsAssembler assembler_;
+  std::optional<uint64_t> version_;
+  sim::Observation obs_;
+  std::vector<float> flat_;
+  uint64_t received_ = 0, rejected_ = 0, acted_ = 0;
+  uint64_t chunks_received_ = 0;  // weights samples, for the log while waiting
+  double act_seconds_ = 0;        // observation in -> action out, summed
+};
+
+}  // namespace rdh::nodes

@@ -1,0 +1,101 @@
+// rdh_rollout: runs simulator episodes with a scripted or random policy, or greedily with a trained
+// model in this process (the in-process side of bench/dds_bench.sh), and prints each return.
+#include <ATen/Parallel.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <vector>
+
+#include "nodes/base/main_guard.h"
+#include "nodes/base/process.h"
+#include "nodes/run/agent_factory.h"
+#include "nodes/run/cli.h"
+#include "nodes/run/evaluation.h"
+#include "nodes/run/network_main.h"
+#include "nodes/run/seeds.h"
+#include "sim/env.h"
+#include "sim/scripted_policy.h"
+
+int main(int argc, char** argv) {
+  namespace nodes = rdh::nodes;
+  CLI::App app{
+      "Run simulator episodes with a scripted or random policy, or a trained model; print each "
+      "return."};
+  nodes::RunArgs args;
+  args.config = "config/cn3.yaml";
+  nodes::AddRunOptions(app, args, /*run_folder=*/false);
+  int episodes = 10;
+  std::string policy = "scripted";
+  app.add_option("--episodes", episodes, "episodes to run")->check(CLI::PositiveNumber);
+  app.add_option("--policy", policy, "scripted or random")
+      ->check(CLI::IsMember({"scripted", "random"}));
+  bool stats = false;
+  app.add_flag("--stats", stats,
+               "also print each episode's mean agent speed, force and distance "
+               "from the origin (do the agents fly off?)");
+  std::string model;
+  app.add_option(
+      "--model", model,
+      "act greedily with this model file (model.rdhw of a run; its config.yaml as --config)");
+  nodes::AddVerboseFlag(app);
+  RDH_PARSE(app, argc, argv);
+
+  return nodes::RunNetworkMain([&] {
+    const nodes::RunConfig config = nodes::ResolveRun(args);
+    rdh::sim::Env env(config.env);
+    // The trained network acts as the in-process trainer's greedy evaluation does.
+    nodes::ObsBatchBuilder builder(nodes::MakePolicyLayout(env), env.num_agents());
+    rdh::policy::Cem cem(config.policy.cem, nodes::seeds::Acting(config.seed));
+    std::shared_ptr<rdh::policy::AgentPolicy> net;
+    nodes::ActFn act;
+    if (!model.empty()) {
+      at::set_num_threads(1);
+      net = nodes::LoadRunPolicy(config, model);
+      act = nodes::GreedyActor(*net, cem, builder);
+      policy = "greedy model";
+    } else {
+      act = [&, rng = rdh::sim::Rng(config.seed ^ 0x5eed), obs = rdh::sim::Observation()](
+                const rdh::sim::Env& e, std::span<rdh::sim::Vec2> actions) mutable {
+        for (int i = 0; i < e.num_agents(); ++i) {
+          e.Observe(i, &obs);
+          actions[i] = policy == "scripted" ? rdh::sim::ScriptedAction(e.config().scenario, obs)
+                                            : rdh::sim::RandomAction(rng);
+        }
+      };
+    }
+    std::printf("%s: %s, %d agents, %d entities, %d-step episodes, %s policy\n",
+                args.config.c_str(), env.config().scenario.c_str(), env.num_agents(),
+                env.num_entities(), env.config().episode_limit, policy.c_str());
+    const double start = nodes::MonotonicSeconds();
+    int64_t steps = 0;
+    double total = 0.0;
+    for (int e = 0; e < episodes; ++e) {
+      double speed = 0.0, force = 0.0, spread = 0.0;
+      const double ret = nodes::PlayEpisode(
+          env, act, [&](const rdh::sim::Env& w, std::span<const rdh::sim::Vec2> actions, double) {
+            if (actions.empty()) return;  // the reset
+            ++steps;
+            for (int i = 0; i < w.num_agents(); ++i) {
+              speed += w.world().state(i).vel.norm();
+              force += actions[i].norm();
+              spread += w.world().state(i).pos.norm();
+            }
+          });
+      total += ret;
+      std::printf("episode %d return %.3f\n", e, ret);
+      if (stats) {
+        const double n = static_cast<double>(env.num_agents()) * env.config().episode_limit;
+        std::printf(
+            "episode %d agents: mean speed %.3f m/s, mean |action| %.3f, mean distance "
+            "from the origin %.3f m\n",
+            e, speed / n, force / n, spread / n);
+      }
+      std::fflush(stdout);
+    }
+    std::printf("mean return over %d episodes: %.3f\n", episodes, total / episodes);
+    const double seconds = nodes::MonotonicSeconds() - start;
+    std::printf("%lld steps: %.1f env steps/s; per step %.3f ms\n", static_cast<long long>(steps),
+                steps / seconds, 1e3 * seconds / steps);
+    return 0;
+  });
+}

@@ -1,0 +1,566 @@
+// rdh_topic: inspect a DDS domain the way `ros2 topic` does, with no ROS 2 installation.
+//   list            every topic in the domain (-t: with its type; from discovery: any vendor's)
+//   info TOPIC      its type, and each publisher / subscriber with participant and QoS
+//   echo TOPIC      print samples of the project's types readably
+//   hz TOPIC        the publishing rate (from the samples' source timestamps)
+//   bw TOPIC        the bandwidth (serialized bytes per second)
+// TOPIC is a DDS name (rt/agent_0/observation) or a ROS 2 one (/agent_0/observation); --ros2
+// prints ROS 2 names and types (rdhnet_msgs/msg/Observation).
+#include <dds/ddsi/ddsi_serdata.h>
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "nodes/base/main_guard.h"
+#include "nodes/base/process.h"
+#include "nodes/base/stats.h"
+#include "nodes/dds/dds.h"
+
+namespace rdh::nodes {
+namespace {
+
+// ---- discovery ---------------------------------------------------------------------------------
+
+struct Endpoint {
+  bool writer = false;
+  std::string topic, type, participant;
+  std::string reliability, durability, history, liveliness, deadline;
+  bool transient_local = false, reliable = false;
+};
+
+std::string DurationText(dds_duration_t d) {
+  if (d == DDS_INFINITY) return "infinite";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f s", static_cast<double>(d) / 1e9);
+  return buf;
+}
+
+// DDS names to ROS 2's and back: rt/a/b <-> /a/b, rdhnet_msgs::msg::dds_::T_ <-> rdhnet_msgs/msg/T.
+std::string Ros2TopicName(const std::string& dds) {
+  return dds.rfind("rt/", 0) == 0 ? dds.substr(2) : dds;
+}
+std::string DdsTopicName(const std::string& name) {
+  if (name.rfind("rt/", 0) == 0) return name;
+  return "rt/" + (name.rfind('/', 0) == 0 ? name.substr(1) : name);
+}
+std::string Ros2TypeName(const std::string& dds) {
+  const std::string mid = "::msg::dds_::";
+  const size_t at = dds.find(mid);
+  if (at == std::string::npos || dds.empty() || dds.back() != '_') return dds;
+  return dds.substr(0, at) + "/msg/" +
+         dds.substr(at + mid.size(), dds.size() - at - mid.size() - 1);
+}
+
+std::string GuidKey(const dds_guid_t& g) {
+  return std::string(reinterpret_cast<const char*>(g.v), 16);
+}
+
+std::string QosText(const dds_qos_t* q, Endpoint& e) {
+  dds_reliability_kind_t rel;
+  dds_duration_t blocking;
+  if (dds_qget_reliability(q, &rel, &blocking)) {
+    e.reliable = rel == DDS_RELIABILITY_RELIABLE;
+    e.reliability = e.reliable ? "reliable" : "best_effort";
+  }
+  dds_durability_kind_t dur;
+  if (dds_qget_durability(q, &dur)) {
+    e.transient_local = dur == DDS_DURABILITY_TRANSIENT_LOCAL;
+    e.durability = dur == DDS_DURABILITY_VOLATILE ? "volatile"
+                   : e.transient_local            ? "transient_local"
+                                                  : "transient/persistent";
+  }
+  dds_history_kind_t hist;
+  int32_t depth;
+  if (dds_qget_history(q, &hist, &depth)) {
+    e.history = hist == DDS_HISTORY_KEEP_ALL ? "keep_all" : "keep_last " + std::to_string(depth);
+  }
+  dds_liveliness_kind_t live = DDS_LIVELINESS_AUTOMATIC;
+  dds_duration_t lease = DDS_INFINITY;
+  dds_qget_liveliness(q, &live, &lease);  // absent: the defaults, automatic and infinite
+  e.liveliness =
+      std::string(live == DDS_LIVELINESS_AUTOMATIC               ? "automatic"
+                  : live == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? "manual_by_participant"
+                                                                 : "manual_by_topic") +
+      ", lease " + DurationText(lease);
+  dds_duration_t deadline = DDS_INFINITY;
+  dds_qget_deadline(q, &deadline);
+  e.deadline = DurationText(deadline);
+  return e.reliability + ", " + e.durability + ", " + e.history;
+}
+
+// Everything discovered within `wait` seconds (other than this tool's own participant).
+std::vector<Endpoint> Discover(dds::Participant& p, double wait) {
+  dds_guid_t self;
+  dds::Check(dds_get_guid(p.handle(), &self), "own guid");
+  const dds_entity_t parts =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
+                 "participant reader");
+  const dds_entity_t pubs =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+                 "publication reader");
+  const dds_entity_t subs = dds::Check(
+      dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
+      "subscription reader");
+  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(wait * 1000)));
+  constexpr int kMax = 4096;
+  std::vector<void*> buf(kMax, nullptr);
+  std::vector<dds_sample_info_t> info(kMax);
+  std::map<std::string, std::string> names;    // participant guid -> name
+  std::fill(buf.begin(), buf.end(), nullptr);  // loaned buffers
+  dds_return_t n =
+      dds::Check(dds_read(parts, buf.data(), info.data(), kMax, kMax), "read participants");
+  for (int i = 0; i < n; ++i) {
+    if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE) continue;
+    const auto* s = static_cast<const dds_builtintopic_participant_t*>(buf[i]);
+    char* name = nullptr;
+    names[GuidKey(s->key)] = s->qos && dds_qget_entity_name(s->qos, &name) && name ? name : "?";
+    dds_free(name);
+  }
+  dds_return_loan(parts, buf.data(), n);
+  std::vector<Endpoint> out;
+  for (const auto& [reader, writer] : {std::pair{pubs, true}, std::pair{subs, false}}) {
+    std::fill(buf.begin(), buf.end(), nullptr);
+    n = dds::Check(dds_read(reader, buf.data(), info.data(), kMax, kMax), "read endpoints");
+    for (int i = 0; i < n; ++i) {
+      if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE) continue;
+      const auto* s = static_cast<const dds_builtintopic_endpoint_t*>(buf[i]);
+      if (GuidKey(s->participant_key) == GuidKey(self)) continue;
+      Endpoint e;
+      e.writer = writer;
+      e.topic = s->topic_name ? s->topic_name : "";
+      e.type = s->type_name ? s->type_name : "";
+      const auto it = names.find(GuidKey(s->participant_key));
+      e.participant = it != names.end() ? it->second : "?";
+      if (s->qos) QosText(s->qos, e);
+      out.push_back(e);
+    }
+    dds_return_loan(reader, buf.data(), n);
+  }
+  dds_delete(parts);
+  dds_delete(pubs);
+  dds_delete(subs);
+  return out;
+}
+
+// ---- printing the project's types
+// ----------------------------------------------------------------
+
+struct Printer {
+  std::ostringstream out;
+  bool full = false;
+  template <typename T>
+  void Seq(const char* name, const T* data, uint32_t n) {
+    out << name << ": [";
+    const uint32_t shown = full ? n : std::min<uint32_t>(n, 8);
+    for (uint32_t i = 0; i < shown; ++i) out << (i ? ", " : "") << +data[i];
+    if (shown < n) out << ", ... (" << n << " values)";
+    out << "]\n";
+  }
+  template <typename S>
+  void Seq(const char* name, const S& s) {
+    Seq(name, s._buffer, s._length);
+  }
+  template <typename T>
+  void Field(const char* name, const T& v) {
+    out << name << ": " << +v << "\n";
+  }
+  void Field(const char* name, bool v) { out << name << ": " << (v ? "true" : "false") << "\n"; }
+  void Field(const char* name, const char* v) { out << name << ": '" << (v ? v : "") << "'\n"; }
+};
+
+void Print(Printer& p, const msg::WorldState& m) {
+  p.Field("episode", m.episode);
+  p.Field("step", m.step);
+  p.Field("test", m.test);
+  p.Field("reward", m.reward);
+  p.Field("episode_return", m.episode_return);
+  p.out << "entities:\n";
+  for (uint32_t i = 0; i < m.entities._length; ++i) {
+    const msg::Entity& e = m.entities._buffer[i];
+    p.out << "- {kind: " << +e.kind << ", x: " << e.x << ", y: " << e.y << ", vx: " << e.vx
+          << ", vy: " << e.vy << ", radius: " << e.radius << "}\n";
+  }
+}
+void Print(Printer& p, const msg::Observation& m) {
+  p.Field("episode", m.episode);
+  p.Field("step", m.step);
+  p.Field("test", m.test);
+  p.Field("agent", m.agent);
+  p.Seq("own_velocity", m.own_velocity, 2);
+  p.Seq("own_position", m.own_position);
+  p.out << "others:\n";
+  for (uint32_t i = 0; i < m.others._length; ++i) {
+    const msg::ObservedEntity& e = m.others._buffer[i];
+    p.out << "- {kind: " << +e.kind << ", x: " << e.x << ", y: " << e.y << ", vx: " << e.vx
+          << ", vy: " << e.vy << "}\n";
+  }
+  p.Seq("flat", m.flat);
+}
+void Print(Printer& p, const msg::Action& m) {
+  p.Field("agent", m.agent);
+  p.Field("episode", m.episode);
+  p.Field("step", m.step);
+  p.Field("policy_version", m.policy_version);
+  p.Seq("force", m.force, 2);
+}
+void Print(Printer& p, const msg::Transition& m) {
+  p.Field("episode", m.episode);
+  p.Field("step", m.step);
+  p.Field("last", m.last);
+  p.Seq("state", m.state);
+  p.Seq("entity_pos", m.entity_pos);
+  p.Seq("entity_vel", m.entity_vel);
+  p.Seq("own_vel", m.own_vel);
+  p.Seq("own_pos", m.own_pos);
+  p.Seq("flat", m.flat);
+  p.Seq("actions", m.actions);
+  p.Field("reward", m.reward);
+  p.Field("terminal", m.terminal);
+  p.Seq("versions", m.versions);
+  p.Seq("missed", m.missed);
+}
+void Print(Printer& p, const msg::PolicyWeights& m) {
+  p.Field("version", m.version);
+  p.Field("architecture", m.architecture);
+  p.Field("chunk", m.chunk);
+  p.Field("num_chunks", m.num_chunks);
+  p.Field("total_size", m.total_size);
+  p.Seq("data", m.data);
+}
+void Print(Printer& p, const msg::NodeStatus& m) {
+  p.Field("node", m.node);
+  p.Field("state", m.state);
+  p.Field("policy_version", m.policy_version);
+  p.Field("episode", m.episode);
+  p.Field("env_steps", m.env_steps);
+  p.Field("received", m.received);
+  p.Field("rejected", m.rejected);
+  p.Field("missed", m.missed);
+  p.Field("write_failures", m.write_failures);
+  p.Field("gradient_steps", m.gradient_steps);
+  p.Field("uptime", m.uptime);
+}
+void Print(Printer& p, const msg::EpisodeSummary& m) {
+  p.Field("episode", m.episode);
+  p.Field("test", m.test);
+  p.Field("episode_return", m.episode_return);
+  p.Field("env_steps", m.env_steps);
+  p.Field("missed_actions", m.missed_actions);
+}
+void Print(Printer& p, const msg::Evaluation& m) {
+  p.Field("env_steps", m.env_steps);
+  p.Field("episodes", m.episodes);
+  p.Field("mean", m.mean);
+  p.Field("std", m.std);
+  p.Seq("returns", m.returns);
+}
+
+struct KnownType {
+  const dds_topic_descriptor_t* descriptor;
+  std::function<std::string(const void*, bool)> print;
+};
+
+template <typename T>
+KnownType Known() {
+  return {dds::MsgType<T>::descriptor(), [](const void* sample, bool full) {
+            Printer p;
+            p.full = full;
+            Print(p, *static_cast<const T*>(sample));
+            return p.out.str();
+          }};
+}
+
+const std::map<std::string, KnownType>& KnownTypes() {
+  static const std::map<std::string, KnownType> types = [] {
+    std::map<std::string, KnownType> m;
+    auto add = [&m](KnownType k) { m.emplace(k.descriptor->m_typename, k); };
+    add(Known<msg::WorldState>());
+    add(Known<msg::Observation>());
+    add(Known<msg::Action>());
+    add(Known<msg::Transition>());
+    add(Known<msg::PolicyWeights>());
+    add(Known<msg::NodeStatus>());
+    add(Known<msg::EpisodeSummary>());
+    add(Known<msg::Evaluation>());
+    return m;
+  }();
+  return types;
+}
+
+// ---- commands ----------------------------------------------------------------------------------
+
+struct Options {
+  std::string topic;
+  double wait = 1.5;        // [s] discovery time
+  double duration = 0;      // [s] hz/bw/echo: stop after this long (0 = until Ctrl-C)
+  int count = 0;            // echo: stop after this many samples (0 = unlimited)
+  int window = 10000;       // hz: samples in the rate window
+  bool full = false;        // echo: every value of long sequences
+  bool verbose = false;     // list: endpoint counts; info: every QoS policy
+  bool types = false;       // list: each topic's type
+  bool ros2 = false;        // print ROS 2 names and types
+  std::string field;        // echo: only this top-level field
+  std::string reliability;  // echo/hz/bw: reliable | best_effort (default: what the writers offer)
+  std::string TopicName(const std::string& dds) const { return ros2 ? Ros2TopicName(dds) : dds; }
+  std::string TypeName(const std::string& dds) const { return ros2 ? Ros2TypeName(dds) : dds; }
+};
+
+int List(dds::Participant& p, const Options& o) {
+  std::map<std::string, std::pair<std::set<std::string>, std::pair<int, int>>> topics;
+  for (const Endpoint& e : Discover(p, o.wait)) {
+    auto& t = topics[e.topic];
+    t.first.insert(e.type);
+    (e.writer ? t.second.first : t.second.second)++;
+  }
+  for (const auto& [name, t] : topics) {
+    std::string line = o.TopicName(name);
+    if (o.types || o.verbose) {
+      std::string types;
+      for (const auto& ty : t.first) types += (types.empty() ? "" : ", ") + o.TypeName(ty);
+      line += " [" + types + "]";
+    }
+    if (o.verbose) {
+      line += " " + std::to_string(t.second.first) + " publisher(s), " +
+              std::to_string(t.second.second) + " subscriber(s)";
+    }
+    std::printf("%s\n", line.c_str());
+  }
+  return 0;
+}
+
+int Info(dds::Participant& p, const Options& o) {
+  std::vector<Endpoint> found;
+  for (const Endpoint& e : Discover(p, o.wait)) {
+    if (e.topic == o.topic) found.push_back(e);
+  }
+  if (found.empty()) {
+    std::fprintf(stderr, "topic '%s' not found in the domain (after %.1f s)\n", o.topic.c_str(),
+                 o.wait);
+    return 1;
+  }
+  std::printf("Topic: %s\nType: %s\n", o.TopicName(o.topic).c_str(),
+              o.TypeName(found[0].type).c_str());
+  for (bool writer : {true, false}) {
+    const auto count = std::count_if(found.begin(), found.end(),
+                                     [&](const Endpoint& e) { return e.writer == writer; });
+    std::printf("%s count: %ld\n", writer ? "Publisher" : "Subscription", static_cast<long>(count));
+    for (const Endpoint& e : found) {
+      if (e.writer != writer) continue;
+      std::printf("  participant: %s\n", e.participant.c_str());
+      if (o.verbose) {
+        std::printf(
+            "    Reliability: %s\n    Durability: %s\n    History: %s\n    Liveliness: %s\n"
+            "    Deadline: %s\n",
+            e.reliability.c_str(), e.durability.c_str(), e.history.c_str(), e.liveliness.c_str(),
+            e.deadline.c_str());
+      } else {
+        std::printf("    QoS: %s, %s, %s\n", e.reliability.c_str(), e.durability.c_str(),
+                    e.history.c_str());
+      }
+    }
+  }
+  return 0;
+}
+
+// A reader on `topic` whose QoS matches what its writers offer (transient-local when they all
+// are, so `echo` of a latched topic shows its last sample).
+dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType** known) {
+  std::vector<Endpoint> writers;
+  for (const Endpoint& e : Discover(p, o.wait)) {
+    if (e.topic == o.topic && e.writer) writers.push_back(e);
+  }
+  if (writers.empty()) {
+    throw std::runtime_error("topic '" + o.topic + "' has no publisher in the domain (after " +
+                             std::to_string(o.wait) + " s); see `rdh_topic list`");
+  }
+  const auto it = KnownTypes().find(writers[0].type);
+  if (it == KnownTypes().end()) {
+    throw std::runtime_error(
+        "topic '" + o.topic + "' has type " + writers[0].type +
+        ", which is not one of rdhnet's (echo, hz and bw read rdhnet_msgs types)");
+  }
+  *known = &it->second;
+  const bool latched = std::all_of(writers.begin(), writers.end(), [](const Endpoint& e) {
+    return e.transient_local && e.reliable;
+  });
+  const bool reliable = o.reliability.empty() ? latched : o.reliability == "reliable";
+  dds_qos_t* q = dds_create_qos();
+  if (reliable) {
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  } else {
+    dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  }
+  // Transient-local (the last sample of a latched topic) needs a reliable reader.
+  if (latched && reliable) dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1000);
+  const dds_entity_t reader =
+      dds::Check(dds_create_reader(p.handle(), p.Topic(it->second.descriptor, o.topic), q, nullptr),
+                 "reader on " + o.topic);
+  dds_delete_qos(q);
+  return reader;
+}
+
+bool TimeUp(const Options& o, double start) {
+  return StopRequested() || (o.duration > 0 && MonotonicSeconds() - start >= o.duration);
+}
+
+// The lines of one top-level field of a printed sample ("name: value", or "name:" and its "- "
+// items).
+std::string FieldOf(const std::string& text, const std::string& field) {
+  std::istringstream in(text);
+  std::string line, out;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    const bool item = line.rfind("- ", 0) == 0;
+    if (!item) inside = line.rfind(field + ":", 0) == 0;
+    if (inside) out += line + "\n";
+  }
+  return out;
+}
+
+int Echo(dds::Participant& p, const Options& o) {
+  const KnownType* known = nullptr;
+  const dds_entity_t reader = SubscribeTo(p, o, &known);
+  const double start = MonotonicSeconds();
+  int shown = 0;
+  void* buf[64] = {};
+  dds_sample_info_t info[64];
+  while (!TimeUp(o, start) && (o.count == 0 || shown < o.count)) {
+    std::fill(std::begin(buf), std::end(buf), nullptr);  // loaned buffers
+    const dds_return_t n = dds::Check(dds_take(reader, buf, info, 64, 64), "take");
+    for (int i = 0; i < n && (o.count == 0 || shown < o.count); ++i) {
+      if (!info[i].valid_data) continue;
+      const std::string text = known->print(buf[i], o.full);
+      std::printf("%s---\n", o.field.empty() ? text.c_str() : FieldOf(text, o.field).c_str());
+      ++shown;
+    }
+    if (n > 0) dds_return_loan(reader, buf, n);
+    std::fflush(stdout);
+    if (n == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return 0;
+}
+
+// hz and bw: arrival times and serialized sizes of every sample.
+int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
+  const KnownType* known = nullptr;
+  const dds_entity_t reader = SubscribeTo(p, o, &known);
+  // (source timestamp [s], bytes): the writer's clock, so a batch taken at once keeps its spacing.
+  std::deque<std::pair<double, uint32_t>> window;
+  const double start = MonotonicSeconds();
+  double last_print = start;
+  uint64_t taken = 0, taken_at_print = 0;
+  ddsi_serdata* buf[64];
+  dds_sample_info_t info[64];
+  while (!TimeUp(o, start)) {
+    const dds_return_t n = dds::Check(dds_takecdr(reader, buf, 64, info, 0), "take");
+    const double now = MonotonicSeconds();
+    for (int i = 0; i < n; ++i) {
+      if (info[i].valid_data) {
+        window.emplace_back(static_cast<double>(info[i].source_timestamp) / 1e9,
+                            ddsi_serdata_size(buf[i]));
+        if (static_cast<int>(window.size()) > o.window) window.pop_front();
+        ++taken;
+      }
+      ddsi_serdata_unref(buf[i]);
+    }
+    // Several writers' samples may interleave out of time order: keep the window sorted.
+    if (n > 0 && !std::is_sorted(window.begin(), window.end()))
+      std::sort(window.begin(), window.end());
+    if (now - last_print >= 1.0) {
+      last_print = now;
+      const bool fresh = taken > taken_at_print;  // a publisher that stopped shows no stale rate
+      taken_at_print = taken;
+      if (!fresh || window.size() < 2) {
+        std::printf("no new messages\n");
+      } else if (!bandwidth) {
+        const double span = window.back().first - window.front().first;
+        std::vector<double> periods;
+        for (size_t i = 1; i < window.size(); ++i)
+          periods.push_back(window[i].first - window[i - 1].first);
+        const double k = static_cast<double>(periods.size());
+        std::printf("average rate: %.3f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n",
+                    span > 0 ? k / span : 0.0, *std::min_element(periods.begin(), periods.end()),
+                    *std::max_element(periods.begin(), periods.end()), MeanAndStd(periods).std,
+                    window.size());
+      } else {
+        const double span = window.back().first - window.front().first;
+        double bytes = 0;
+        uint32_t mn = UINT32_MAX, mx = 0;
+        for (const auto& [t, b] : window) bytes += b, mn = std::min(mn, b), mx = std::max(mx, b);
+        std::printf(
+            "%.2f KB/s from %zu messages\n\tMessage size mean: %.2f KB min: %.2f KB max: %.2f KB\n",
+            span > 0 ? bytes / span / 1000.0 : 0.0, window.size(), bytes / window.size() / 1000.0,
+            mn / 1000.0, mx / 1000.0);
+      }
+      std::fflush(stdout);
+    }
+    if (n == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace rdh::nodes
+
+int main(int argc, char** argv) {
+  using namespace rdh::nodes;
+  CLI::App app{
+      "Inspect the DDS domain like `ros2 topic` (domain: $ROS_DOMAIN_ID, config: "
+      "$CYCLONEDDS_URI)."};
+  app.require_subcommand(1);
+  Options o;
+  auto* list = app.add_subcommand("list", "every topic in the domain");
+  list->add_flag("-t,--show-types", o.types, "each topic's type");
+  list->add_flag("-v,--verbose", o.verbose, "types, publisher and subscriber counts");
+  auto* info = app.add_subcommand("info", "a topic's type, publishers, subscribers and their QoS");
+  info->add_flag("-v,--verbose", o.verbose,
+                 "every endpoint's reliability, durability, history, liveliness, deadline");
+  auto* echo = app.add_subcommand("echo", "print a topic's samples");
+  echo->add_option("-n,--count", o.count, "stop after this many samples");
+  bool once = false;
+  echo->add_flag("--once", once, "print one sample and exit (-n 1)");
+  echo->add_flag("--full", o.full, "print every value of long sequences");
+  echo->add_option("--field", o.field, "print only this top-level field, e.g. step");
+  auto* hz = app.add_subcommand("hz", "measure a topic's rate");
+  hz->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
+  auto* bw = app.add_subcommand("bw", "measure a topic's bandwidth");
+  bw->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
+  for (auto* c : {info, echo, hz, bw}) {
+    c->add_option("topic", o.topic, "rt/world/state (DDS) or /world/state (ROS 2)")->required();
+  }
+  for (auto* c : {echo, hz, bw}) {
+    c->add_option("--duration", o.duration, "stop after this many seconds");
+    c->add_option("--qos-reliability", o.reliability,
+                  "the reader's reliability (default: the writers')")
+        ->check(CLI::IsMember({"reliable", "best_effort"}));
+  }
+  for (auto* c : {list, info, echo, hz, bw}) {
+    c->add_option("--wait", o.wait, "discovery time [s]");
+    c->add_flag("--ros2", o.ros2,
+                "print ROS 2 names and types (/world/state, rdhnet_msgs/msg/WorldState)");
+  }
+  RDH_PARSE(app, argc, argv);
+  if (once) o.count = 1;
+  if (!o.topic.empty()) o.topic = DdsTopicName(o.topic);
+  return RunMain([&] {
+    InstallStopHandlers();
+    dds::Participant p("rdh_topic", dds::DomainFromEnvironment(), "/rdh/viewer");
+    if (*list) return List(p, o);
+    if (*info) return Info(p, o);
+    if (*echo) return Echo(p, o);
+    if (*hz) return Rate(p, o, false);
+    return Rate(p, o, true);
+  });
+}

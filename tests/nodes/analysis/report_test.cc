@@ -1,0 +1,141 @@
+#include "nodes/analysis/report.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+
+#include "nodes/run/run_config.h"
+
+namespace rdh::nodes {
+namespace {
+
+namespace fs = std::filesystem;
+
+void Write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+// A run folder as rdh_train leaves it: the resolved config and a log whose test returns go from
+// `first` to `last` over three evaluations.
+fs::path Run(const fs::path& root, const std::string& preset, int seed, double first, double last) {
+  const fs::path dir = root / (preset + "_s" + std::to_string(seed));
+  Write(dir / "config.yaml", ToYaml(LoadRunConfig(RDH_SOURCE_DIR "/config/" + preset + ".yaml",
+                                                  {"seed=" + std::to_string(seed)})));
+  std::ostringstream log;
+  log << "env_steps,episodes,test_return_mean,test_return_std,train_return,loss,mean_q,grad_norm,"
+         "updates_per_s,env_steps_per_s,wall_time\n";
+  log << "0,0," << first << ",1,nan,nan,nan,nan,0,0,0.0\n";
+  log << "1000,40," << (first + last) / 2 << ",1,-90,1,1,1,10,100,12.5\n";
+  log << "2000,80," << last << ",1,-80,1,1,1,10,100,30.0\n";
+  Write(dir / "log.csv", log.str());
+  return dir;
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// PNG: the 8-byte signature, then the IHDR chunk with the width and height (big-endian).
+void ExpectPng(const fs::path& p, uint32_t width, uint32_t height) {
+  const std::string b = Slurp(p);
+  ASSERT_GT(b.size(), 1000u) << p;
+  EXPECT_EQ(b.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << p;
+  EXPECT_EQ(b.substr(12, 4), "IHDR") << p;
+  auto be32 = [&](size_t at) {
+    return (uint32_t(uint8_t(b[at])) << 24) | (uint32_t(uint8_t(b[at + 1])) << 16) |
+           (uint32_t(uint8_t(b[at + 2])) << 8) | uint32_t(uint8_t(b[at + 3]));
+  };
+  EXPECT_EQ(be32(16), width) << p;
+  EXPECT_EQ(be32(20), height) << p;
+}
+
+// Each test its own folder: ctest runs the tests of this file in parallel.
+fs::path Fixture() {
+  const fs::path root =
+      fs::temp_directory_path() /
+      ("rdh_report_test_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::remove_all(root);
+  Run(root / "runs", "cn3_comix", 0, -150, -40);
+  Run(root / "runs", "cn3_comix", 1, -160, -42);
+  Run(root / "runs", "cn3", 0, -140, -35);
+  const fs::path r1 = Run(root / "runs", "cn3", 1, -150, -37);
+  Run(root / "runs", "cn3_hpn", 0, -150, -45);
+  Run(root / "runs", "pp3_facmac", 0, 0, 20);
+  Write(
+      r1 / "rotation.tsv",
+      "condition\tepisodes\tmean\tstd\tchange\nworld\t5\t-36.0\t1\t0\nrotated\t5\t-36.5\t1\t-0.5\n"
+      "body\t5\t-37.0\t1\t-1\nrotated_body\t5\t-36.0\t1\t0\n");
+  Write(r1 / "transfer_pp3.tsv",  // not a transfer rdh_evaluate allows; only the table is tested
+        "condition\tepisodes\tmean\tstd\tchange\ntransferred\t5\t7.5\t1\t0\n"
+        "untrained\t5\t1.5\t1\t-6\n");
+  return root;
+}
+
+TEST(ReportTest, TableOneHoldsMeanAndStdOverSeedsBesideThePaper) {
+  const fs::path root = Fixture();
+  const auto runs = FindRuns({root / "runs"});
+  ASSERT_EQ(runs.size(), 6u);
+  ReportOptions o;
+  o.out = root / "report";
+  o.budget = 2000;
+  const std::string md = WriteReport(runs, o);
+  EXPECT_EQ(md, Slurp(o.out / "report.md"));
+  // Header in Table 1's order, the HPN ablation last.
+  EXPECT_NE(md.find("| task | RDHNet | COMIX | FACMAC | HPN |"), std::string::npos) << md;
+  // cn3: RDHNet -35/-37 -> -36.00 ± 1.00 (divisor n), COMIX -40/-42 -> -41.00 ± 1.00.
+  EXPECT_NE(md.find("| cn3 | -36.00 ± 1.00 (n=2)<br>(paper -36.50 ± 0.80) | "
+                    "-41.00 ± 1.00 (n=2)<br>(paper -49.48 ± 3.19) | (paper -172.66 ± 36.52) | "
+                    "-45.00 (n=1) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| pp3 | (paper 115.41 ± 17.23) | (paper 74.64 ± 56.78) | "
+                    "20.00 (n=1)<br>(paper 22.26 ± 23.88) |  |"),
+            std::string::npos)
+      << md;
+  // Every seed, with its budget and wall time.
+  EXPECT_NE(md.find("| cn3 | COMIX | 1 | -42.00 | -101.00 | 2000 | 30 | runs/cn3_comix_s1 |"),
+            std::string::npos)
+      << md;
+  // The mean of the last 5 tests (here all 3): RDHNet -87.5 and -93.5, COMIX -95 and -101.
+  EXPECT_NE(md.find("| cn3 | -90.50 ± 3.00 | -98.00 ± 3.00 |  | -97.50 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("6 runs, 2000 env steps each"), std::string::npos);
+  EXPECT_NE(md.find("total training wall time 3.0 min"), std::string::npos) << md;
+  // The ablation row and the rotation row of the one run that has it.
+  EXPECT_NE(md.find("| cn3 | -41.00 ± 1.00 | -45.00 | -36.00 ± 1.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| cn3 | RDHNet | -36.00 | -36.50 | -37.00 | -36.00 | 0.00 |"),
+            std::string::npos)
+      << md;
+  // The transfer row: trained, untrained, and no RDHNet run on pp3 to compare with.
+  EXPECT_NE(md.find("| cn3 | RDHNet | pp3 | 7.50 | 1.50 |  |"), std::string::npos) << md;
+  ExpectPng(o.out / "curves_cn3.png", 900, 560);
+  ExpectPng(o.out / "curves_pp3.png", 900, 560);
+  ExpectPng(o.out / "ablation.png", 560, 460);
+  // The curve data: the mean over seeds at each evaluation.
+  EXPECT_NE(Slurp(o.out / "data" / "cn3_COMIX.dat").find("\n2000 -41 1\n"), std::string::npos);
+}
+
+TEST(ReportTest, AMalformedLogIsNamedWithItsLine) {
+  const fs::path root = Fixture();
+  const fs::path bad = root / "runs" / "cn3_s0" / "log.csv";
+  std::string text = Slurp(bad);
+  text.replace(text.find("-87.5"), 5, "abc");  // test_return_mean of the 1000-step row
+  Write(bad, text);
+  try {
+    FindRuns({root / "runs"});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cn3_s0/log.csv:3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(FindRuns({root / "nothing_here"}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace rdh::nodes

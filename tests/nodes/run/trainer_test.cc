@@ -1,0 +1,179 @@
+#include "nodes/run/trainer.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace rdh::nodes {
+namespace {
+
+std::string Read(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The columns of log.csv that must reproduce exactly (everything but the timings).
+std::vector<std::string> Deterministic(const std::filesystem::path& log) {
+  std::vector<std::string> rows;
+  std::istringstream in(Read(log));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cols;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) cols.push_back(c);
+    cols.resize(8);  // env_steps .. grad_norm
+    std::string joined;
+    for (const auto& x : cols) joined += x + ",";
+    rows.push_back(joined);
+  }
+  return rows;
+}
+
+std::filesystem::path Fresh(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("rdh_trainer_test_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+// `what`: a network (rdhnet, mlp, hpn: trained by COMIX) or an actor-critic algorithm (facmac,
+// maddpg, iddpg: an MLP actor).
+RunConfig Small(const std::string& what, int64_t t_max) {
+  const bool actor_critic = what == "facmac" || what == "maddpg" || what == "iddpg";
+  return LoadRunConfig(
+      RDH_SOURCE_DIR "/config/cn3.yaml",
+      {"policy.network=" + std::string(actor_critic ? "mlp" : what),
+       "learner.algorithm=" + std::string(actor_critic ? what : "comix"),
+       "learner.t_max=" + std::to_string(t_max), "learner.batch_size=4", "learner.buffer_size=50",
+       "learner.eval_interval=100", "learner.eval_episodes=2", "learner.checkpoint_interval=100",
+       "policy.references=random", "policy.num_references=2", "seed=3"});
+}
+
+class TrainerResumeTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TrainerResumeTest, AResumedRunReproducesTheUninterruptedRun) {
+  torch::set_num_threads(1);
+  const std::string net = GetParam();
+  std::atomic<bool> stop{false};
+  const auto whole = Fresh(net + "_whole"), split = Fresh(net + "_split");
+  {
+    Trainer t(Small(net, 400), whole, false);
+    t.Run(stop);
+  }
+  {
+    Trainer t(Small(net, 200), split, false);
+    t.Run(stop);
+  }
+  {
+    Trainer t(LoadRunConfig((split / "config.yaml").string(), {"learner.t_max=400"}), split, true);
+    EXPECT_EQ(t.env_steps(), 200);
+    t.Run(stop);
+  }
+  EXPECT_EQ(Read(whole / "model.rdhw"), Read(split / "model.rdhw"));
+  std::vector<std::string> a = Deterministic(whole / "log.csv"),
+                           b = Deterministic(split / "log.csv");
+  // Every evaluation row (steps 0, 100, ..., 400) is the same, losses and test returns included.
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a, b);
+}
+
+// Every algorithm of Table 1 and the ablation trains in-process, and resumes exactly.
+INSTANTIATE_TEST_SUITE_P(Algorithms, TrainerResumeTest,
+                         ::testing::Values("mlp", "rdhnet", "hpn", "facmac", "maddpg", "iddpg"));
+
+// A run checkpointed by a build of checkpoint format 1 (before the TrainingLoop: counters under
+// the trainer's own keys) resumes as if it had never stopped. data/format1_mlp was written by
+// such a build (rdh_train, 200 of these env steps); the uninterrupted run is this build's.
+TEST(TrainerTest, ResumesACheckpointOfFormatOne) {
+  torch::set_num_threads(1);
+  const auto data = std::filesystem::path(RDH_SOURCE_DIR) / "tests/nodes/run/data/format1_mlp";
+  const auto whole = Fresh("format1_whole"), split = Fresh("format1_split");
+  std::filesystem::copy(data, split);
+  std::atomic<bool> stop{false};
+  const std::vector<std::string> longer = {"learner.t_max=400"};
+  {
+    Trainer t(LoadRunConfig((data / "config.yaml").string(), longer), whole, false);
+    t.Run(stop);
+  }
+  {
+    Trainer t(LoadRunConfig((split / "config.yaml").string(), longer), split, true);
+    EXPECT_EQ(t.env_steps(), 200);
+    t.Run(stop);
+  }
+  const std::vector<std::string> a = Deterministic(whole / "log.csv"),
+                                 b = Deterministic(split / "log.csv");
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(Read(whole / "model.rdhw"), Read(split / "model.rdhw"));
+}
+
+TEST(TrainerTest, WritesTheRunFolder) {
+  std::atomic<bool> stop{false};
+  const auto dir = Fresh("folder");
+  Trainer t(Small("mlp", 100), dir, false);
+  t.Run(stop);
+  EXPECT_TRUE(std::filesystem::exists(dir / "config.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.pt"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "model.rdhw"));
+  const std::string log = Read(dir / "log.csv");
+  EXPECT_EQ(log.substr(0, log.find('\n')), RunFolder::CsvHeader());
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 3);  // header, step 0, step 100
+  // The resolved config loads back.
+  EXPECT_EQ(LoadRunConfig((dir / "config.yaml").string()).learner.t_max, 100);
+  // A second run into the same folder without --resume is refused.
+  EXPECT_THROW(Trainer(Small("mlp", 100), dir, false), std::runtime_error);
+}
+
+TEST(TrainerTest, StopsBetweenEpisodesAndLeavesACheckpoint) {
+  std::atomic<bool> stop{true};
+  const auto dir = Fresh("stop");
+  Trainer t(Small("mlp", 1000), dir, false);
+  t.Run(stop);
+  EXPECT_EQ(t.env_steps(), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.pt"));
+}
+
+}  // namespace
+}  // namespace rdh::nodes
+
+namespace rdh::nodes {
+namespace {
+
+// COMIX on cn3 for 10k env steps (400 episodes, ~30 s on one core). Soft targets with tau 0.05:
+// with the authors' 0.001 the target network stays near its random initialisation for the first
+// ~1000 episodes and nothing is learnt at this budget. Measured over seeds 0-5 (bench/RESULTS.md):
+// untrained -102 .. -191, mean of the last three tests -70 .. -86, improvement 26 .. 105.
+TEST(TrainerLearningTest, ComixOnCn3BeatsTheUntrainedPolicy) {
+  torch::set_num_threads(1);
+  std::atomic<bool> stop{false};
+  const auto dir = Fresh("learning");
+  Trainer t(
+      LoadRunConfig(RDH_SOURCE_DIR "/config/cn3_comix.yaml",
+                    {"learner.t_max=10000", "learner.tau=0.05", "learner.eval_interval=1000"}),
+      dir, false);
+  t.Run(stop);
+  std::vector<double> tests;
+  std::istringstream in(Read(dir / "log.csv"));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const auto c1 = line.find(','), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
+    tests.push_back(std::stod(line.substr(c2 + 1, c3 - c2 - 1)));
+  }
+  ASSERT_EQ(tests.size(), 11u);
+  const double untrained = tests.front();
+  const double trained = (tests[8] + tests[9] + tests[10]) / 3;
+  RecordProperty("untrained", std::to_string(untrained));
+  RecordProperty("trained", std::to_string(trained));
+  EXPECT_GT(trained, untrained + 15.0);
+  EXPECT_GT(trained, -95.0);
+}
+
+}  // namespace
+}  // namespace rdh::nodes

@@ -1,0 +1,68 @@
+// The learn loop both trainers share: one gradient step per episode once a batch is buffered,
+// log rows over what was added since the previous row, checkpoints that resume every counter.
+#include "nodes/run/training_loop.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+
+#include "nodes/run/agent_factory.h"
+
+namespace rdh::nodes {
+namespace {
+
+RunConfig Config() {
+  return LoadRunConfig(RDH_SOURCE_DIR "/config/cn3.yaml",
+                       {"policy.network=mlp", "learner.batch_size=2", "learner.buffer_size=8",
+                        "learner.checkpoint_interval=50", "seed=5"});
+}
+
+std::filesystem::path Fresh(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("rdh_training_loop_test_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+TEST(TrainingLoopTest, OneGradientStepPerEpisodeOnceABatchIsBuffered) {
+  torch::set_num_threads(1);
+  const RunConfig config = Config();
+  const sim::Env env(config.env);
+  TrainingLoop loop(config, env, Fresh("steps"), false);
+  loop.BeginSession();
+  const learner::EpisodeBatch episode = learner::EpisodeBatch::Zeros(EpisodeSpecOf(env), 1);
+  EXPECT_FALSE(loop.AddEpisode(episode, -10.0));  // 1 episode buffered < batch of 2
+  EXPECT_TRUE(loop.AddEpisode(episode, -20.0));
+  EXPECT_TRUE(loop.AddEpisode(episode, -30.0));
+  EXPECT_EQ(loop.algorithm().gradient_steps(), 2);
+  EXPECT_EQ(loop.env_steps(), 3 * env.config().episode_limit);
+  EXPECT_EQ(loop.episodes(), 3);
+  const LogRow row = loop.AppendRow(loop.env_steps(), loop.episodes(), -1.0, 0.5);
+  EXPECT_DOUBLE_EQ(row.train_return, -20.0);  // the mean over the episodes since the last row
+  EXPECT_EQ(row.env_steps, 75);
+  EXPECT_DOUBLE_EQ(row.test_return_mean, -1.0);
+  EXPECT_TRUE(std::isnan(loop.AppendRow(75, 3, 0, 0).train_return));  // nothing since
+}
+
+TEST(TrainingLoopTest, ACheckpointResumesTheCountersAndTheRowSums) {
+  torch::set_num_threads(1);
+  const RunConfig config = Config();
+  const sim::Env env(config.env);
+  const auto dir = Fresh("resume");
+  const learner::EpisodeBatch episode = learner::EpisodeBatch::Zeros(EpisodeSpecOf(env), 1);
+  {
+    TrainingLoop loop(config, env, dir, false);
+    loop.BeginSession();
+    // Checkpoints fall due at 0 and 50 env steps: after episodes 1 and 2 (25 steps each).
+    for (double r : {-4.0, -8.0}) loop.AddEpisode(episode, r);
+  }
+  TrainingLoop resumed(config, env, dir, true);
+  EXPECT_EQ(resumed.env_steps(), 50);
+  EXPECT_EQ(resumed.episodes(), 2);
+  EXPECT_EQ(resumed.algorithm().gradient_steps(), 1);
+  resumed.BeginSession();
+  EXPECT_DOUBLE_EQ(resumed.AppendRow(50, 2, 0, 0).train_return, -6.0);
+}
+
+}  // namespace
+}  // namespace rdh::nodes
