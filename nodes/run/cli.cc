@@ -3,6 +3,9 @@
 #include <ctime>
 #include <filesystem>
 
+#include "nodes/base/main_guard.h"
+#include "nodes/base/process.h"
+#include "nodes/run/network_main.h"
 #include "nodes/run/yaml_section.h"
 
 namespace rdh::nodes {
@@ -56,6 +59,22 @@ RunConfig ResolveRun(RunArgs& a) {
   RunConfig config = LoadRunConfig(a.config, a.overrides);
   if (a.out.empty()) a.out = DefaultRunDir(a.config, config.seed);
   return config;
+}
+
+int RunProgram(int argc, char** argv, const std::string& description, bool run_folder,
+               const std::function<void(CLI::App&)>& add_options,
+               const std::function<int(const RunConfig&, const RunArgs&)>& body) {
+  CLI::App app{description};
+  RunArgs args;
+  AddRunOptions(app, args, run_folder);
+  if (add_options) add_options(app);
+  AddVerboseFlag(app);
+  RDH_PARSE(app, argc, argv);
+  return RunNetworkMain([&] {
+    const RunConfig config = ResolveRun(args);
+    InstallStopHandlers();
+    return body(config, args);
+  });
 }
 
 }  // namespace rdh::nodes

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "nodes/run/run_config.h"
+#include "tests/test_files.h"
 
 namespace rdh::nodes {
 namespace {
@@ -34,16 +35,9 @@ fs::path Run(const fs::path& root, const std::string& preset, int seed, double f
   return dir;
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // PNG: the 8-byte signature, then the IHDR chunk with the width and height (big-endian).
 void ExpectPng(const fs::path& p, uint32_t width, uint32_t height) {
-  const std::string b = Slurp(p);
+  const std::string b = tests::ReadFile(p);
   ASSERT_GT(b.size(), 1000u) << p;
   EXPECT_EQ(b.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << p;
   EXPECT_EQ(b.substr(12, 4), "IHDR") << p;
@@ -57,11 +51,7 @@ void ExpectPng(const fs::path& p, uint32_t width, uint32_t height) {
 
 // Each test its own folder: ctest runs the tests of this file in parallel.
 fs::path Fixture() {
-  const fs::path root =
-      fs::temp_directory_path() /
-      ("rdh_report_test_" +
-       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::remove_all(root);
+  const fs::path root = tests::ScratchDir("report_test");
   Run(root / "runs", "cn3_comix", 0, -150, -40);
   Run(root / "runs", "cn3_comix", 1, -160, -42);
   Run(root / "runs", "cn3", 0, -140, -35);
@@ -86,7 +76,7 @@ TEST(ReportTest, TableOneHoldsMeanAndStdOverSeedsBesideThePaper) {
   o.out = root / "report";
   o.budget = 2000;
   const std::string md = WriteReport(runs, o);
-  EXPECT_EQ(md, Slurp(o.out / "report.md"));
+  EXPECT_EQ(md, tests::ReadFile(o.out / "report.md"));
   // Header in Table 1's order, the HPN ablation last.
   EXPECT_NE(md.find("| task | RDHNet | COMIX | FACMAC | HPN |"), std::string::npos) << md;
   // cn3: RDHNet -35/-37 -> -36.00 ± 1.00 (divisor n), COMIX -40/-42 -> -41.00 ± 1.00.
@@ -119,13 +109,14 @@ TEST(ReportTest, TableOneHoldsMeanAndStdOverSeedsBesideThePaper) {
   ExpectPng(o.out / "curves_pp3.png", 900, 560);
   ExpectPng(o.out / "ablation.png", 560, 460);
   // The curve data: the mean over seeds at each evaluation.
-  EXPECT_NE(Slurp(o.out / "data" / "cn3_COMIX.dat").find("\n2000 -41 1\n"), std::string::npos);
+  EXPECT_NE(tests::ReadFile(o.out / "data" / "cn3_COMIX.dat").find("\n2000 -41 1\n"),
+            std::string::npos);
 }
 
 TEST(ReportTest, AMalformedLogIsNamedWithItsLine) {
   const fs::path root = Fixture();
   const fs::path bad = root / "runs" / "cn3_s0" / "log.csv";
-  std::string text = Slurp(bad);
+  std::string text = tests::ReadFile(bad);
   text.replace(text.find("-87.5"), 5, "abc");  // test_return_mean of the 1000-step row
   Write(bad, text);
   try {

@@ -7,16 +7,10 @@
 #include <sstream>
 
 #include "nodes/base/input_error.h"
+#include "tests/test_files.h"
 
 namespace rdh::nodes {
 namespace {
-
-std::string Read(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(FilesTest, ReplacesTheWholeFileAndLeavesNoTemporary) {
   const auto dir = std::filesystem::temp_directory_path() / "rdh_files_test";
@@ -24,7 +18,7 @@ TEST(FilesTest, ReplacesTheWholeFileAndLeavesNoTemporary) {
   std::filesystem::create_directories(dir);
   WriteFileAtomically(dir / "a.txt", "a long first version\n");
   WriteFileAtomically(dir / "a.txt", "short\n");
-  EXPECT_EQ(Read(dir / "a.txt"), "short\n");
+  EXPECT_EQ(tests::ReadFile(dir / "a.txt"), "short\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "a.txt.tmp"));
   std::filesystem::remove_all(dir);
 }

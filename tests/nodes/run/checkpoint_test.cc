@@ -8,17 +8,14 @@
 
 #include "learner/algorithm.h"
 #include "nodes/base/input_error.h"
+#include "tests/test_files.h"
 
 namespace rdh::nodes {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path Scratch() {
-  const fs::path dir =
-      fs::temp_directory_path() /
-      ("rdh_checkpoint_test_" +
-       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::remove_all(dir);
+  const fs::path dir = tests::ScratchDir("checkpoint_test");
   fs::create_directories(dir);
   return dir;
 }

@@ -7,20 +7,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/test_files.h"
+
 namespace rdh::nodes {
 namespace {
-
-std::string Read(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The columns of log.csv that must reproduce exactly (everything but the timings).
 std::vector<std::string> Deterministic(const std::filesystem::path& log) {
   std::vector<std::string> rows;
-  std::istringstream in(Read(log));
+  std::istringstream in(tests::ReadFile(log));
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
@@ -75,7 +70,7 @@ TEST_P(TrainerResumeTest, AResumedRunReproducesTheUninterruptedRun) {
     EXPECT_EQ(t.env_steps(), 200);
     t.Run(stop);
   }
-  EXPECT_EQ(Read(whole / "model.rdhw"), Read(split / "model.rdhw"));
+  EXPECT_EQ(tests::ReadFile(whole / "model.rdhw"), tests::ReadFile(split / "model.rdhw"));
   std::vector<std::string> a = Deterministic(whole / "log.csv"),
                            b = Deterministic(split / "log.csv");
   // Every evaluation row (steps 0, 100, ..., 400) is the same, losses and test returns included.
@@ -110,7 +105,7 @@ TEST(TrainerTest, ResumesACheckpointOfFormatOne) {
                                  b = Deterministic(split / "log.csv");
   ASSERT_EQ(a.size(), 5u);
   EXPECT_EQ(a, b);
-  EXPECT_EQ(Read(whole / "model.rdhw"), Read(split / "model.rdhw"));
+  EXPECT_EQ(tests::ReadFile(whole / "model.rdhw"), tests::ReadFile(split / "model.rdhw"));
 }
 
 TEST(TrainerTest, WritesTheRunFolder) {
@@ -121,7 +116,7 @@ TEST(TrainerTest, WritesTheRunFolder) {
   EXPECT_TRUE(std::filesystem::exists(dir / "config.yaml"));
   EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.pt"));
   EXPECT_TRUE(std::filesystem::exists(dir / "model.rdhw"));
-  const std::string log = Read(dir / "log.csv");
+  const std::string log = tests::ReadFile(dir / "log.csv");
   EXPECT_EQ(log.substr(0, log.find('\n')), RunFolder::CsvHeader());
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 3);  // header, step 0, step 100
   // The resolved config loads back.
@@ -159,7 +154,7 @@ TEST(TrainerLearningTest, ComixOnCn3BeatsTheUntrainedPolicy) {
       dir, false);
   t.Run(stop);
   std::vector<double> tests;
-  std::istringstream in(Read(dir / "log.csv"));
+  std::istringstream in(tests::ReadFile(dir / "log.csv"));
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
