@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace rdh::nodes {
@@ -26,6 +27,25 @@ std::string RunFolder::CsvHeader() {
 }
 
 void RunFolder::WriteConfig(const std::string& yaml) const { WriteFileAtomically(config(), yaml); }
+
+int RunFolder::DropRowsFrom(int64_t first_stale) {
+  std::ifstream in(log());
+  std::string line, kept;
+  int dropped = 0;
+  for (bool header = true; std::getline(in, line); header = false) {
+    if (!header && !line.empty() && std::strtoll(line.c_str(), nullptr, 10) >= first_stale) {
+      ++dropped;
+      continue;
+    }
+    kept += line + "\n";
+  }
+  if (dropped == 0) return 0;
+  log_.close();
+  WriteFileAtomically(log(), kept);
+  log_.open(log(), std::ios::app);
+  if (!log_) throw std::runtime_error(log().string() + ": cannot open for writing");
+  return dropped;
+}
 
 void RunFolder::Append(const LogRow& r) {
   char line[512];

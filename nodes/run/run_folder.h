@@ -62,6 +62,9 @@ class RunFolder {
 
   void WriteConfig(const std::string& yaml) const;
   void Append(const LogRow& row);
+  // Drops the log rows from env step `first_stale` on: a run killed after its last checkpoint
+  // logged rows that the resumed run writes again. Returns how many were dropped.
+  int DropRowsFrom(int64_t first_stale);
   static std::string CsvHeader();
 
  private:

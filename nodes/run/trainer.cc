@@ -36,7 +36,10 @@ Trainer::Trainer(const RunConfig& config, const std::filesystem::path& out, bool
       builder_(loop_.layout(), env_.num_agents()),
       episode_(learner::EpisodeBatch::Zeros(EpisodeSpecOf(env_), 1)),
       state_(env_.state_dim()),
-      actions_(env_.num_agents()) {}
+      actions_(env_.num_agents()) {
+  // The next evaluation rewrites its row and every later one.
+  if (resume) loop_.DropRowsFrom(next_eval_);
+}
 
 CheckpointExtras Trainer::Extras() {
   CheckpointExtras e;

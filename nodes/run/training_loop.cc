@@ -71,6 +71,14 @@ LogRow TrainingLoop::AppendRow(int64_t env_steps, int64_t episodes, double test_
   return row;
 }
 
+void TrainingLoop::DropRowsFrom(int64_t first_stale) {
+  const int n = folder_.DropRowsFrom(first_stale);
+  if (n > 0) {
+    NodeLog("resume", "%s: dropped %d log rows from env step %lld on, written after the checkpoint",
+            folder_.log().string().c_str(), n, static_cast<long long>(first_stale));
+  }
+}
+
 void TrainingLoop::Finish() {
   SaveCheckpoint();
   WriteModel(folder_.model(), algorithm_->policy());

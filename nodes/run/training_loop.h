@@ -45,6 +45,9 @@ class TrainingLoop {
   bool AddEpisode(const learner::EpisodeBatch& episode, double train_return);
   // The log row of an evaluation at (env_steps, episodes), appended to log.csv.
   LogRow AppendRow(int64_t env_steps, int64_t episodes, double test_mean, double test_std);
+  // After a resume: drops the log rows from env step `first_stale` on, which a run killed after
+  // its last checkpoint wrote and the resumed run writes again (a note on stderr says how many).
+  void DropRowsFrom(int64_t first_stale);
   // A checkpoint now, then the final model file.
   void Finish();
   void SaveCheckpoint();

@@ -39,6 +39,12 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
       waitset_(participant_),
       status_(participant_, topics_, "learner"),
       progress_(loop_.env_steps(), config.learner.t_max) {
+  if (resume) {
+    // The simulator resumes the count at the checkpoint's env steps and evaluates next at the
+    // first multiple of eval_interval from there (SimNode::Run): that row and later ones return.
+    const int64_t e = loop_.env_steps(), interval = config.learner.eval_interval;
+    loop_.DropRowsFrom((e + interval - 1) / interval * interval);
+  }
   waitset_.Attach(transitions_.handle());
   waitset_.Attach(evaluations_.handle());
   waitset_.Attach(sim_status_.handle());

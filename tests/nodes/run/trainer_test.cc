@@ -108,6 +108,42 @@ TEST(TrainerTest, ResumesACheckpointOfFormatOne) {
   EXPECT_EQ(tests::ReadFile(whole / "model.rdhw"), tests::ReadFile(split / "model.rdhw"));
 }
 
+// A run killed after its last checkpoint has logged rows the resumed run writes again: they are
+// dropped, so the log holds each evaluation once, as the uninterrupted run's.
+TEST(TrainerTest, AResumeDropsTheRowsLoggedAfterTheCheckpoint) {
+  torch::set_num_threads(1);
+  std::atomic<bool> stop{false};
+  const auto whole = Fresh("drop_whole"), split = Fresh("drop_split");
+  {
+    Trainer t(Small("mlp", 400), whole, false);
+    t.Run(stop);
+  }
+  {
+    Trainer t(Small("mlp", 200), split, false);
+    t.Run(stop);
+  }
+  const auto at200 = split / "checkpoint_200.pt";
+  std::filesystem::copy_file(split / "checkpoint.pt", at200);
+  const auto config = [&](int64_t t_max) {
+    return LoadRunConfig((split / "config.yaml").string(),
+                         {"learner.t_max=" + std::to_string(t_max)});
+  };
+  {
+    Trainer t(config(300), split, true);
+    t.Run(stop);
+  }
+  // As if killed after logging 300 with the checkpoint still at 200.
+  std::filesystem::copy_file(at200, split / "checkpoint.pt",
+                             std::filesystem::copy_options::overwrite_existing);
+  ASSERT_EQ(Deterministic(split / "log.csv").size(), 4u);  // 0, 100, 200, 300
+  {
+    Trainer t(config(400), split, true);
+    EXPECT_EQ(t.env_steps(), 200);
+    t.Run(stop);
+  }
+  EXPECT_EQ(Deterministic(whole / "log.csv"), Deterministic(split / "log.csv"));
+}
+
 TEST(TrainerTest, WritesTheRunFolder) {
   std::atomic<bool> stop{false};
   const auto dir = Fresh("folder");
