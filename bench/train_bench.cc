@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include "learner/comix.h"
 #include "nodes/run/agent_factory.h"
 #include "nodes/run/run_config.h"
 
@@ -50,6 +51,26 @@ void BM_GradientStep(benchmark::State& state, const char* preset) {
   for (auto _ : state) benchmark::DoNotOptimize(algorithm->Train(batch).loss);
 }
 
+// The same step on state.range(0) torch threads (learner.threads), in wall time.
+void BM_GradientStepThreads(benchmark::State& state, const char* preset) {
+  Setup s = Make(preset);
+  auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
+  const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
+  torch::set_num_threads(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(algorithm->Train(batch).loss);
+  torch::set_num_threads(1);
+}
+
+// The TD targets alone (the target networks' CEM over the next observations), the part of a COMIX
+// step that runs no backward pass.
+void BM_ComixTargets(benchmark::State& state, const char* preset) {
+  Setup s = Make(preset);
+  auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
+  auto& comix = dynamic_cast<learner::Comix&>(*algorithm);
+  const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
+  for (auto _ : state) benchmark::DoNotOptimize(comix.Targets(batch).data_ptr());
+}
+
 void BM_ActingStep(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);
   auto policy = nodes::MakePolicyFactory(s.config, s.layout)();
@@ -91,6 +112,18 @@ BENCHMARK_CAPTURE(BM_GradientStep, facmac_cn3, "cn3_facmac")->Unit(benchmark::kM
 BENCHMARK_CAPTURE(BM_GradientStep, maddpg_cn3, "cn3_maddpg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStep, iddpg_cn3, "cn3_iddpg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStep, facmac_pp3, "pp3_facmac")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStepThreads, rdhnet_cn3_ref3, "cn3")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GradientStepThreads, comix_cn3, "cn3_comix")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ComixTargets, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ComixTargets, comix_cn3, "cn3_comix")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_pp3_ref1, "pp3")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ActingStep, comix_cn3, "cn3_comix")->Unit(benchmark::kMicrosecond);
