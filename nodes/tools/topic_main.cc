@@ -98,20 +98,9 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   return e.reliability + ", " + e.durability + ", " + e.history;
 }
 
-// Everything discovered within `wait` seconds (other than this tool's own participant).
-std::vector<Endpoint> Discover(dds::Participant& p, double wait) {
-  dds_guid_t self;
-  dds::Check(dds_get_guid(p.handle(), &self), "own guid");
-  const dds_entity_t parts =
-      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
-                 "participant reader");
-  const dds_entity_t pubs =
-      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
-                 "publication reader");
-  const dds_entity_t subs = dds::Check(
-      dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
-      "subscription reader");
-  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(wait * 1000)));
+// What the built-in topic readers hold now.
+std::vector<Endpoint> DiscoveredEndpoints(const dds_guid_t& self, dds_entity_t parts,
+                                          dds_entity_t pubs, dds_entity_t subs) {
   constexpr int kMax = 4096;
   std::vector<void*> buf(kMax, nullptr);
   std::vector<dds_sample_info_t> info(kMax);
@@ -145,6 +134,34 @@ std::vector<Endpoint> Discover(dds::Participant& p, double wait) {
       out.push_back(e);
     }
     dds_return_loan(reader, buf.data(), n);
+  }
+  return out;
+}
+
+// Everything discovered within `wait` seconds (other than this tool's own participant); with
+// `enough`, as soon as what is discovered satisfies it.
+std::vector<Endpoint> Discover(
+    dds::Participant& p, double wait,
+    const std::function<bool(const std::vector<Endpoint>&)>& enough = {}) {
+  dds_guid_t self;
+  dds::Check(dds_get_guid(p.handle(), &self), "own guid");
+  const dds_entity_t parts =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
+                 "participant reader");
+  const dds_entity_t pubs =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+                 "publication reader");
+  const dds_entity_t subs = dds::Check(
+      dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
+      "subscription reader");
+  const double start = MonotonicSeconds();
+  std::vector<Endpoint> out;
+  while (true) {
+    const double left = wait - (MonotonicSeconds() - start);
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(std::clamp(enough ? std::min(left, 0.1) : left, 0.0, wait)));
+    out = DiscoveredEndpoints(self, parts, pubs, subs);
+    if ((enough && enough(out)) || MonotonicSeconds() - start >= wait || StopRequested()) break;
   }
   dds_delete(parts);
   dds_delete(pubs);
@@ -376,7 +393,11 @@ int Info(dds::Participant& p, const Options& o) {
 // are, so `echo` of a latched topic shows its last sample).
 dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType** known) {
   std::vector<Endpoint> writers;
-  for (const Endpoint& e : Discover(p, o.wait)) {
+  const auto has_writer = [&o](const std::vector<Endpoint>& all) {
+    return std::any_of(all.begin(), all.end(),
+                       [&o](const Endpoint& e) { return e.topic == o.topic && e.writer; });
+  };
+  for (const Endpoint& e : Discover(p, o.wait, has_writer)) {
     if (e.topic == o.topic && e.writer) writers.push_back(e);
   }
   if (writers.empty()) {
@@ -547,7 +568,8 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"reliable", "best_effort"}));
   }
   for (auto* c : {list, info, echo, hz, bw}) {
-    c->add_option("--wait", o.wait, "discovery time [s]");
+    c->add_option("--wait", o.wait,
+                  "discovery time [s] (echo, hz, bw: the longest wait for a publisher)");
     c->add_flag("--ros2", o.ros2,
                 "print ROS 2 names and types (/world/state, rdhnet_msgs/msg/WorldState)");
   }

@@ -43,7 +43,8 @@ check "every chunk says 3 chunks" test "$(sed -n 's/^num_chunks: //p' "$WORK/wei
 check "echo prints an observation" grep -q "^agent: 0$" "$WORK/echo.out"
 check "an RDHNet observation carries no absolute position" grep -qx "own_position: \[\]" "$WORK/echo.out"
 "$FAULT" world "rt/$NS/probe" --rate 50 --duration 6 &
-"$TOPIC" hz "rt/$NS/probe" --duration 10 > "$WORK/hz.out"
+# The probe process may take a few seconds to start under load: hz waits up to 10 s for it.
+"$TOPIC" hz "rt/$NS/probe" --wait 10 --duration 10 > "$WORK/hz.out"
 cat "$WORK/hz.out"
 rate=$(sed -n 's/^average rate: //p' "$WORK/hz.out" | tail -1)
 check "hz measures the 50 Hz publisher within 10% (got $rate)" awk -v r="$rate" 'BEGIN { exit !(r > 45 && r < 55) }'
