@@ -19,6 +19,9 @@ class Trainer {
  public:
   // `resume`: continue from `out`/checkpoint.pt (same run folder).
   Trainer(const RunConfig& config, const std::filesystem::path& out, bool resume);
+  // Its checkpoint extras point back at it: not copied, not moved.
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
 
   // Trains until learner.t_max env steps or until `stop` becomes true (checked between
   // episodes); always ends with a checkpoint and the model file. `on_row` sees every log row,
