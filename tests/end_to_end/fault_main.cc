@@ -1,8 +1,9 @@
 // rdh_fault: publishes what a broken or hostile peer would, for the DDS tests.
-//   weights TOPIC --version V --architecture A [--bytes N] [--bad-size]
+//   weights TOPIC --version V --architecture A [--bytes N] [--bad-size] [--readers N]
 //       one chunk of garbage weights (fails the blob checksum), or with --bad-size a chunk whose
-//       length contradicts its header
-//   action TOPIC --agent I [--ros2-qos]   an action with a NaN force; --ros2-qos publishes it
+//       length contradicts its header; --readers: first wait (up to 5 s) for N matched readers
+//   action TOPIC --agent I [--ros2-qos] [--readers N]   an action with a NaN force; --ros2-qos
+//   publishes it
 //       with ROS 2's default QoS (reliable, keep-last 10, volatile, infinite liveliness lease)
 //   world TOPIC --rate HZ --duration S   WorldState samples at a fixed rate (for `rdh_topic hz`)
 //   capture TOPIC FILE   waits for one complete weights blob on TOPIC and saves it (version,
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string topic, architecture;
   uint64_t version = 0;
-  uint32_t bytes = 100, agent = 0;
+  uint32_t bytes = 100, agent = 0, readers = 1;
   bool bad_size = false, ros2_qos = false;
   double rate = 50, duration = 2;
   auto* w = app.add_subcommand("weights");
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   world->add_option("--rate", rate);
   world->add_option("--duration", duration);
   for (auto* c : {w, a, world}) c->add_option("topic", topic)->required();
+  for (auto* c : {w, a}) c->add_option("--readers", readers, "wait for this many matched readers");
   std::string file;
   uint64_t version_offset = 1000000;
   auto* capture = app.add_subcommand("capture");
@@ -83,8 +85,10 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    auto wait_matched = [](const auto& writer) {
-      for (int i = 0; i < 100 && writer.Matched() == 0; ++i)
+    // Up to 5 s for `readers` matched readers (a writer security refuses matches none), then a
+    // moment for the match to settle on both sides.
+    auto wait_matched = [&readers](const auto& writer) {
+      for (int i = 0; i < 100 && writer.Matched() < readers; ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
     };

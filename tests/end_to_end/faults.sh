@@ -31,12 +31,13 @@ g1=$(status learner gradient_steps); sleep 3; g2=$(status learner gradient_steps
 check "the resumed learner trains on ($g1 -> $g2 gradient steps)" test "$g2" -gt "$g1"
 
 # Malformed weights: garbage (fails the checksum), a chunk that contradicts its header, another
-# network's weights. Each is rejected and counted; the agent keeps its weights.
+# network's weights, each sent once the three agents' readers have matched. Each is rejected and
+# counted; the agent keeps its weights.
 arch=$(sed -n 's/^\[agent_0\] \(.*\) on rt\/.*/\1/p' "$L/agent_0.log" | head -1)
 r0=$(status agent_0 rejected)
-"$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000000 --architecture "$arch"
-"$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000001 --architecture "$arch" --bad-size
-"$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000002 --architecture "bogus/1"
+"$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000000 --architecture "$arch" --readers 3
+"$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000001 --architecture "$arch" --bad-size --readers 3
+"$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000002 --architecture "bogus/1" --readers 3
 check "agent_0 rejected the three (from $r0)" wait_for 10 bash -c "test \$(\"$TOPIC\" echo rt/$NS/agent_0/status -n 1 | sed -n 's/^rejected: //p') -ge $((r0 + 3))"
 v=$(status agent_0 policy_version)
 check "agent_0 still acts with the learner's weights (v$v)" test "$v" -lt 1000000000
