@@ -3,8 +3,9 @@
 // seed, and a stream is the same in every process that draws it (the in-process trainer, the
 // three DDS processes, rdh_evaluate, rdh_render, the latent analysis). Changing a line changes
 // every recorded run's log. Streams inside the libraries: the training world's own (sim::Env,
-// from EnvConfig::seed = seed, with its frame stream), COMIX's target/online reference streams
-// (learner/comix.cc, from Comix's seed below).
+// from EnvConfig::seed = seed, with its frame stream), RDHNet's reference stream at construction
+// (RdhNetConfig::seed = seed, re-seeded by SeedReferences when acting), COMIX's target/online
+// reference streams (learner/comix.cc, from Comix's seed below).
 #include <cstdint>
 
 #include "policy/agent_policy.h"

@@ -30,6 +30,12 @@ struct CheckpointExtras {
   std::function<void(torch::serialize::InputArchive&)> load;
 };
 
+// The first evaluation at or after `env_steps` on a schedule of every `interval` env steps: where
+// the simulator's count resumes evaluating, and so the first log row a resumed DDS run rewrites.
+inline int64_t FirstEvaluationFrom(int64_t env_steps, int64_t interval) {
+  return (env_steps + interval - 1) / interval * interval;
+}
+
 class TrainingLoop {
  public:
   // Builds the buffer and the algorithm for `env`'s task; writes config.yaml, or with `resume`

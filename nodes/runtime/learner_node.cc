@@ -2,10 +2,7 @@
 
 #include <torch/torch.h>
 
-#include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <thread>
 
 #include "nodes/run/agent_factory.h"
 #include "nodes/run/checkpoint.h"
@@ -40,10 +37,9 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
       status_(participant_, topics_, "learner"),
       progress_(loop_.env_steps(), config.learner.t_max) {
   if (resume) {
-    // The simulator resumes the count at the checkpoint's env steps and evaluates next at the
-    // first multiple of eval_interval from there (SimNode::Run): that row and later ones return.
-    const int64_t e = loop_.env_steps(), interval = config.learner.eval_interval;
-    loop_.DropRowsFrom((e + interval - 1) / interval * interval);
+    // The simulator resumes its count at the checkpoint's env steps (SimNode::Run): its next
+    // evaluation's row and every later one come again.
+    loop_.DropRowsFrom(FirstEvaluationFrom(loop_.env_steps(), config.learner.eval_interval));
   }
   waitset_.Attach(transitions_.handle());
   waitset_.Attach(evaluations_.handle());

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "nodes/base/stats.h"
+#include "nodes/run/training_loop.h"
 
 namespace rdh::nodes {
 namespace {
@@ -350,8 +351,7 @@ double SimNode::Run() {
       NodeLog("sim", "continuing the learner's run at %lld env steps",
               static_cast<long long>(env_steps_));
     }
-    const int64_t interval = config_.learner.eval_interval;
-    next_eval_ = (env_steps_ + interval - 1) / interval * interval;
+    next_eval_ = FirstEvaluationFrom(env_steps_, config_.learner.eval_interval);
   }
   status_.SetState("running");
   NodeLog("sim", "running: %d agents, %s", n_, train ? "training" : "evaluation");

@@ -8,7 +8,6 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "nodes/analysis/render.h"
 #include "nodes/analysis/report.h"

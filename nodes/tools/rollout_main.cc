@@ -54,12 +54,13 @@ int main(int argc, char** argv) {
       act = nodes::GreedyActor(*net, cem, builder);
       policy = "greedy model";
     } else {
-      act = [&, rng = rdh::sim::Rng(config.seed ^ 0x5eed), obs = rdh::sim::Observation()](
-                const rdh::sim::Env& e, std::span<rdh::sim::Vec2> actions) mutable {
+      act = [scripted = policy == "scripted", rng = rdh::sim::Rng(config.seed ^ 0x5eed),
+             obs = rdh::sim::Observation()](const rdh::sim::Env& e,
+                                            std::span<rdh::sim::Vec2> actions) mutable {
         for (int i = 0; i < e.num_agents(); ++i) {
           e.Observe(i, &obs);
-          actions[i] = policy == "scripted" ? rdh::sim::ScriptedAction(e.config().scenario, obs)
-                                            : rdh::sim::RandomAction(rng);
+          actions[i] = scripted ? rdh::sim::ScriptedAction(e.config().scenario, obs)
+                                : rdh::sim::RandomAction(rng);
         }
       };
     }
