@@ -1,11 +1,13 @@
 // Per-agent greedy action latency of RDHNet with CEM (64 samples x 2 iterations), one agent, one
-// step, one thread: the split evaluation (encode once, score candidates on the encoding) next to
-// the authors' way (the whole network, hypernet weights built per pair, for every candidate).
+// step, one thread: the fused path the agents act with (policy/fast_rdhnet.h), the LibTorch split
+// evaluation (encode once, score candidates on the encoding) and the authors' way (the whole
+// network, hypernet weights built per pair, for every candidate).
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
 #include "nodes/run/policy_input.h"
 #include "policy/cem.h"
+#include "policy/fast_rdhnet.h"
 #include "policy/rdhnet.h"
 
 namespace {
@@ -42,6 +44,13 @@ void BM_GreedySplit(benchmark::State& state, const char* scenario, int agents, i
   for (auto _ : state) benchmark::DoNotOptimize(cem.Greedy(*s.net, s.obs).actions);
 }
 
+void BM_GreedyFused(benchmark::State& state, const char* scenario, int agents, int refs) {
+  Setup s = Make(scenario, agents, refs);
+  policy::Cem cem(policy::CemConfig{}, 1);
+  policy::FastRdhNet fast(*s.net);
+  for (auto _ : state) benchmark::DoNotOptimize(fast.Greedy(s.obs, cem).actions);
+}
+
 void BM_GreedyPerCandidate(benchmark::State& state, const char* scenario, int agents, int refs) {
   Setup s = Make(scenario, agents, refs);
   policy::Cem cem(policy::CemConfig{}, 1);
@@ -55,6 +64,12 @@ void BM_GreedyPerCandidate(benchmark::State& state, const char* scenario, int ag
 }
 
 #define RDH_BENCH_TASK(name, scenario, agents)                               \
+  BENCHMARK_CAPTURE(BM_GreedyFused, name##_all, scenario, agents, 0)         \
+      ->Unit(benchmark::kMicrosecond);                                       \
+  BENCHMARK_CAPTURE(BM_GreedyFused, name##_ref3, scenario, agents, 3)        \
+      ->Unit(benchmark::kMicrosecond);                                       \
+  BENCHMARK_CAPTURE(BM_GreedyFused, name##_ref1, scenario, agents, 1)        \
+      ->Unit(benchmark::kMicrosecond);                                       \
   BENCHMARK_CAPTURE(BM_GreedySplit, name##_all, scenario, agents, 0)         \
       ->Unit(benchmark::kMicrosecond);                                       \
   BENCHMARK_CAPTURE(BM_GreedyPerCandidate, name##_all, scenario, agents, 0)  \

@@ -13,7 +13,31 @@ AgentPolicy::AgentPolicy(Actor actor) : actor_(std::move(actor)) {
   if (!actor_) throw std::invalid_argument("AgentPolicy: no actor network");
 }
 
+bool AgentPolicy::fused(const Cem& cem) {
+  if (!fused_allowed_ || !utility_ || cem.config().action_dim != 2) return false;
+  if (fast_ && fast_->Current()) return true;  // the common case: a few version counters read
+  if (!FastRdhNet::Supports(*utility_, cem.config())) {
+    fast_.reset();
+    return false;
+  }
+  if (fast_) {
+    fast_->Pack();
+  } else {
+    fast_ = std::make_unique<FastRdhNet>(static_cast<RdhNetImpl&>(*utility_));
+  }
+  return true;
+}
+
 torch::Tensor AgentPolicy::Greedy(const ObsBatch& obs, Cem& cem) {
+  torch::NoGradGuard no_grad;
+  if (utility_ && obs.entity_pos.scalar_type() == torch::kFloat32 && fused(cem)) {
+    const torch::Tensor frame = nearest_frame_ ? NearestEntityFrame(obs) : torch::Tensor();
+    return fast_->Greedy(obs, cem, frame).actions;
+  }
+  return GreedyLibTorch(obs, cem);
+}
+
+torch::Tensor AgentPolicy::GreedyLibTorch(const ObsBatch& obs, Cem& cem) {
   torch::NoGradGuard no_grad;
   if (!utility_) return actor_->forward(obs);
   const torch::Tensor frame = nearest_frame_ ? NearestEntityFrame(obs) : torch::Tensor();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "policy/cem.h"
+#include "policy/fast_rdhnet.h"
 #include "policy/mlp.h"
 #include "policy/utility.h"
 
@@ -18,8 +19,16 @@ class AgentPolicy {
   explicit AgentPolicy(Actor actor);
 
   // Greedy actions [B, action_dim] for B observations, without gradients. `cem` maximises a
-  // utility (an actor ignores it).
+  // utility (an actor ignores it). An RDHNet of float weights takes the fused path
+  // (policy/fast_rdhnet.h, repacked whenever the weights change), unless it is switched off.
   torch::Tensor Greedy(const ObsBatch& obs, Cem& cem);
+  // The same through LibTorch's RdhNet::Encode/Evaluate always: the training reference (the
+  // in-process trainer's exploring episodes act with it, so recorded runs replay exactly).
+  torch::Tensor GreedyLibTorch(const ObsBatch& obs, Cem& cem);
+
+  // Whether Greedy may take the fused path (default true), and whether it would for `cem`.
+  void set_fused(bool on) { fused_allowed_ = on; }
+  bool fused(const Cem& cem);
 
   torch::nn::Module& module();
   const torch::nn::Module& module() const;
@@ -31,6 +40,8 @@ class AgentPolicy {
   std::shared_ptr<UtilityNet> utility_;
   Actor actor_{nullptr};
   bool nearest_frame_ = false;
+  bool fused_allowed_ = true;
+  std::unique_ptr<FastRdhNet> fast_;  // packed on first use
 };
 
 // Each call returns a freshly initialised policy (weights from torch's global generator).

@@ -44,6 +44,7 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
   assembler_ = WeightsAssembler(architecture_);
   for (auto* n : {net_.get(), spare_.get()}) {
     n->module().eval();
+    n->set_fused(options.fused);
     seeds::SeedReferences(*n, seeds::References(config.seed, options.agent));
   }
   flat_.assign(layout_.flat_dim, 0.0f);
@@ -67,6 +68,7 @@ bool AgentNode::Install(uint64_t version, const std::vector<uint8_t>& blob) {
             static_cast<unsigned long long>(version), e.what());
     return false;
   }
+  spare_->fused(cem_);      // repack the fused path's weights now rather than on the next action
   std::swap(net_, spare_);  // between steps: the next observation sees the new network whole
   version_ = version;
   return true;
@@ -179,9 +181,10 @@ void AgentNode::UpdateStatus() {
 }
 
 void AgentNode::Run() {
-  NodeLog(Topics::Agent(options_.agent), "%s on %s; %s", architecture_.c_str(),
+  NodeLog(Topics::Agent(options_.agent), "%s on %s; %s; greedy actions %s", architecture_.c_str(),
           topics_.Observation(options_.agent).c_str(),
-          version_ ? "model file loaded" : "waiting for weights");
+          version_ ? "model file loaded" : "waiting for weights",
+          net_->fused(cem_) ? "fused (policy/fast_rdhnet.h)" : "through LibTorch");
   double last_log = MonotonicSeconds();
   while (!StopRequested()) {
     waitset_.Wait(std::chrono::milliseconds(100));

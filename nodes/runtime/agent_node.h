@@ -23,6 +23,7 @@ namespace rdh::nodes {
 struct AgentNodeOptions {
   int agent = 0;
   std::filesystem::path model;  // load these weights instead of waiting for the learner's
+  bool fused = true;            // RDHNet acts on the fused path (false: through LibTorch)
 };
 
 class AgentNode {

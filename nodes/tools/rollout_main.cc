@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   app.add_option(
       "--model", model,
       "act greedily with this model file (model.rdhw of a run; its config.yaml as --config)");
+  bool libtorch = false;
+  app.add_flag("--libtorch-greedy", libtorch,
+               "with --model: act through LibTorch even where the fused RDHNet path applies");
   nodes::AddVerboseFlag(app);
   RDH_PARSE(app, argc, argv);
 
@@ -51,8 +54,9 @@ int main(int argc, char** argv) {
     if (!model.empty()) {
       at::set_num_threads(1);
       net = nodes::LoadRunPolicy(config, model);
+      net->set_fused(!libtorch);
       act = nodes::GreedyActor(*net, cem, builder);
-      policy = "greedy model";
+      policy = net->fused(cem) ? "greedy model (fused)" : "greedy model (LibTorch)";
     } else {
       act = [scripted = policy == "scripted", rng = rdh::sim::Rng(config.seed ^ 0x5eed),
              obs = rdh::sim::Observation()](const rdh::sim::Env& e,

@@ -1,0 +1,447 @@
+#include "policy/fast_rdhnet.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "policy/check.h"
+#include "policy/fast_kernels.h"
+#include "policy/hypernet.h"
+
+namespace rdh::policy {
+namespace {
+
+constexpr float kLeakySlope = 0.01f;  // torch::nn::functional::leaky_relu's default
+
+// `t` as a contiguous float vector.
+std::vector<float> Floats(const torch::Tensor& t) {
+  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+
+// The [rows, cols] matrix `t` with its columns zero-padded to `padded`, row-major.
+std::vector<float> PaddedRows(const torch::Tensor& t, int padded) {
+  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+  const int64_t rows = c.size(0), cols = c.size(1);
+  std::vector<float> out(static_cast<size_t>(rows * padded), 0.0f);
+  const float* src = c.data_ptr<float>();
+  for (int64_t r = 0; r < rows; ++r) std::copy_n(src + r * cols, cols, out.data() + r * padded);
+  return out;
+}
+
+const float* FloatData(const torch::Tensor& t, const char* what) {
+  Require(t.scalar_type() == torch::kFloat32 && t.is_contiguous(),
+          "the fused RDHNet path takes contiguous float32 tensors", what);
+  return t.data_ptr<float>();
+}
+
+}  // namespace
+
+struct FastRdhNet::Row {
+  int k = 0;
+  std::vector<float> hidden;  // [k, padded_hidden_]: head1's observation part per reference
+  std::vector<float> ref_cos, ref_sin, weight;  // [k]
+};
+
+struct FastRdhNet::Inputs {
+  torch::Tensor pos_t, vel_t, mask_t, own_t;  // keep the contiguous copies alive
+  const float* pos = nullptr;                 // [B, E, 2]
+  const float* vel = nullptr;                 // [B, E, 2]
+  const float* mask = nullptr;                // [B, E] or null
+  const float* own = nullptr;                 // [B, 2] or null
+  int b = 0, e = 0;
+};
+
+bool FastRdhNet::Supports(UtilityNet& net, const CemConfig& cem) {
+  if (cem.action_dim != 2 || dynamic_cast<RdhNetImpl*>(&net) == nullptr) return false;
+  for (const torch::Tensor& p : net.parameters()) {
+    if (p.scalar_type() != torch::kFloat32 || !p.device().is_cpu()) return false;
+  }
+  return true;
+}
+
+FastRdhNet::FastRdhNet(RdhNetImpl& net) : net_(net), config_(net.config()) { Pack(); }
+
+bool FastRdhNet::Current() const {
+  for (size_t i = 0; i < params_.size(); ++i) {
+    if (params_[i]._version() != versions_[i] || params_[i].data_ptr() != storage_[i] ||
+        params_[i].scalar_type() != torch::kFloat32) {
+      return false;
+    }
+  }
+  return !params_.empty();
+}
+
+void FastRdhNet::Pack() {
+  torch::NoGradGuard no_grad;
+  const auto named = net_.named_parameters(/*recurse=*/true);
+  auto param = [&](const std::string& name) {
+    const torch::Tensor* t = named.find(name);
+    if (t == nullptr) throw std::logic_error("FastRdhNet: RDHNet has no parameter " + name);
+    return *t;
+  };
+  params_.clear();
+  versions_.clear();
+  storage_.clear();
+  for (const auto& p : named) {
+    params_.push_back(p.value());
+    versions_.push_back(p.value()._version());
+    storage_.push_back(p.value().data_ptr());
+  }
+
+  const RdhNetConfig& c = config_;
+  f_ = c.pair_features();
+  hyper_ = c.hyper_hidden;
+  hidden_ = c.head_hidden;
+  padded_hidden_ = kernels::PaddedColumns(hidden_);
+  outer_ = (f_ + 1) * (hyper_ + 1);
+  width_ = c.heads * c.embed;
+  padded_width_ = kernels::PaddedColumns(width_);
+  centres_ = Floats(torch::linspace(0.0, c.rbf_max, c.rbf_count, torch::kFloat32));
+
+  const torch::Tensor head1_w = param("head1.weight").to(torch::kFloat64);  // [H, embed + 3]
+  const torch::Tensor w_obs = head1_w.narrow(1, 0, c.embed);                // [H, embed]
+  const torch::Tensor merge = torch::softmax(param("merge_weight").to(torch::kFloat64), 0);
+  // fold[h * embed + e, o] = softmax(merge)[h, e] * W_obs[o, e]: the merger then head1's half.
+  const torch::Tensor fold =
+      (merge.unsqueeze(-1) * w_obs.t().unsqueeze(0)).reshape({width_, hidden_});
+
+  classes_.clear();
+  std::vector<torch::Tensor> blocks;
+  const auto ranges = ClassRanges(c.entity_classes, c.num_classes());
+  for (size_t k = 0; k < ranges.size(); ++k) {
+    if (ranges[k].first < 0) continue;
+    const std::string name = "hyper_" + std::to_string(k);
+    ClassBlock block;
+    block.begin = static_cast<int>(ranges[k].first);
+    block.end = static_cast<int>(ranges[k].second);
+    block.w_in_t = Floats(param(name + ".in.weight").t());
+    block.b_in = Floats(param(name + ".in.bias"));
+    classes_.push_back(std::move(block));
+    // The output layer as one [(F+1)(H+1), width] matrix, row (i, q) = i * (H+1) + q, the layout
+    // of the outer products (ClassHypernetImpl::SumEmbedding).
+    const torch::Tensor w = param(name + ".out.weight").to(torch::kFloat64);
+    const torch::Tensor b = param(name + ".out.bias").to(torch::kFloat64);
+    const torch::Tensor full =
+        torch::cat({w.view({f_ + 1, width_, hyper_}), b.view({f_ + 1, width_, 1})}, 2)
+            .permute({0, 2, 1})
+            .reshape({outer_, width_});
+    blocks.push_back(c.authors_compat ? full : full.mm(fold));
+  }
+  const torch::Tensor stacked = torch::cat(blocks, 0);
+  if (c.authors_compat) {
+    packed_ = PaddedRows(stacked, padded_width_);
+    merge_ = Floats(merge.reshape({-1}));
+    w_obs_t_ = PaddedRows(w_obs.t(), padded_hidden_);
+  } else {
+    packed_ = PaddedRows(stacked, padded_hidden_);
+  }
+  b1_.assign(padded_hidden_, 0.0f);
+  const std::vector<float> b1 = Floats(param("head1.bias"));
+  std::copy(b1.begin(), b1.end(), b1_.begin());
+  w_norm_ = Floats(head1_w.select(1, c.embed));
+  w_sin_ = Floats(head1_w.select(1, c.embed + 1));
+  w_cos_ = Floats(head1_w.select(1, c.embed + 2));
+  w2_ = Floats(param("head2.weight").reshape({-1}));
+  b2_ = param("head2.bias").item<float>();
+  h_scratch_.assign(hyper_, 0.0f);
+}
+
+std::vector<std::vector<int>> FastRdhNet::References(const Inputs& in) {
+  const int b = in.b, e = in.e;
+  const int k = std::min(config_.num_references, e);
+  std::vector<std::vector<int>> refs(b);
+  std::vector<int> order(e);
+  switch (config_.references) {
+    case ReferenceMode::kAll:
+      for (auto& r : refs) {
+        r.resize(e);
+        std::iota(r.begin(), r.end(), 0);
+      }
+      return refs;
+    case ReferenceMode::kNearest:
+      for (int row = 0; row < b; ++row) {
+        std::vector<float> d(e);
+        for (int j = 0; j < e; ++j) {
+          const float* p = in.pos + (static_cast<long>(row) * e + j) * 2;
+          d[j] = in.mask && in.mask[row * e + j] <= 0 ? INFINITY
+                                                      : std::sqrt(p[0] * p[0] + p[1] * p[1]);
+        }
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return d[x] < d[y]; });
+        refs[row].assign(order.begin(), order.begin() + k);
+      }
+      return refs;
+    case ReferenceMode::kRandom: {
+      // The very draw RdhNetImpl::References makes, from the same generator.
+      const torch::Tensor r =
+          torch::rand({b, e}, net_.generator(), torch::TensorOptions().dtype(torch::kFloat32));
+      const float* u = r.data_ptr<float>();
+      for (int row = 0; row < b; ++row) {
+        std::vector<float> v(u + row * e, u + (row + 1) * e);
+        for (int j = 0; j < e; ++j) {
+          if (in.mask && in.mask[row * e + j] <= 0) v[j] = -1.0f;
+        }
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return v[x] > v[y]; });
+        refs[row].assign(order.begin(), order.begin() + k);
+      }
+      return refs;
+    }
+  }
+  throw std::logic_error("unknown reference mode");
+}
+
+void FastRdhNet::Encode(const ObsBatch& obs, std::vector<Row>& rows) {
+  const int64_t e = static_cast<int64_t>(config_.entity_classes.size());
+  Require(obs.entity_pos.dim() == 3 && obs.entity_pos.size(1) == e && obs.entity_pos.size(2) == 2,
+          "ObsBatch.entity_pos must be [B, E, 2] with one row per entity of the network's classes",
+          obs.entity_pos.sizes());
+  Require(obs.entity_vel.sizes() == obs.entity_pos.sizes(),
+          "ObsBatch.entity_vel must have the shape of entity_pos", obs.entity_vel.sizes());
+  Inputs in;
+  in.b = static_cast<int>(obs.entity_pos.size(0));
+  in.e = static_cast<int>(e);
+  in.pos_t = obs.entity_pos.contiguous();
+  in.vel_t = obs.entity_vel.contiguous();
+  in.pos = FloatData(in.pos_t, "ObsBatch.entity_pos");
+  in.vel = FloatData(in.vel_t, "ObsBatch.entity_vel");
+  if (obs.entity_mask.defined()) {
+    in.mask_t = obs.entity_mask.contiguous();
+    in.mask = FloatData(in.mask_t, "ObsBatch.entity_mask");
+  }
+  if (config_.static_velocity == StaticVelocity::kRelative) {
+    Require(obs.own_vel.defined() && obs.own_vel.dim() == 2 && obs.own_vel.size(0) == in.b &&
+                obs.own_vel.size(1) == 2,
+            "ObsBatch.own_vel must be [B, 2] for static_velocity relative",
+            obs.own_vel.defined() ? obs.own_vel.sizes() : torch::IntArrayRef{});
+    in.own_t = obs.own_vel.contiguous();
+    in.own = FloatData(in.own_t, "ObsBatch.own_vel");
+  }
+  const std::vector<std::vector<int>> refs = References(in);
+  rows.resize(in.b);
+  for (int b = 0; b < in.b; ++b) EncodeRow(in, b, refs[b], rows[b]);
+}
+
+void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs, Row& row) {
+  const RdhNetConfig& c = config_;
+  const int e = in.e, r_count = c.rbf_count;
+  const float eps = static_cast<float>(c.eps), gamma = static_cast<float>(c.rbf_gamma);
+  const float* pos = in.pos + static_cast<long>(b) * e * 2;
+  const float* obs_vel = in.vel + static_cast<long>(b) * e * 2;
+  const float* mask = in.mask ? in.mask + static_cast<long>(b) * e : nullptr;
+
+  // Per entity: its velocity (relative to the agent for static classes in kRelative mode), the
+  // directions of its position and velocity, and the RBFs of its distance.
+  std::vector<float> vel(obs_vel, obs_vel + 2 * e);
+  if (in.own) {
+    for (int k : c.static_classes) {
+      for (int j = 0; j < e; ++j) {
+        if (c.entity_classes[j] != k) continue;
+        vel[2 * j] -= in.own[2 * b];
+        vel[2 * j + 1] -= in.own[2 * b + 1];
+      }
+    }
+  }
+  std::vector<float> cos_t(e), sin_t(e), cos_a(e), sin_a(e), rbf(static_cast<size_t>(e) * r_count);
+  for (int j = 0; j < e; ++j) {
+    const float px = pos[2 * j], py = pos[2 * j + 1], vx = vel[2 * j], vy = vel[2 * j + 1];
+    const float d = std::sqrt(px * px + py * py), vn = std::sqrt(vx * vx + vy * vy);
+    cos_t[j] = px / (d + eps);
+    sin_t[j] = py / (d + eps);
+    cos_a[j] = vx / (vn + eps);
+    sin_a[j] = vy / (vn + eps);
+    for (int r = 0; r < r_count; ++r) {
+      const float x = d - centres_[r];
+      rbf[j * r_count + r] = std::exp(-gamma * (x * x));
+    }
+  }
+
+  const int k = static_cast<int>(refs.size());
+  const int n = static_cast<int>(classes_.size()) * outer_;
+  outer_scratch_.assign(static_cast<size_t>(k) * n, 0.0f);
+  std::vector<float> f(f_);
+  row.k = k;
+  row.ref_cos.resize(k);
+  row.ref_sin.resize(k);
+  row.weight.resize(k);
+  float valid = 0;
+  for (int kk = 0; kk < k; ++kk) {
+    const int ref = refs[kk];
+    const float ck = cos_t[ref], sk = sin_t[ref];
+    row.ref_cos[kk] = ck;
+    row.ref_sin[kk] = sk;
+    row.weight[kk] = mask ? mask[ref] : 1.0f;
+    valid += row.weight[kk];
+    for (size_t cl = 0; cl < classes_.size(); ++cl) {
+      const ClassBlock& block = classes_[cl];
+      float* outer = outer_scratch_.data() + static_cast<long>(kk) * n + cl * outer_;
+      for (int j = block.begin; j < block.end; ++j) {
+        // The pair features f(k, j) (RdhNetImpl::PairFeatures).
+        for (int r = 0; r < r_count; ++r) f[r] = rbf[j * r_count + r];
+        f[r_count + 0] = sin_t[j] * ck - cos_t[j] * sk;
+        f[r_count + 1] = cos_t[j] * ck + sin_t[j] * sk;
+        f[r_count + 2] = sin_a[j] * ck - cos_a[j] * sk;
+        f[r_count + 3] = cos_a[j] * ck + sin_a[j] * sk;
+        const float rx = vel[2 * j] - vel[2 * ref], ry = vel[2 * j + 1] - vel[2 * ref + 1];
+        f[r_count + 4] = c.authors_compat ? rx : rx * ck + ry * sk;
+        f[r_count + 5] = c.authors_compat ? ry : ry * ck - rx * sk;
+        kernels::AddPairEmbedding(f.data(), f_, block.w_in_t.data(), block.b_in.data(), hyper_,
+                                  kLeakySlope, mask ? mask[j] : 1.0f, h_scratch_.data(), outer);
+      }
+    }
+  }
+  for (float& w : row.weight) w = mask ? w / std::max(valid, 1.0f) : 1.0f / static_cast<float>(k);
+
+  row.hidden.resize(static_cast<size_t>(k) * padded_hidden_);
+  for (int kk = 0; kk < k; ++kk) {
+    std::copy(b1_.begin(), b1_.end(), row.hidden.begin() + static_cast<long>(kk) * padded_hidden_);
+  }
+  if (!c.authors_compat) {
+    kernels::AccumulateProduct(outer_scratch_.data(), k, n, packed_.data(), padded_hidden_,
+                               row.hidden.data());
+    return;
+  }
+  // Compat: the embedding, the merger, the ReLU the authors apply to it, then head1's half.
+  embed_scratch_.assign(static_cast<size_t>(k) * padded_width_, 0.0f);
+  kernels::AccumulateProduct(outer_scratch_.data(), k, n, packed_.data(), padded_width_,
+                             embed_scratch_.data());
+  merged_scratch_.assign(static_cast<size_t>(k) * c.embed, 0.0f);
+  for (int kk = 0; kk < k; ++kk) {
+    const float* e_row = embed_scratch_.data() + static_cast<long>(kk) * padded_width_;
+    float* m = merged_scratch_.data() + static_cast<long>(kk) * c.embed;
+    for (int h = 0; h < c.heads; ++h) {
+      for (int q = 0; q < c.embed; ++q) m[q] += merge_[h * c.embed + q] * e_row[h * c.embed + q];
+    }
+    for (int q = 0; q < c.embed; ++q) m[q] = std::max(m[q], 0.0f);
+  }
+  kernels::AccumulateProduct(merged_scratch_.data(), k, c.embed, w_obs_t_.data(), padded_hidden_,
+                             row.hidden.data());
+}
+
+void FastRdhNet::Score(const Row& row, const float* actions, int samples, float* q) {
+  const float eps = static_cast<float>(config_.eps);
+  const bool compat = config_.authors_compat;
+  std::vector<float> norm(samples), ux(samples), uy(samples), sn(samples), cs(samples);
+  for (int s = 0; s < samples; ++s) {
+    const float x = actions[2 * s], y = actions[2 * s + 1];
+    norm[s] = std::sqrt(x * x + y * y);
+    ux[s] = x / (norm[s] + eps);
+    uy[s] = y / (norm[s] + eps);
+    q[s] = 0;
+  }
+  for (int kk = 0; kk < row.k; ++kk) {
+    const float ck = row.ref_cos[kk], sk = row.ref_sin[kk];
+    for (int s = 0; s < samples; ++s) {
+      sn[s] = uy[s] * ck - ux[s] * sk;  // sin(beta - theta_k)
+      cs[s] = ux[s] * ck + uy[s] * sk;  // cos(beta - theta_k)
+      if (compat) {
+        sn[s] = std::max(sn[s], 0.0f);
+        cs[s] = std::max(cs[s], 0.0f);
+      }
+    }
+    kernels::AddHeadScores(row.hidden.data() + static_cast<long>(kk) * padded_hidden_,
+                           w_norm_.data(), w_sin_.data(), w_cos_.data(), w2_.data(), b2_, hidden_,
+                           norm.data(), sn.data(), cs.data(), samples, row.weight[kk], q);
+  }
+}
+
+torch::Tensor FastRdhNet::Q(const ObsBatch& obs, const torch::Tensor& actions) {
+  torch::NoGradGuard no_grad;
+  Require(actions.dim() == 3 && actions.size(0) == obs.entity_pos.size(0) && actions.size(2) == 2,
+          "FastRdhNet::Q actions must be [B, S, 2]", actions.sizes());
+  std::vector<Row> rows;
+  Encode(obs, rows);
+  const torch::Tensor a = actions.contiguous();
+  const int samples = static_cast<int>(a.size(1));
+  torch::Tensor q = torch::empty({a.size(0), a.size(1)}, torch::kFloat32);
+  for (size_t b = 0; b < rows.size(); ++b) {
+    Score(rows[b], FloatData(a, "actions") + b * samples * 2, samples,
+          q.data_ptr<float>() + b * samples);
+  }
+  return q;
+}
+
+CemResult FastRdhNet::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
+  torch::NoGradGuard no_grad;
+  const CemConfig& cc = cem.config();
+  Require(cc.action_dim == 2, "FastRdhNet::Greedy needs CemConfig.action_dim 2", cc.action_dim);
+  std::vector<Row> rows;
+  Encode(obs, rows);
+  const int b_count = static_cast<int>(rows.size()), s_count = cc.samples, elites = cc.elites;
+  torch::Tensor frame_c;
+  const float* fr = nullptr;
+  if (frame.defined()) {
+    frame_c = frame.contiguous();
+    fr = FloatData(frame_c, "frame");
+  }
+  std::vector<float> mean(2 * b_count, 0.0f), sd(2 * b_count, static_cast<float>(cc.init_std));
+  std::vector<float> pre(2 * s_count), act(2 * s_count), q(s_count);
+  std::vector<int> order(s_count);
+  CemResult result{torch::empty({b_count, 2}, torch::kFloat32),
+                   torch::empty({b_count}, torch::kFloat32)};
+  float* out_actions = result.actions.data_ptr<float>();
+  float* out_q = result.q.data_ptr<float>();
+  for (int it = 0; it < cc.iterations; ++it) {
+    // Cem::Maximize's draw for this iteration, from the same generator.
+    const torch::Tensor z = torch::randn({b_count, s_count, 2}, cem.generator(),
+                                         torch::TensorOptions().dtype(torch::kFloat32));
+    const float* zp = z.data_ptr<float>();
+    const bool last = it + 1 == cc.iterations;
+    for (int b = 0; b < b_count; ++b) {
+      const float* zb = zp + static_cast<long>(b) * s_count * 2;
+      for (int s = 0; s < s_count; ++s) {
+        float x = mean[2 * b] + sd[2 * b] * zb[2 * s];
+        float y = mean[2 * b + 1] + sd[2 * b + 1] * zb[2 * s + 1];
+        pre[2 * s] = x;
+        pre[2 * s + 1] = y;
+        if (cc.squash == CemSquash::kBox) {
+          x = std::tanh(x);
+          y = std::tanh(y);
+        } else {
+          const float len = std::sqrt(x * x + y * y);
+          const float scale = std::tanh(len) / std::max(len, 1e-12f);
+          x *= scale;
+          y *= scale;
+        }
+        if (fr) {
+          const float c = fr[2 * b], sn = fr[2 * b + 1];
+          const float rx = c * x - sn * y, ry = sn * x + c * y;
+          x = rx;
+          y = ry;
+        }
+        act[2 * s] = x;
+        act[2 * s + 1] = y;
+      }
+      Score(rows[b], act.data(), s_count, q.data());
+      if (last) {
+        const int best = static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
+        out_actions[2 * b] = act[2 * best];
+        out_actions[2 * b + 1] = act[2 * best + 1];
+        out_q[b] = q[best];
+        continue;
+      }
+      // Refit the mean and unbiased std of the elites' pre-squash values.
+      std::iota(order.begin(), order.end(), 0);
+      std::partial_sort(order.begin(), order.begin() + elites, order.end(),
+                        [&](int x, int y) { return q[x] > q[y]; });
+      for (int d = 0; d < 2; ++d) {
+        float sum = 0;
+        for (int i = 0; i < elites; ++i) sum += pre[2 * order[i] + d];
+        const float m = sum / static_cast<float>(elites);
+        float ss = 0;
+        for (int i = 0; i < elites; ++i) {
+          const float dev = pre[2 * order[i] + d] - m;
+          ss += dev * dev;
+        }
+        mean[2 * b + d] = m;
+        sd[2 * b + d] = std::sqrt(ss / static_cast<float>(elites - 1));
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace rdh::policy
