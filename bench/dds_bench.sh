@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Closed-loop env steps per second over DDS (the simulator and one process per agent, greedy
-# RDHNet, no learner) next to the same policy and world in one process, for cn3 and cn7, and the
+# RDHNet, no learner) next to the same policy and world in one process, for cn3 and cn7, with the
+# agents on the fused greedy path (the default) and through LibTorch (--libtorch-greedy), and the
 # DDS round trip floor from ddsperf; all in one run on this machine.
 #   bench/dds_bench.sh [EPISODES=40]
 set -uo pipefail
@@ -18,18 +19,22 @@ for task in cn3 cn7; do
   "$BIN/rdh_train" --config "$ROOT/config/$task.yaml" --set learner.t_max=25 --set learner.eval_episodes=0 \
     --out "$work/$task" > /dev/null || exit 1
   cfg="$work/$task/config.yaml" model="$work/$task/model.rdhw"
-  inproc=$("$BIN/rdh_rollout" --config "$cfg" --model "$model" --episodes "$episodes" | tail -1)
   n=$("$BIN/sim_node" --config "$cfg" --num-agents)
-  pids=()
-  for ((i = 0; i < n; i++)); do
-    "$BIN/agent_node" --config "$cfg" "${ns[@]}" --agent "$i" --model "$model" 2> "$work/agent_${task}_$i.log" &
-    pids+=($!)
+  for path in fused libtorch; do
+    flag=(); [[ $path == libtorch ]] && flag=(--libtorch-greedy)
+    inproc=$("$BIN/rdh_rollout" --config "$cfg" --model "$model" --episodes "$episodes" "${flag[@]}" | tail -1)
+    pids=()
+    for ((i = 0; i < n; i++)); do
+      "$BIN/agent_node" --config "$cfg" "${ns[@]}" --agent "$i" --model "$model" "${flag[@]}" \
+        2> "$work/agent_${task}_$i.log" &
+      pids+=($!)
+    done
+    dds=$("$BIN/sim_node" --config "$cfg" "${ns[@]}" --evaluate "$episodes" 2>/dev/null | grep "env steps/s")
+    kill -INT "${pids[@]}"; wait "${pids[@]}" 2>/dev/null
+    act=$(sed -n 's/.*, \([0-9.]*\) ms per action/\1/p' "$work"/agent_"$task"_*.log | sort -n | tail -1)
+    echo "$task $path in-process: $inproc"
+    echo "$task $path over DDS ($n agent processes): $dds; slowest agent's inference $act ms per action"
   done
-  dds=$("$BIN/sim_node" --config "$cfg" "${ns[@]}" --evaluate "$episodes" 2>/dev/null | grep "env steps/s")
-  kill -INT "${pids[@]}"; wait "${pids[@]}" 2>/dev/null
-  act=$(sed -n 's/.*, \([0-9.]*\) ms per action/\1/p' "$work"/agent_"$task"_*.log | sort -n | tail -1)
-  echo "$task in-process: $inproc"
-  echo "$task over DDS ($n agent processes): $dds; slowest agent's inference $act ms per action"
 done
 echo "ddsperf round trip, 1 KiB at 100 Hz, reliable (the floor of one lockstep step):"
 ddsperf -D 6 pong > /dev/null 2>&1 &

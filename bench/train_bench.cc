@@ -52,8 +52,10 @@ void BM_GradientStep(benchmark::State& state, const char* preset) {
 }
 
 // The same step on state.range(0) torch threads (learner.threads), in wall time.
+// Args: intra-op threads, fused target CEM (learner.fused_targets; no effect on the MLP).
 void BM_GradientStepThreads(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);
+  s.config.learner.comix.fused_targets = state.range(1) != 0;
   auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
   const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
   torch::set_num_threads(static_cast<int>(state.range(0)));
@@ -65,6 +67,7 @@ void BM_GradientStepThreads(benchmark::State& state, const char* preset) {
 // step that runs no backward pass.
 void BM_ComixTargets(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);
+  s.config.learner.comix.fused_targets = state.range(0) != 0;
   auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
   auto& comix = dynamic_cast<learner::Comix&>(*algorithm);
   const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
@@ -113,17 +116,18 @@ BENCHMARK_CAPTURE(BM_GradientStep, maddpg_cn3, "cn3_maddpg")->Unit(benchmark::kM
 BENCHMARK_CAPTURE(BM_GradientStep, iddpg_cn3, "cn3_iddpg")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStep, facmac_pp3, "pp3_facmac")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStepThreads, rdhnet_cn3_ref3, "cn3")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgsProduct({{1, 2}, {0, 1}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStepThreads, comix_cn3, "cn3_comix")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgsProduct({{1, 2}, {1}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ComixTargets, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ComixTargets, comix_cn3, "cn3_comix")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ComixTargets, rdhnet_cn3_ref3, "cn3")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ComixTargets, comix_cn3, "cn3_comix")->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_pp3_ref1, "pp3")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ActingStep, comix_cn3, "cn3_comix")->Unit(benchmark::kMicrosecond);

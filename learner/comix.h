@@ -11,6 +11,7 @@
 #include "learner/mixer.h"
 #include "learner/replay_buffer.h"
 #include "policy/cem.h"
+#include "policy/fast_rdhnet.h"
 #include "policy/utility.h"
 
 namespace rdh::learner {
@@ -27,7 +28,10 @@ struct ComixConfig {
   int mixer_embed = 64;
   policy::CemConfig cem;       // the target's maximisation (no exploration noise)
   bool nearest_frame = false;  // draw CEM candidates in the nearest entity's frame
-  void Validate() const;       // throws std::invalid_argument
+  // The targets' CEM on the fused RDHNet path (policy/fast_rdhnet.h) where it applies: the same
+  // draws, equal within float rounding. false: LibTorch, which replays runs recorded before it.
+  bool fused_targets = true;
+  void Validate() const;  // throws std::invalid_argument
 };
 
 using UtilityFactory = std::function<std::shared_ptr<policy::UtilityNet>()>;
@@ -66,6 +70,7 @@ class Comix : public Algorithm {
   std::unique_ptr<torch::optim::Adam> optimizer_;
   policy::Cem cem_;
   policy::AgentPolicy policy_;
+  std::unique_ptr<policy::FastRdhNet> fast_target_;  // packed target utility, if fused
   int64_t steps_ = 0;
 };
 

@@ -45,13 +45,8 @@ struct FastRdhNet::Row {
   std::vector<float> ref_cos, ref_sin, weight;  // [k]
 };
 
-struct FastRdhNet::Inputs {
-  torch::Tensor pos_t, vel_t, mask_t, own_t;  // keep the contiguous copies alive
-  const float* pos = nullptr;                 // [B, E, 2]
-  const float* vel = nullptr;                 // [B, E, 2]
-  const float* mask = nullptr;                // [B, E] or null
-  const float* own = nullptr;                 // [B, 2] or null
-  int b = 0, e = 0;
+struct FastRdhNet::Scratch {
+  std::vector<float> outer, h, embed, merged;
 };
 
 bool FastRdhNet::Supports(UtilityNet& net, const CemConfig& cem) {
@@ -146,7 +141,6 @@ void FastRdhNet::Pack() {
   w_cos_ = Floats(head1_w.select(1, c.embed + 2));
   w2_ = Floats(param("head2.weight").reshape({-1}));
   b2_ = param("head2.bias").item<float>();
-  h_scratch_.assign(hyper_, 0.0f);
 }
 
 std::vector<std::vector<int>> FastRdhNet::References(const Inputs& in) {
@@ -194,7 +188,7 @@ std::vector<std::vector<int>> FastRdhNet::References(const Inputs& in) {
   throw std::logic_error("unknown reference mode");
 }
 
-void FastRdhNet::Encode(const ObsBatch& obs, std::vector<Row>& rows) {
+FastRdhNet::Inputs FastRdhNet::Read(const ObsBatch& obs) const {
   const int64_t e = static_cast<int64_t>(config_.entity_classes.size());
   Require(obs.entity_pos.dim() == 3 && obs.entity_pos.size(1) == e && obs.entity_pos.size(2) == 2,
           "ObsBatch.entity_pos must be [B, E, 2] with one row per entity of the network's classes",
@@ -220,12 +214,11 @@ void FastRdhNet::Encode(const ObsBatch& obs, std::vector<Row>& rows) {
     in.own_t = obs.own_vel.contiguous();
     in.own = FloatData(in.own_t, "ObsBatch.own_vel");
   }
-  const std::vector<std::vector<int>> refs = References(in);
-  rows.resize(in.b);
-  for (int b = 0; b < in.b; ++b) EncodeRow(in, b, refs[b], rows[b]);
+  return in;
 }
 
-void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs, Row& row) {
+void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs, Row& row,
+                           Scratch& scratch) const {
   const RdhNetConfig& c = config_;
   const int e = in.e, r_count = c.rbf_count;
   const float eps = static_cast<float>(c.eps), gamma = static_cast<float>(c.rbf_gamma);
@@ -261,8 +254,9 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
 
   const int k = static_cast<int>(refs.size());
   const int n = static_cast<int>(classes_.size()) * outer_;
-  outer_scratch_.assign(static_cast<size_t>(k) * n, 0.0f);
+  scratch.outer.assign(static_cast<size_t>(k) * n, 0.0f);
   std::vector<float> f(f_);
+  scratch.h.resize(hyper_);
   row.k = k;
   row.ref_cos.resize(k);
   row.ref_sin.resize(k);
@@ -277,7 +271,7 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
     valid += row.weight[kk];
     for (size_t cl = 0; cl < classes_.size(); ++cl) {
       const ClassBlock& block = classes_[cl];
-      float* outer = outer_scratch_.data() + static_cast<long>(kk) * n + cl * outer_;
+      float* outer = scratch.outer.data() + static_cast<long>(kk) * n + cl * outer_;
       for (int j = block.begin; j < block.end; ++j) {
         // The pair features f(k, j) (RdhNetImpl::PairFeatures).
         for (int r = 0; r < r_count; ++r) f[r] = rbf[j * r_count + r];
@@ -289,7 +283,7 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
         f[r_count + 4] = c.authors_compat ? rx : rx * ck + ry * sk;
         f[r_count + 5] = c.authors_compat ? ry : ry * ck - rx * sk;
         kernels::AddPairEmbedding(f.data(), f_, block.w_in_t.data(), block.b_in.data(), hyper_,
-                                  kLeakySlope, mask ? mask[j] : 1.0f, h_scratch_.data(), outer);
+                                  kLeakySlope, mask ? mask[j] : 1.0f, scratch.h.data(), outer);
       }
     }
   }
@@ -300,28 +294,28 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
     std::copy(b1_.begin(), b1_.end(), row.hidden.begin() + static_cast<long>(kk) * padded_hidden_);
   }
   if (!c.authors_compat) {
-    kernels::AccumulateProduct(outer_scratch_.data(), k, n, packed_.data(), padded_hidden_,
+    kernels::AccumulateProduct(scratch.outer.data(), k, n, packed_.data(), padded_hidden_,
                                row.hidden.data());
     return;
   }
   // Compat: the embedding, the merger, the ReLU the authors apply to it, then head1's half.
-  embed_scratch_.assign(static_cast<size_t>(k) * padded_width_, 0.0f);
-  kernels::AccumulateProduct(outer_scratch_.data(), k, n, packed_.data(), padded_width_,
-                             embed_scratch_.data());
-  merged_scratch_.assign(static_cast<size_t>(k) * c.embed, 0.0f);
+  scratch.embed.assign(static_cast<size_t>(k) * padded_width_, 0.0f);
+  kernels::AccumulateProduct(scratch.outer.data(), k, n, packed_.data(), padded_width_,
+                             scratch.embed.data());
+  scratch.merged.assign(static_cast<size_t>(k) * c.embed, 0.0f);
   for (int kk = 0; kk < k; ++kk) {
-    const float* e_row = embed_scratch_.data() + static_cast<long>(kk) * padded_width_;
-    float* m = merged_scratch_.data() + static_cast<long>(kk) * c.embed;
+    const float* e_row = scratch.embed.data() + static_cast<long>(kk) * padded_width_;
+    float* m = scratch.merged.data() + static_cast<long>(kk) * c.embed;
     for (int h = 0; h < c.heads; ++h) {
       for (int q = 0; q < c.embed; ++q) m[q] += merge_[h * c.embed + q] * e_row[h * c.embed + q];
     }
     for (int q = 0; q < c.embed; ++q) m[q] = std::max(m[q], 0.0f);
   }
-  kernels::AccumulateProduct(merged_scratch_.data(), k, c.embed, w_obs_t_.data(), padded_hidden_,
+  kernels::AccumulateProduct(scratch.merged.data(), k, c.embed, w_obs_t_.data(), padded_hidden_,
                              row.hidden.data());
 }
 
-void FastRdhNet::Score(const Row& row, const float* actions, int samples, float* q) {
+void FastRdhNet::Score(const Row& row, const float* actions, int samples, float* q) const {
   const float eps = static_cast<float>(config_.eps);
   const bool compat = config_.authors_compat;
   std::vector<float> norm(samples), ux(samples), uy(samples), sn(samples), cs(samples);
@@ -352,49 +346,67 @@ torch::Tensor FastRdhNet::Q(const ObsBatch& obs, const torch::Tensor& actions) {
   torch::NoGradGuard no_grad;
   Require(actions.dim() == 3 && actions.size(0) == obs.entity_pos.size(0) && actions.size(2) == 2,
           "FastRdhNet::Q actions must be [B, S, 2]", actions.sizes());
-  std::vector<Row> rows;
-  Encode(obs, rows);
+  const Inputs in = Read(obs);
+  const std::vector<std::vector<int>> refs = References(in);
   const torch::Tensor a = actions.contiguous();
   const int samples = static_cast<int>(a.size(1));
   torch::Tensor q = torch::empty({a.size(0), a.size(1)}, torch::kFloat32);
-  for (size_t b = 0; b < rows.size(); ++b) {
-    Score(rows[b], FloatData(a, "actions") + b * samples * 2, samples,
+  Row row;
+  Scratch scratch;
+  for (int b = 0; b < in.b; ++b) {
+    EncodeRow(in, b, refs[b], row, scratch);
+    Score(row, FloatData(a, "actions") + b * samples * 2, samples,
           q.data_ptr<float>() + b * samples);
   }
   return q;
 }
 
 CemResult FastRdhNet::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
+  const std::unique_ptr<Call> call = Begin(obs, cem, frame);
+  const int64_t b = call->in.b;
+  CemResult result{torch::empty({b, 2}, torch::kFloat32), torch::empty({b}, torch::kFloat32)};
+  Finish(*call, 0, b, result.actions.data_ptr<float>(), result.q.data_ptr<float>());
+  return result;
+}
+
+std::unique_ptr<FastRdhNet::Call> FastRdhNet::Begin(const ObsBatch& obs, Cem& cem,
+                                                    const torch::Tensor& frame) {
   torch::NoGradGuard no_grad;
   const CemConfig& cc = cem.config();
   Require(cc.action_dim == 2, "FastRdhNet::Greedy needs CemConfig.action_dim 2", cc.action_dim);
-  std::vector<Row> rows;
-  Encode(obs, rows);
-  const int b_count = static_cast<int>(rows.size()), s_count = cc.samples, elites = cc.elites;
-  torch::Tensor frame_c;
-  const float* fr = nullptr;
-  if (frame.defined()) {
-    frame_c = frame.contiguous();
-    fr = FloatData(frame_c, "frame");
+  auto call = std::make_unique<Call>();
+  call->in = Read(obs);
+  call->cem = cc;
+  call->refs = References(call->in);            // the network's generator (kRandom)
+  for (int it = 0; it < cc.iterations; ++it) {  // Cem::Maximize's draw per iteration
+    call->z.push_back(torch::randn({call->in.b, cc.samples, 2}, cem.generator(),
+                                   torch::TensorOptions().dtype(torch::kFloat32)));
   }
-  std::vector<float> mean(2 * b_count, 0.0f), sd(2 * b_count, static_cast<float>(cc.init_std));
+  if (frame.defined()) {
+    call->frame = frame.contiguous();
+    FloatData(call->frame, "frame");
+  }
+  return call;
+}
+
+void FastRdhNet::Finish(const Call& call, int64_t begin, int64_t end, float* out_actions,
+                        float* out_q) const {
+  const CemConfig& cc = call.cem;
+  const int s_count = cc.samples, elites = cc.elites;
+  const float* fr = call.frame.defined() ? call.frame.data_ptr<float>() : nullptr;
   std::vector<float> pre(2 * s_count), act(2 * s_count), q(s_count);
   std::vector<int> order(s_count);
-  CemResult result{torch::empty({b_count, 2}, torch::kFloat32),
-                   torch::empty({b_count}, torch::kFloat32)};
-  float* out_actions = result.actions.data_ptr<float>();
-  float* out_q = result.q.data_ptr<float>();
-  for (int it = 0; it < cc.iterations; ++it) {
-    // Cem::Maximize's draw for this iteration, from the same generator.
-    const torch::Tensor z = torch::randn({b_count, s_count, 2}, cem.generator(),
-                                         torch::TensorOptions().dtype(torch::kFloat32));
-    const float* zp = z.data_ptr<float>();
-    const bool last = it + 1 == cc.iterations;
-    for (int b = 0; b < b_count; ++b) {
-      const float* zb = zp + static_cast<long>(b) * s_count * 2;
+  Row row;
+  Scratch scratch;
+  for (int64_t b = begin; b < end; ++b) {
+    EncodeRow(call.in, static_cast<int>(b), call.refs[b], row, scratch);
+    float mean[2] = {0.0f, 0.0f};
+    float sd[2] = {static_cast<float>(cc.init_std), static_cast<float>(cc.init_std)};
+    for (int it = 0; it < cc.iterations; ++it) {
+      const float* zb = call.z[it].data_ptr<float>() + b * s_count * 2;
       for (int s = 0; s < s_count; ++s) {
-        float x = mean[2 * b] + sd[2 * b] * zb[2 * s];
-        float y = mean[2 * b + 1] + sd[2 * b + 1] * zb[2 * s + 1];
+        float x = mean[0] + sd[0] * zb[2 * s];
+        float y = mean[1] + sd[1] * zb[2 * s + 1];
         pre[2 * s] = x;
         pre[2 * s + 1] = y;
         if (cc.squash == CemSquash::kBox) {
@@ -415,13 +427,15 @@ CemResult FastRdhNet::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor&
         act[2 * s] = x;
         act[2 * s + 1] = y;
       }
-      Score(rows[b], act.data(), s_count, q.data());
-      if (last) {
+      Score(row, act.data(), s_count, q.data());
+      if (it + 1 == cc.iterations) {
         const int best = static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
-        out_actions[2 * b] = act[2 * best];
-        out_actions[2 * b + 1] = act[2 * best + 1];
-        out_q[b] = q[best];
-        continue;
+        if (out_actions) {
+          out_actions[2 * b] = act[2 * best];
+          out_actions[2 * b + 1] = act[2 * best + 1];
+        }
+        if (out_q) out_q[b] = q[best];
+        break;
       }
       // Refit the mean and unbiased std of the elites' pre-squash values.
       std::iota(order.begin(), order.end(), 0);
@@ -436,12 +450,11 @@ CemResult FastRdhNet::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor&
           const float dev = pre[2 * order[i] + d] - m;
           ss += dev * dev;
         }
-        mean[2 * b + d] = m;
-        sd[2 * b + d] = std::sqrt(ss / static_cast<float>(elites - 1));
+        mean[d] = m;
+        sd[d] = std::sqrt(ss / static_cast<float>(elites - 1));
       }
     }
   }
-  return result;
 }
 
 }  // namespace rdh::policy

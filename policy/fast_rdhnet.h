@@ -15,6 +15,7 @@
 // pack keeps the three steps.
 #include <torch/types.h>
 
+#include <memory>
 #include <vector>
 
 #include "policy/cem.h"
@@ -42,12 +43,35 @@ class FastRdhNet {
   // generators.
   CemResult Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame = {});
 
+  // Greedy in two halves, for several batches on several threads: Begin makes every random
+  // draw of one Greedy call (in Greedy's order); Finish computes rows [begin, end) of it into
+  // actions [B, 2] and q [B] (either may be null). Finish touches no LibTorch state and may run
+  // concurrently on different calls or rows.
+  struct Inputs {
+    torch::Tensor pos_t, vel_t, mask_t, own_t;  // contiguous copies, kept alive
+    const float* pos = nullptr;                 // [B, E, 2]
+    const float* vel = nullptr;                 // [B, E, 2]
+    const float* mask = nullptr;                // [B, E] or null
+    const float* own = nullptr;                 // [B, 2] or null
+    int b = 0, e = 0;
+  };
+  struct Call {
+    Inputs in;
+    std::vector<std::vector<int>> refs;  // per row
+    std::vector<torch::Tensor> z;        // per CEM iteration [B, S, 2]
+    torch::Tensor frame;                 // [B, 2] contiguous, or undefined
+    CemConfig cem;
+  };
+  std::unique_ptr<Call> Begin(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame = {});
+  void Finish(const Call& call, int64_t begin, int64_t end, float* actions, float* q) const;
+
  private:
   struct Row;  // one observation's encoding: Q's observation part per reference
-  struct Inputs;
-  void Encode(const ObsBatch& obs, std::vector<Row>& rows);
-  void EncodeRow(const Inputs& in, int b, const std::vector<int>& refs, Row& row);
-  void Score(const Row& row, const float* actions, int samples, float* q);
+  struct Scratch;
+  Inputs Read(const ObsBatch& obs) const;
+  void EncodeRow(const Inputs& in, int b, const std::vector<int>& refs, Row& row,
+                 Scratch& scratch) const;
+  void Score(const Row& row, const float* actions, int samples, float* q) const;
   std::vector<std::vector<int>> References(const Inputs& in);
 
   RdhNetImpl& net_;
@@ -73,8 +97,6 @@ class FastRdhNet {
   std::vector<float> b1_;       // [padded_hidden_] (zero padded)
   std::vector<float> w_norm_, w_sin_, w_cos_, w2_;  // [hidden_]
   float b2_ = 0;
-  // Scratch reused across calls.
-  std::vector<float> outer_scratch_, h_scratch_, embed_scratch_, merged_scratch_;
 };
 
 }  // namespace rdh::policy

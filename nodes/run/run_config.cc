@@ -116,6 +116,7 @@ LearnerSection ReadLearner(YamlSection s) {
   c.target_update_interval =
       static_cast<int>(s.Int("target_update_interval", c.target_update_interval, 1, 100000000));
   c.mixer_embed = static_cast<int>(s.Int("mixer_embed", c.mixer_embed, 1, 4096));
+  c.fused_targets = s.Bool("fused_targets", c.fused_targets);
   auto& ac = l.actor_critic;
   ac.kind = l.algorithm == "maddpg"  ? learner::ActorCriticKind::kMaddpg
             : l.algorithm == "iddpg" ? learner::ActorCriticKind::kIddpg
@@ -288,6 +289,7 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "tau" << YAML::Value << l.comix.tau;
   out << YAML::Key << "target_update_interval" << YAML::Value << l.comix.target_update_interval;
   out << YAML::Key << "mixer_embed" << YAML::Value << l.comix.mixer_embed;
+  out << YAML::Key << "fused_targets" << YAML::Value << l.comix.fused_targets;
   out << YAML::Key << "critic_lr" << YAML::Value << l.actor_critic.critic_lr;
   out << YAML::Key << "action_reg" << YAML::Value << l.actor_critic.action_reg;
   out << YAML::Key << "t_max" << YAML::Value << l.t_max;

@@ -141,6 +141,35 @@ TEST(ComixTest, RepeatedStepsOnAFixedBatchReduceTheLoss) {
   }
 }
 
+TEST(ComixTest, FusedTargetsEqualTheLibTorchTargets) {
+  // cn3's layout; 600 rows: three blocks of the target CEM, so the threads and the draw order
+  // across blocks are exercised.
+  const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
+  const EpisodeBatch batch = RandomBatch(spec, 8, 11);
+  for (const auto refs : {policy::ReferenceMode::kRandom, policy::ReferenceMode::kAll}) {
+    policy::RdhNetConfig rc;
+    rc.entity_classes = {0, 0, 1, 1, 1};
+    rc.references = refs;
+    rc.num_references = 3;
+    torch::Tensor y[2];
+    for (int fused = 0; fused < 2; ++fused) {
+      ComixConfig cfg;
+      cfg.fused_targets = fused == 1;
+      torch::manual_seed(5);
+      Comix comix(
+          cfg, [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }, 3, 12, 1);
+      const int threads = at::get_num_threads();
+      at::set_num_threads(2);
+      y[fused] = comix.Targets(batch);
+      at::set_num_threads(threads);
+    }
+    const double err = (y[1] - y[0]).abs().max().item<double>();
+    EXPECT_LT(err, 1e-4 * std::max(1.0, y[0].abs().max().item<double>()))
+        << policy::ReferenceModeName(refs);
+    EXPECT_GT(y[0].abs().max().item<double>(), 0.0);
+  }
+}
+
 TEST(ComixTest, RejectsBadConfigs) {
   ComixConfig c;
   c.lr = -1;
