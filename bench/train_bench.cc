@@ -52,10 +52,12 @@ void BM_GradientStep(benchmark::State& state, const char* preset) {
 }
 
 // The same step on state.range(0) torch threads (learner.threads), in wall time.
-// Args: intra-op threads, fused target CEM (learner.fused_targets; no effect on the MLP).
+// Args: intra-op threads, RDHNet's fast learner arithmetic (learner.fused_targets and
+// policy.fold_head; no effect on the MLP).
 void BM_GradientStepThreads(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);
   s.config.learner.comix.fused_targets = state.range(1) != 0;
+  s.config.policy.fold_head = state.range(1) != 0;
   auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
   const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
   torch::set_num_threads(static_cast<int>(state.range(0)));

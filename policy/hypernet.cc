@@ -47,14 +47,19 @@ void ClassHypernetImpl::RefreshCache() {
   cached_ptr_ = out_->weight.data_ptr();
 }
 
-torch::Tensor ClassHypernetImpl::SumEmbedding(const torch::Tensor& x, const torch::Tensor& mask) {
+torch::Tensor ClassHypernetImpl::OuterSum(const torch::Tensor& x, const torch::Tensor& mask) {
   const int64_t n = x.size(0);
   const torch::Tensor h = F::leaky_relu(in_->forward(x));                        // [N, Ec, H]
   torch::Tensor x1 = torch::cat({x, torch::ones_like(x.narrow(-1, 0, 1))}, -1);  // [N, Ec, d+1]
   if (mask.defined()) x1 = x1 * mask.unsqueeze(-1);
   const torch::Tensor h1 =
-      torch::cat({h, torch::ones_like(h.narrow(-1, 0, 1))}, -1);                 // [N, Ec, H+1]
-  const torch::Tensor outer = torch::bmm(x1.transpose(1, 2), h1).view({n, -1});  // [N, (d+1)(H+1)]
+      torch::cat({h, torch::ones_like(h.narrow(-1, 0, 1))}, -1);  // [N, Ec, H+1]
+  return torch::bmm(x1.transpose(1, 2), h1).view({n, -1});        // [N, (d+1)(H+1)]
+}
+
+torch::Tensor ClassHypernetImpl::SumEmbedding(const torch::Tensor& x, const torch::Tensor& mask) {
+  const int64_t n = x.size(0);
+  const torch::Tensor outer = OuterSum(x, mask);
   if (torch::GradMode::is_enabled() || n > kMaxMatVecRows) return torch::mm(outer, FullWeight());
   // Acting: a few rows. OpenBLAS's sgemm repacks the whole weight per call (~4x slower than a
   // matrix-vector product for one row), so multiply each row against the cached transpose.

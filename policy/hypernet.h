@@ -21,13 +21,19 @@ class ClassHypernetImpl : public torch::nn::Module {
   // rearranged weights are cached until the parameters change.
   torch::Tensor SumEmbedding(const torch::Tensor& x, const torch::Tensor& mask);
 
+  // sum_j [x_j, 1] (x) [h_j, 1] flattened [N, (d+1)*(H+1)]: SumEmbedding is this times
+  // FullWeight().
+  torch::Tensor OuterSum(const torch::Tensor& x, const torch::Tensor& mask);
+  // out's weight and bias as one [(d+1)*(H+1), width] matrix, row (i, q) = i * (H+1) + q; part of
+  // the autograd graph when gradients are on, cached otherwise.
+  torch::Tensor FullWeight();
+
   // The same sum computed the direct way (each entity's W(x_j) built explicitly): the reference
   // the fast form is tested against, and the authors' cost in benchmarks.
   torch::Tensor SumEmbeddingDirect(const torch::Tensor& x, const torch::Tensor& mask);
 
  private:
   static constexpr int64_t kMaxMatVecRows = 8;
-  torch::Tensor FullWeight();                   // [(d+1)*(H+1), width]
   const torch::Tensor& FullWeightTransposed();  // [width, (d+1)*(H+1)], inference only
   void RefreshCache();
   int64_t in_dim_, hidden_, width_;

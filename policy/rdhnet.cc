@@ -219,7 +219,18 @@ Encoding RdhNetImpl::Encode(const ObsBatch& obs) {
 Encoding RdhNetImpl::EncodeWith(const ObsBatch& obs, const torch::Tensor& refs, bool direct) {
   const Geometry g = Prepare(obs, refs);
   const int64_t b = g.pair.size(0), k = g.pair.size(1), f = config_.pair_features();
-  torch::Tensor heads_sum;  // [B, K, heads * embed]: pair embeddings summed over entities
+  // Folding costs one [650, 256] x [256, 64] product per class: worth it from a few hundred rows.
+  constexpr int64_t kFoldRows = 256;
+  const bool fold = config_.fold_head && !config_.authors_compat && !direct &&
+                    torch::GradMode::is_enabled() && b * k >= kFoldRows;
+  torch::Tensor fold_matrix;  // [heads * embed, head_hidden]: the merger, then head1's half
+  if (fold) {
+    const torch::Tensor w_obs = head1_->weight.narrow(1, 0, config_.embed);  // [H, embed]
+    fold_matrix = (torch::softmax(merge_weight_, 0).unsqueeze(-1) * w_obs.t().unsqueeze(0))
+                      .reshape({config_.heads * config_.embed, config_.head_hidden});
+  }
+  torch::Tensor heads_sum;  // unfolded; folded: head1's observation part without its bias  // [B,
+                            // K, heads * embed]: pair embeddings summed over entities
   for (size_t c = 0; c < class_ranges_.size(); ++c) {
     const auto [begin, end] = class_ranges_[c];
     if (begin < 0) continue;
@@ -228,12 +239,18 @@ Encoding RdhNetImpl::EncodeWith(const ObsBatch& obs, const torch::Tensor& refs, 
     torch::Tensor mask;
     if (g.mask.defined()) mask = g.mask.narrow(1, begin, ec).repeat_interleave(k, 0);  // [BK, Ec]
     ClassHypernet& net = hypernets_[c];
-    const torch::Tensor e =
-        (direct ? net->SumEmbeddingDirect(fc, mask) : net->SumEmbedding(fc, mask)).view({b, k, -1});
+    torch::Tensor e;
+    if (fold) {
+      e = net->OuterSum(fc, mask).mm(net->FullWeight().mm(fold_matrix));
+    } else {
+      e = direct ? net->SumEmbeddingDirect(fc, mask) : net->SumEmbedding(fc, mask);
+    }
+    e = e.view({b, k, -1});
     heads_sum = heads_sum.defined() ? heads_sum + e : e;
   }
   Encoding enc;
-  enc.hidden = ObservationPart(MergeHeads(heads_sum, merge_weight_));  // [B, K, head_hidden]
+  enc.hidden = fold ? heads_sum + head1_->bias  // [B, K, head_hidden]
+                    : ObservationPart(MergeHeads(heads_sum, merge_weight_));
   enc.ref_cos = g.ref_cos;
   enc.ref_sin = g.ref_sin;
   enc.ref_weight = g.ref_weight;

@@ -42,8 +42,13 @@ struct RdhNetConfig {
   StaticVelocity static_velocity = StaticVelocity::kZero;  // what those entities' velocity is
   bool authors_compat = false;  // the authors' two quirks: raw (unrotated) relative velocity,
                                 // and a ReLU over the head's whole input (clips sin/cos at 0)
-  double eps = 1e-6;            // [m] added to norms before dividing (zero vectors -> 0)
-  uint64_t seed = 0;            // generator of the random references
+  // Large batches with gradients (the learner's online pass): the head merger and head1's
+  // observation half folded into each hypernetwork's output layer, so the widest product is
+  // [rows, 650] x [650, 64] instead of x [650, 256] (the same function, a quarter of its
+  // multiply-adds, rounded differently). Not with authors_compat (its ReLU sits between them).
+  bool fold_head = true;
+  double eps = 1e-6;  // [m] added to norms before dividing (zero vectors -> 0)
+  uint64_t seed = 0;  // generator of the random references
 
   // RBFs + sin/cos of two angles + the relative velocity: 9 with the default 3 RBFs.
   int pair_features() const { return rbf_count + 6; }

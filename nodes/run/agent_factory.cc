@@ -27,6 +27,7 @@ learner::UtilityFactory MakeUtilityFactory(const PolicySection& p, const PolicyL
         }
       }
       c.authors_compat = p.authors_compat;
+      c.fold_head = p.fold_head;
       c.seed = seed;
       return [c] { return std::make_shared<policy::RdhNetImpl>(c); };
     }

@@ -76,6 +76,7 @@ PolicySection ReadPolicy(YamlSection s) {
           ? policy::StaticVelocity::kZero
           : policy::StaticVelocity::kRelative;
   p.authors_compat = s.Bool("authors_compat", p.authors_compat);
+  p.fold_head = s.Bool("fold_head", p.fold_head);
   YamlSection c = s.Child("cem");
   p.cem.samples = static_cast<int>(c.Int("samples", p.cem.samples, 2, 100000));
   p.cem.elites = static_cast<int>(c.Int("elites", p.cem.elites, 2, 100000));
@@ -265,6 +266,7 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "static_velocity" << YAML::Value
       << std::string(policy::StaticVelocityName(p.static_velocity));
   out << YAML::Key << "authors_compat" << YAML::Value << p.authors_compat;
+  out << YAML::Key << "fold_head" << YAML::Value << p.fold_head;
   out << YAML::Key << "cem" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "samples" << YAML::Value << p.cem.samples;
   out << YAML::Key << "elites" << YAML::Value << p.cem.elites;

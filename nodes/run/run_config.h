@@ -25,6 +25,7 @@ struct PolicySection {
   // (-own_vel, the authors' input). See the README, "RDHNet's input".
   policy::StaticVelocity static_velocity = policy::StaticVelocity::kZero;
   bool authors_compat = false;  // RDHNet: the authors' raw relative velocity and action ReLU
+  bool fold_head = true;        // RDHNet: policy::RdhNetConfig::fold_head (training arithmetic)
   policy::CemConfig cem;        // acting and the learner's targets
   bool nearest_frame = false;   // CEM draws candidates in the nearest entity's frame
 };

@@ -360,6 +360,42 @@ TEST(RdhNetTest, SplitEvaluationEqualsTheFullForwardPass) {
   }
 }
 
+TEST(RdhNetTest, TheFoldedHeadGivesTheSameQAndGradients) {
+  // 120 rows x 3 references = 360 >= the folding threshold; double precision, so the two
+  // arithmetics must agree to ~1e-12, and the fold must actually change the arithmetic.
+  std::vector<ObsBatch> worlds;
+  for (int w = 0; w < 40; ++w) worlds.push_back(AllAgents(RandomWorld("navigation", 3, 50 + w)));
+  auto cat = [&](torch::Tensor ObsBatch::*field) {
+    std::vector<torch::Tensor> parts;
+    for (const ObsBatch& o : worlds) parts.push_back(o.*field);
+    return torch::cat(parts).to(torch::kFloat64);
+  };
+  ObsBatch obs;
+  obs.entity_pos = cat(&ObsBatch::entity_pos);
+  obs.entity_vel = cat(&ObsBatch::entity_vel);
+  obs.own_vel = cat(&ObsBatch::own_vel);
+  const sim::Env env = RandomWorld("navigation", 3, 50);
+  const torch::Tensor actions = (torch::rand({obs.size(), 2}) * 2 - 1).to(torch::kFloat64);
+  std::vector<torch::Tensor> q, grads;
+  for (bool fold : {false, true}) {
+    RdhNetConfig c = MakeNet(env, ReferenceMode::kRandom, 3)->config();
+    c.fold_head = fold;
+    torch::manual_seed(8);
+    RdhNet net(c);
+    net->to(torch::kFloat64);
+    net->generator().set_current_seed(2);
+    const torch::Tensor out = net->Forward(obs, actions);
+    out.sum().backward();
+    q.push_back(out.detach());
+    std::vector<torch::Tensor> g;
+    for (const auto& p : net->parameters()) g.push_back(p.grad().reshape({-1}));
+    grads.push_back(torch::cat(g));
+  }
+  EXPECT_LT(MaxRelativeDiff(q[1], q[0]), 1e-10);
+  EXPECT_LT(MaxRelativeDiff(grads[1], grads[0]), 1e-9);
+  EXPECT_FALSE(torch::equal(q[1], q[0])) << "the folded arithmetic was not used";
+}
+
 TEST(RdhNetTest, ABatchEqualsItsRowsAndMaskedEntitiesAreIgnored) {
   const sim::Env env = RandomWorld("predator_prey", 3, 12);
   RdhNet net = MakeNet(env, ReferenceMode::kAll, 1);
