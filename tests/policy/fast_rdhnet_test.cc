@@ -73,59 +73,56 @@ void ExpectClose(const torch::Tensor& a, const torch::Tensor& b, double tol,
       << err.argmax().item<int64_t>();
 }
 
-TEST(FastRdhNetTest, QEqualsTheLibTorchUtilityForEveryVariant) {
+// f(what, obs, net, seed) for every task, network variant and world (world w seeded first + w).
+template <typename F>
+void ForEveryCase(uint64_t first_seed, F f) {
   for (const auto& task : Tasks()) {
     for (const Variant& v : Variants()) {
       for (int w = 0; w < kWorldsPerCase; ++w) {
-        const uint64_t seed = 100 + w;
+        const uint64_t seed = first_seed + w;
         const sim::Env env = RandomWorld(task.scenario, task.agents, seed);
-        const ObsBatch obs = AllAgents(env);
         RdhNet net = MakeNet(env, v, seed);
-        FastRdhNet fast(*net);
-        torch::manual_seed(seed);
-        const torch::Tensor actions = torch::rand({obs.size(), 17, 2}) * 2 - 1;
-        net->generator().set_current_seed(seed);
-        const torch::Tensor expected = net->Evaluate(net->Encode(obs), actions);
-        net->generator().set_current_seed(seed);
-        const torch::Tensor got = fast.Q(obs, actions);
-        // Q sums thousands of products in another order (the fold is packed in double): a few
-        // float roundings of the head's terms, which are ~20x larger than Q itself here.
-        ExpectClose(got, expected, 3e-5, task.name + " " + v.name + " world " + std::to_string(w));
+        f(task.name + " " + v.name + " world " + std::to_string(w), AllAgents(env), net, seed);
       }
     }
   }
 }
 
+TEST(FastRdhNetTest, QEqualsTheLibTorchUtilityForEveryVariant) {
+  ForEveryCase(100, [](const std::string& what, const ObsBatch& obs, RdhNet& net, uint64_t seed) {
+    FastRdhNet fast(*net);
+    torch::manual_seed(seed);
+    const torch::Tensor actions = torch::rand({obs.size(), 17, 2}) * 2 - 1;
+    net->generator().set_current_seed(seed);
+    const torch::Tensor expected = net->Evaluate(net->Encode(obs), actions);
+    net->generator().set_current_seed(seed);
+    // Q sums thousands of products in another order (the fold is packed in double): a few float
+    // roundings of the head's terms, which are ~20x larger than Q itself here.
+    ExpectClose(fast.Q(obs, actions), expected, 3e-5, what);
+  });
+}
+
 TEST(FastRdhNetTest, GreedyActionEqualsTheLibTorchCemForEveryVariant) {
   int compared = 0;
-  for (const auto& task : Tasks()) {
-    for (const Variant& v : Variants()) {
-      for (int w = 0; w < kWorldsPerCase; ++w) {
-        const uint64_t seed = 200 + w;
-        const sim::Env env = RandomWorld(task.scenario, task.agents, seed);
-        const ObsBatch obs = AllAgents(env);
-        RdhNet net = MakeNet(env, v, seed);
-        for (const CemSquash squash : {CemSquash::kBox, CemSquash::kDisk}) {
-          CemConfig cc;
-          cc.squash = squash;
-          Cem reference(cc, seed), fused(cc, seed);
-          FastRdhNet fast(*net);
-          net->generator().set_current_seed(seed);
-          const CemResult want = reference.Greedy(*net, obs);
-          net->generator().set_current_seed(seed);
-          const CemResult got = fast.Greedy(obs, fused);
-          const std::string what = task.name + " " + v.name + " world " + std::to_string(w);
-          ExpectClose(got.actions, want.actions, 1e-5, what + " actions");
-          ExpectClose(got.q, want.q, 3e-5, what + " q");
-          // Both consumed the same draws: the next CEM draw of either generator is the same.
-          EXPECT_TRUE(torch::equal(torch::randn({3}, reference.generator()),
-                                   torch::randn({3}, fused.generator())))
-              << what;
-          compared += static_cast<int>(obs.size());
-        }
-      }
+  ForEveryCase(200, [&](const std::string& what, const ObsBatch& obs, RdhNet& net, uint64_t seed) {
+    for (const CemSquash squash : {CemSquash::kBox, CemSquash::kDisk}) {
+      CemConfig cc;
+      cc.squash = squash;
+      Cem reference(cc, seed), fused(cc, seed);
+      FastRdhNet fast(*net);
+      net->generator().set_current_seed(seed);
+      const CemResult want = reference.Greedy(*net, obs);
+      net->generator().set_current_seed(seed);
+      const CemResult got = fast.Greedy(obs, fused);
+      ExpectClose(got.actions, want.actions, 1e-5, what + " actions");
+      ExpectClose(got.q, want.q, 3e-5, what + " q");
+      // Both consumed the same draws: the next CEM draw of either generator is the same.
+      EXPECT_TRUE(torch::equal(torch::randn({3}, reference.generator()),
+                               torch::randn({3}, fused.generator())))
+          << what;
+      compared += static_cast<int>(obs.size());
     }
-  }
+  });
   EXPECT_GT(compared, 500);
 }
 
