@@ -81,7 +81,34 @@ torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
     });
     q_blocks.push_back(q_all);
   }
-  for (int64_t r0 = 0; !fused && r0 < rows; r0 += kTargetBlockRows) {
+  const bool parallel = !fused && target_utility_->random_generator() == nullptr;
+  if (parallel) {
+    // No draws inside the network (the MLP, HPN, RDHNet without random references): every
+    // block's CEM draws first, in the serial order, then the blocks on the intra-op threads,
+    // each block's operations on one thread. Bit-identical to the serial loop for any count.
+    std::vector<int64_t> starts;
+    std::vector<std::vector<torch::Tensor>> draws;
+    const auto params = target_utility_->parameters();
+    const torch::Dtype dtype = params.empty() ? torch::kFloat32 : params[0].scalar_type();
+    for (int64_t r0 = 0; r0 < rows; r0 += kTargetBlockRows) {
+      starts.push_back(r0);
+      draws.push_back(cem_.Draw(std::min(kTargetBlockRows, rows - r0), dtype));
+    }
+    q_blocks.resize(starts.size());
+    at::parallel_for(0, static_cast<int64_t>(starts.size()), 1, [&](int64_t c0, int64_t c1) {
+      torch::NoGradGuard no_grad_here;  // grad mode is per thread
+      for (int64_t c = c0; c < c1; ++c) {
+        const policy::ObsBatch block =
+            next.Rows(starts[c], std::min(kTargetBlockRows, rows - starts[c]));
+        const policy::Encoding enc = target_utility_->Encode(block);
+        q_blocks[c] =
+            cem_.Maximize([&](const torch::Tensor& x) { return target_utility_->Evaluate(enc, x); },
+                          block.size(), Frame(block), nullptr, enc.hidden.scalar_type(), &draws[c])
+                .q;
+      }
+    });
+  }
+  for (int64_t r0 = 0; !fused && !parallel && r0 < rows; r0 += kTargetBlockRows) {
     const policy::ObsBatch block = next.Rows(r0, std::min(kTargetBlockRows, rows - r0));
     const policy::Encoding enc = target_utility_->Encode(block);
     q_blocks.push_back(

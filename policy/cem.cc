@@ -29,8 +29,20 @@ torch::Tensor Cem::Squash(const torch::Tensor& pre) const {
   return pre * (torch::tanh(len) / len.clamp_min(1e-12));
 }
 
+std::vector<torch::Tensor> Cem::Draw(int64_t rows, torch::Dtype dtype) {
+  std::vector<torch::Tensor> out;
+  const auto opts = torch::TensorOptions().dtype(dtype);
+  for (int it = 0; it < config_.iterations; ++it) {
+    out.push_back(torch::randn({rows, config_.samples, config_.action_dim}, generator_, opts));
+  }
+  return out;
+}
+
 CemResult Cem::Maximize(const Objective& objective, int64_t rows, const torch::Tensor& frame,
-                        std::vector<CemIteration>* trace, torch::Dtype dtype) {
+                        std::vector<CemIteration>* trace, torch::Dtype dtype,
+                        const std::vector<torch::Tensor>* draws) {
+  Require(!draws || static_cast<int>(draws->size()) == config_.iterations,
+          "Cem::Maximize needs one draw per iteration", draws ? draws->size() : 0);
   torch::NoGradGuard no_grad;
   const int64_t s = config_.samples, a = config_.action_dim;
   const auto opts = torch::TensorOptions().dtype(dtype);
@@ -38,8 +50,8 @@ CemResult Cem::Maximize(const Objective& objective, int64_t rows, const torch::T
   torch::Tensor std = torch::full({rows, a}, config_.init_std, opts);
   for (int it = 0; it < config_.iterations; ++it) {
     // Sample pre-squash values, squash, express in the caller's axes, score.
-    const torch::Tensor pre =
-        mean.unsqueeze(1) + std.unsqueeze(1) * torch::randn({rows, s, a}, generator_, opts);
+    const torch::Tensor z = draws ? (*draws)[it] : torch::randn({rows, s, a}, generator_, opts);
+    const torch::Tensor pre = mean.unsqueeze(1) + std.unsqueeze(1) * z;
     torch::Tensor act = Squash(pre);  // [B, S, A]
     if (frame.defined()) {
       const torch::Tensor c = frame.select(1, 0).view({rows, 1}),

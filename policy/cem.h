@@ -54,7 +54,12 @@ class Cem {
   // Candidates are of `dtype` (the utility's).
   CemResult Maximize(const Objective& objective, int64_t rows, const torch::Tensor& frame = {},
                      std::vector<CemIteration>* trace = nullptr,
-                     torch::Dtype dtype = torch::kFloat32);
+                     torch::Dtype dtype = torch::kFloat32,
+                     const std::vector<torch::Tensor>* draws = nullptr);
+  // The standard-normal draws Maximize makes for `rows` rows, one [rows, samples, action_dim]
+  // tensor per iteration, in its order. Passed back to Maximize (`draws`), they let several
+  // maximisations run on other threads with the results a serial run would give.
+  std::vector<torch::Tensor> Draw(int64_t rows, torch::Dtype dtype = torch::kFloat32);
   // Convenience: encodes `obs` once and maximises the utility over its candidates.
   CemResult Greedy(UtilityNet& net, const ObsBatch& obs, const torch::Tensor& frame = {});
 

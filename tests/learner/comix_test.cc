@@ -170,6 +170,31 @@ TEST(ComixTest, FusedTargetsEqualTheLibTorchTargets) {
   }
 }
 
+// The MLP's target blocks run on the intra-op threads (each block on one). Equal within float
+// rounding, not bit for bit: LibTorch's own intra-op threading (the mixer's products) already
+// moves the targets by ~1e-6 between one and two threads with the blocks run serially.
+TEST(ComixTest, TargetsOfTheMlpAreTheSameOnOneAndTwoThreads) {
+  const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
+  const EpisodeBatch batch = RandomBatch(spec, 8, 12);  // 600 rows: three CEM blocks
+  torch::Tensor y[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    torch::manual_seed(5);
+    Comix comix(
+        ComixConfig{},
+        [] {
+          return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
+        },
+        3, 12, 1);
+    const int before = at::get_num_threads();
+    at::set_num_threads(threads);
+    y[threads - 1] = comix.Targets(batch);
+    at::set_num_threads(before);
+  }
+  const double scale = y[0].abs().max().item<double>();
+  EXPECT_LT((y[0] - y[1]).abs().max().item<double>(), 1e-5 * std::max(1.0, scale));
+  EXPECT_GT(scale, 0.0);
+}
+
 TEST(ComixTest, RejectsBadConfigs) {
   ComixConfig c;
   c.lr = -1;
