@@ -83,9 +83,9 @@ torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
   }
   const bool parallel = !fused && target_utility_->random_generator() == nullptr;
   if (parallel) {
-    // No draws inside the network (the MLP, HPN, RDHNet without random references): every
-    // block's CEM draws first, in the serial order, then the blocks on the intra-op threads,
-    // each block's operations on one thread. Bit-identical to the serial loop for any count.
+    // No draws inside the network (the MLP, HPN): every block's CEM draws first, in the serial
+    // order, then the blocks on the intra-op threads, each block's operations on one thread, so
+    // a block's result does not depend on the thread count (with one, this is the serial loop).
     std::vector<int64_t> starts;
     std::vector<std::vector<torch::Tensor>> draws;
     const auto params = target_utility_->parameters();
@@ -95,17 +95,21 @@ torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
       draws.push_back(cem_.Draw(std::min(kTargetBlockRows, rows - r0), dtype));
     }
     q_blocks.resize(starts.size());
-    at::parallel_for(0, static_cast<int64_t>(starts.size()), 1, [&](int64_t c0, int64_t c1) {
+    auto run = [&](int64_t c) {
+      const policy::ObsBatch block =
+          next.Rows(starts[c], std::min(kTargetBlockRows, rows - starts[c]));
+      const policy::Encoding enc = target_utility_->Encode(block);
+      q_blocks[c] =
+          cem_.Maximize([&](const torch::Tensor& x) { return target_utility_->Evaluate(enc, x); },
+                        block.size(), Frame(block), nullptr, enc.hidden.scalar_type(), &draws[c])
+              .q;
+    };
+    // The first block alone: it refreshes the weight caches inference keeps (HPN's
+    // hypernetworks), which the other blocks then only read.
+    run(0);
+    at::parallel_for(1, static_cast<int64_t>(starts.size()), 1, [&](int64_t c0, int64_t c1) {
       torch::NoGradGuard no_grad_here;  // grad mode is per thread
-      for (int64_t c = c0; c < c1; ++c) {
-        const policy::ObsBatch block =
-            next.Rows(starts[c], std::min(kTargetBlockRows, rows - starts[c]));
-        const policy::Encoding enc = target_utility_->Encode(block);
-        q_blocks[c] =
-            cem_.Maximize([&](const torch::Tensor& x) { return target_utility_->Evaluate(enc, x); },
-                          block.size(), Frame(block), nullptr, enc.hidden.scalar_type(), &draws[c])
-                .q;
-      }
+      for (int64_t c = c0; c < c1; ++c) run(c);
     });
   }
   for (int64_t r0 = 0; !fused && !parallel && r0 < rows; r0 += kTargetBlockRows) {

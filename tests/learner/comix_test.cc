@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include "policy/hpn.h"
 #include "policy/mlp.h"
 #include "policy/rdhnet.h"
 
@@ -170,29 +171,37 @@ TEST(ComixTest, FusedTargetsEqualTheLibTorchTargets) {
   }
 }
 
-// The MLP's target blocks run on the intra-op threads (each block on one). Equal within float
-// rounding, not bit for bit: LibTorch's own intra-op threading (the mixer's products) already
-// moves the targets by ~1e-6 between one and two threads with the blocks run serially.
-TEST(ComixTest, TargetsOfTheMlpAreTheSameOnOneAndTwoThreads) {
+// The target blocks of the MLP and HPN run on the intra-op threads (each block on one). Equal
+// within float rounding, not bit for bit: LibTorch's own intra-op threading (the mixer's
+// products) already moves the targets by ~1e-6 between one and two threads with the blocks run
+// serially. HPN's hypernetworks keep inference caches the blocks share.
+TEST(ComixTest, TargetsOfTheMlpAndHpnAreTheSameOnOneAndTwoThreads) {
   const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
   const EpisodeBatch batch = RandomBatch(spec, 8, 12);  // 600 rows: three CEM blocks
-  torch::Tensor y[2];
-  for (int threads = 1; threads <= 2; ++threads) {
-    torch::manual_seed(5);
-    Comix comix(
-        ComixConfig{},
-        [] {
-          return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
-        },
-        3, 12, 1);
-    const int before = at::get_num_threads();
-    at::set_num_threads(threads);
-    y[threads - 1] = comix.Targets(batch);
-    at::set_num_threads(before);
+  const UtilityFactory makers[] = {
+      [] {
+        return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
+      },
+      [] {
+        return std::make_shared<policy::HpnUtilityImpl>(
+            policy::HpnConfig{.entity_classes = {0, 0, 1, 1, 1}, .class_dims = {4, 2}});
+      }};
+  for (const UtilityFactory& make : makers) {
+    torch::Tensor y[2];
+    for (int threads = 1; threads <= 2; ++threads) {
+      torch::manual_seed(5);
+      Comix comix(ComixConfig{}, make, 3, 12, 1);
+      comix.Targets(batch);
+      comix.UpdateTargets();  // a soft update: every cache is stale at the next call
+      const int before = at::get_num_threads();
+      at::set_num_threads(threads);
+      y[threads - 1] = comix.Targets(batch);
+      at::set_num_threads(before);
+    }
+    const double scale = y[0].abs().max().item<double>();
+    EXPECT_LT((y[0] - y[1]).abs().max().item<double>(), 1e-5 * std::max(1.0, scale));
+    EXPECT_GT(scale, 0.0);
   }
-  const double scale = y[0].abs().max().item<double>();
-  EXPECT_LT((y[0] - y[1]).abs().max().item<double>(), 1e-5 * std::max(1.0, scale));
-  EXPECT_GT(scale, 0.0);
 }
 
 TEST(ComixTest, RejectsBadConfigs) {
