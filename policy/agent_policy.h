@@ -22,8 +22,8 @@ class AgentPolicy {
   // utility (an actor ignores it). An RDHNet of float weights takes the fused path
   // (policy/fast_rdhnet.h, repacked whenever the weights change), unless it is switched off.
   torch::Tensor Greedy(const ObsBatch& obs, Cem& cem);
-  // The same through LibTorch's RdhNet::Encode/Evaluate always: the training reference (the
-  // in-process trainer's exploring episodes act with it, so recorded runs replay exactly).
+  // The same through LibTorch's Encode/Evaluate always: the reference the fused path is tested
+  // against, and what the in-process trainer's exploring episodes act with.
   torch::Tensor GreedyLibTorch(const ObsBatch& obs, Cem& cem);
 
   // Whether Greedy may take the fused path (default true), and whether it would for `cem`.

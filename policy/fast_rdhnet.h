@@ -43,10 +43,7 @@ class FastRdhNet {
   // generators.
   CemResult Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame = {});
 
-  // Greedy in two halves, for several batches on several threads: Begin makes every random
-  // draw of one Greedy call (in Greedy's order); Finish computes rows [begin, end) of it into
-  // actions [B, 2] and q [B] (either may be null). Finish touches no LibTorch state and may run
-  // concurrently on different calls or rows.
+  // One Greedy call's observations (as float arrays) and random draws.
   struct Inputs {
     torch::Tensor pos_t, vel_t, mask_t, own_t;  // contiguous copies, kept alive
     const float* pos = nullptr;                 // [B, E, 2]
@@ -62,6 +59,10 @@ class FastRdhNet {
     torch::Tensor frame;                 // [B, 2] contiguous, or undefined
     CemConfig cem;
   };
+  // Greedy in two halves, for several batches on several threads: Begin makes every random
+  // draw of one Greedy call (in Greedy's order); Finish computes rows [begin, end) of it into
+  // actions [B, 2] and q [B] (either may be null). Finish touches no LibTorch state and may run
+  // concurrently on different calls or rows.
   std::unique_ptr<Call> Begin(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame = {});
   void Finish(const Call& call, int64_t begin, int64_t end, float* actions, float* q) const;
 

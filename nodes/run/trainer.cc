@@ -85,7 +85,7 @@ double Trainer::PlayEpisode(bool explore, learner::EpisodeBatch& record) {
   for (int t = 0; !env_.done(); ++t) {
     for (int i = 0; i < n; ++i) builder_.Set(i, env_, i);
     record_obs(t);
-    // The training reference path: recorded runs replay exactly whatever the acting path does.
+    // LibTorch's path: the exploring episodes act as they did before the fused path existed.
     torch::Tensor a = agent_policy.GreedyLibTorch(builder_.Batch(n), acting_);  // [n, 2]
     if (explore) a = acting_.Explore(a);
     a = a.contiguous();  // keep the storage alive while reading it

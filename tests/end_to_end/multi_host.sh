@@ -51,7 +51,11 @@ check "the learner on its host received all 500 steps" grep -q "\[learner\] done
 check "no zero-force step without a fault" grep -q "0 missed actions, 0 rejected" "$WORK/run/logs/sim.log"
 wait_for 15 none_left
 
-run cut 2000
+# Long enough that the agents rejoin before the run ends: the simulator runs as fast as the
+# learner lets it while they are away (~110 env steps/s with an RDHNet cn3 gradient step of
+# ~0.2 s), and rediscovery after the cut took 11-26 s here.
+CUT=6000
+run cut "$CUT"
 S="$WORK/cut/logs/sim.log"
 check "the second run runs" wait_for 90 grep -q "running: 3 agents" "$S"
 sleep 3
@@ -60,12 +64,14 @@ sleep 5
 ip -n "${P}_br" link set v2 up
 check "the simulator noticed the cut-off agents" grep -q "agent_0 lost" "$S"
 check "they rejoin when the link returns" wait_for 60 at_least 2 "$S" "agent_0 joined"
-check "the run ends" wait_for 150 grep -q "done at 2000 env steps" "$S"
+check "the run ends" wait_for 300 grep -q "done at $CUT env steps" "$S"
 wait "$LEARNER"
-missed=$(sed -n 's/.*done at 2000 env steps; \([0-9]*\) missed actions.*/\1/p' "$S")
-echo "link cut 5 s: $missed agent actions replaced by a zero force (of 6000)"
+missed=$(sed -n "s/.*done at $CUT env steps; \([0-9]*\) missed actions.*/\1/p" "$S")
+echo "link cut 5 s: $missed agent actions replaced by a zero force (of $((3 * CUT)))"
 # How many steps the cut costs depends on how fast the simulator runs with no agent to wait for
 # (as fast as the learner lets it) until they rejoin: 1842 on a quiet machine, 4275 beside a
 # training run. What must hold: some steps, and the agents acting again for the rest of the run.
-check "the cut cost some steps and not the run (missed $missed)" test "${missed:-0}" -gt 0 -a "${missed:-0}" -lt 5700
-check "the learner received all 2000 steps" grep -q "\[learner\] done at 2000 env steps: 2000 transitions" "$WORK/cut/logs/learner.log"
+check "the cut cost some steps and not the run (missed $missed)" \
+  test "${missed:-0}" -gt 0 -a "${missed:-0}" -lt $((3 * CUT * 95 / 100))
+check "the learner received all $CUT steps" \
+  grep -q "\[learner\] done at $CUT env steps: $CUT transitions" "$WORK/cut/logs/learner.log"
