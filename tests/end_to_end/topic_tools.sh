@@ -48,9 +48,11 @@ check "an RDHNet observation carries no absolute position" grep -qx "own_positio
 cat "$WORK/hz.out"
 rate=$(sed -n 's/^average rate: //p' "$WORK/hz.out" | tail -1)
 check "hz measures the 50 Hz publisher within 10% (got $rate)" awk -v r="$rate" 'BEGIN { exit !(r > 45 && r < 55) }'
-# From the writer's timestamps: samples taken in one batch keep their 20 ms spacing.
+# From the writer's timestamps: samples taken in one batch keep their spacing (reception times
+# would give ~0). A late write followed by an on-time one is ~10 ms apart under load (seen on a
+# fresh clone: 9.9 ms), so the bound is a quarter of the 20 ms period.
 mn=$(sed -n 's/^\tmin: \([0-9.]*\)s.*/\1/p' "$WORK/hz.out" | sort -n | head -1)
-check "hz: no interval under 10 ms at 50 Hz (smallest $mn s)" awk -v m="$mn" 'BEGIN { exit !(m > 0.010) }'
+check "hz: no interval under 5 ms at 50 Hz (smallest $mn s)" awk -v m="$mn" 'BEGIN { exit !(m > 0.005) }'
 check "hz: no stale rate once the publisher stopped" test "$(tail -1 "$WORK/hz.out")" = "no new messages"
 "$TOPIC" hz "rt/$NS/world/state" --duration 3 > "$WORK/hz2.out"
 check "hz measures the world state" grep -q "average rate" "$WORK/hz2.out"
