@@ -229,8 +229,9 @@ Encoding RdhNetImpl::EncodeWith(const ObsBatch& obs, const torch::Tensor& refs, 
     fold_matrix = (torch::softmax(merge_weight_, 0).unsqueeze(-1) * w_obs.t().unsqueeze(0))
                       .reshape({config_.heads * config_.embed, config_.head_hidden});
   }
-  torch::Tensor heads_sum;  // unfolded; folded: head1's observation part without its bias  // [B,
-                            // K, heads * embed]: pair embeddings summed over entities
+  // Summed over every class: the pair embeddings [B, K, heads * embed], or folded, head1's
+  // observation part without its bias [B, K, head_hidden].
+  torch::Tensor heads_sum;
   for (size_t c = 0; c < class_ranges_.size(); ++c) {
     const auto [begin, end] = class_ranges_[c];
     if (begin < 0) continue;
