@@ -81,44 +81,39 @@ torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
     });
     q_blocks.push_back(q_all);
   }
-  const bool parallel = !fused && target_utility_->random_generator() == nullptr;
-  if (parallel) {
+  // The LibTorch path, block c: encode, then CEM with `draws` (null: Maximize draws its own).
+  std::vector<int64_t> block_starts;
+  for (int64_t r0 = 0; !fused && r0 < rows; r0 += kTargetBlockRows) block_starts.push_back(r0);
+  if (!fused) q_blocks.resize(block_starts.size());
+  auto run = [&](size_t c, const std::vector<torch::Tensor>* draws) {
+    const policy::ObsBatch block =
+        next.Rows(block_starts[c], std::min(kTargetBlockRows, rows - block_starts[c]));
+    const policy::Encoding enc = target_utility_->Encode(block);
+    q_blocks[c] =
+        cem_.Maximize([&](const torch::Tensor& x) { return target_utility_->Evaluate(enc, x); },
+                      block.size(), Frame(block), nullptr, enc.hidden.scalar_type(), draws)
+            .q;
+  };
+  if (!fused && !block_starts.empty() && target_utility_->random_generator() == nullptr) {
     // No draws inside the network (the MLP, HPN): every block's CEM draws first, in the serial
     // order, then the blocks on the intra-op threads, each block's operations on one thread, so
     // a block's result does not depend on the thread count (with one, this is the serial loop).
-    std::vector<int64_t> starts;
-    std::vector<std::vector<torch::Tensor>> draws;
     const auto params = target_utility_->parameters();
     const torch::Dtype dtype = params.empty() ? torch::kFloat32 : params[0].scalar_type();
-    for (int64_t r0 = 0; r0 < rows; r0 += kTargetBlockRows) {
-      starts.push_back(r0);
+    std::vector<std::vector<torch::Tensor>> draws;
+    for (int64_t r0 : block_starts) {
       draws.push_back(cem_.Draw(std::min(kTargetBlockRows, rows - r0), dtype));
     }
-    q_blocks.resize(starts.size());
-    auto run = [&](int64_t c) {
-      const policy::ObsBatch block =
-          next.Rows(starts[c], std::min(kTargetBlockRows, rows - starts[c]));
-      const policy::Encoding enc = target_utility_->Encode(block);
-      q_blocks[c] =
-          cem_.Maximize([&](const torch::Tensor& x) { return target_utility_->Evaluate(enc, x); },
-                        block.size(), Frame(block), nullptr, enc.hidden.scalar_type(), &draws[c])
-              .q;
-    };
     // The first block alone: it refreshes the weight caches inference keeps (HPN's
     // hypernetworks), which the other blocks then only read.
-    run(0);
-    at::parallel_for(1, static_cast<int64_t>(starts.size()), 1, [&](int64_t c0, int64_t c1) {
+    run(0, &draws[0]);
+    at::parallel_for(1, static_cast<int64_t>(block_starts.size()), 1, [&](int64_t c0, int64_t c1) {
       torch::NoGradGuard no_grad_here;  // grad mode is per thread
-      for (int64_t c = c0; c < c1; ++c) run(c);
+      for (int64_t c = c0; c < c1; ++c) run(c, &draws[c]);
     });
-  }
-  for (int64_t r0 = 0; !fused && !parallel && r0 < rows; r0 += kTargetBlockRows) {
-    const policy::ObsBatch block = next.Rows(r0, std::min(kTargetBlockRows, rows - r0));
-    const policy::Encoding enc = target_utility_->Encode(block);
-    q_blocks.push_back(
-        cem_.Maximize([&](const torch::Tensor& c) { return target_utility_->Evaluate(enc, c); },
-                      block.size(), Frame(block), nullptr, enc.hidden.scalar_type())
-            .q);
+  } else if (!fused) {
+    // RDHNet's references are drawn in Encode: the blocks in order.
+    for (size_t c = 0; c < block_starts.size(); ++c) run(c, nullptr);
   }
   const torch::Tensor q_next = torch::cat(q_blocks).view({b * t, n});
   const torch::Tensor s_next = batch.state.narrow(1, 1, t).reshape({b * t, -1});
