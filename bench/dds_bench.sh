@@ -3,11 +3,11 @@
 # RDHNet, no learner) next to the same policy and world in one process, for cn3 and cn7, with the
 # agents on the fused greedy path (the default) and through LibTorch (--libtorch-greedy), and the
 # DDS round trip floor from ddsperf; all in one run on this machine.
-#   bench/dds_bench.sh [EPISODES=40]
+#   bench/dds_bench.sh [EPISODES=400]  (25 steps each: long enough that start-up does not count)
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/launch_scripts/dds_env.sh" "$@"; set -- "${ARGS[@]}"
-episodes="${1:-40}"
+episodes="${1:-400}"
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-77}"
 work="$(mktemp -d)"
 trap 'pkill -INT -f "runtime.namespace=bench_$$" 2>/dev/null; rm -rf "$work"' EXIT

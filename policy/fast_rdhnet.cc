@@ -1,9 +1,12 @@
 #include "policy/fast_rdhnet.h"
 
+#include <ATen/CPUGeneratorImpl.h>
+#include <ATen/core/DistributionsHelper.h>
 #include <torch/torch.h>
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <numeric>
 
 #include "policy/check.h"
@@ -45,8 +48,11 @@ struct FastRdhNet::Row {
   std::vector<float> ref_cos, ref_sin, weight;  // [k]
 };
 
+// Working arrays, reused from row to row and call to call of one Finish or Q.
 struct FastRdhNet::Scratch {
   std::vector<float> outer, h, embed, merged;
+  std::vector<float> vel, cos_t, sin_t, cos_a, sin_a, rbf, f;  // EncodeRow, per entity
+  std::vector<float> norm, ux, uy, sn, cs;                     // Score, per candidate
 };
 
 bool FastRdhNet::Supports(UtilityNet& net, const CemConfig& cem) {
@@ -169,13 +175,18 @@ std::vector<std::vector<int>> FastRdhNet::References(const Inputs& in) {
       }
       return refs;
     case ReferenceMode::kRandom: {
-      // The very draw RdhNetImpl::References makes, from the same generator.
-      const torch::Tensor r =
-          torch::rand({b, e}, net_.generator(), torch::TensorOptions().dtype(torch::kFloat32));
-      const float* u = r.data_ptr<float>();
+      // The very draw RdhNetImpl::References makes with torch::rand({b, e}, generator), taken
+      // straight from the generator: LibTorch's CPU uniform kernel is this distribution applied
+      // element by element in order under the generator's lock (ATen/native/cpu/
+      // DistributionTemplates.h), and going through the operator costs more than the rest of a
+      // reference draw. FastRdhNetTest compares the two paths' generators after every call.
+      std::vector<float> v(e);
+      auto* gen = at::check_generator<at::CPUGeneratorImpl>(net_.generator());
+      std::lock_guard<std::mutex> lock(gen->mutex_);
+      at::uniform_real_distribution<float> uniform(0.0f, 1.0f);
       for (int row = 0; row < b; ++row) {
-        std::vector<float> v(u + row * e, u + (row + 1) * e);
         for (int j = 0; j < e; ++j) {
+          v[j] = static_cast<float>(uniform(gen));
           if (in.mask && in.mask[row * e + j] <= 0) v[j] = -1.0f;
         }
         std::iota(order.begin(), order.end(), 0);
@@ -228,7 +239,8 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
 
   // Per entity: its velocity (relative to the agent for static classes in kRelative mode), the
   // directions of its position and velocity, and the RBFs of its distance.
-  std::vector<float> vel(obs_vel, obs_vel + 2 * e);
+  std::vector<float>& vel = scratch.vel;
+  vel.assign(obs_vel, obs_vel + 2 * e);
   if (in.own) {
     for (int k : c.static_classes) {
       for (int j = 0; j < e; ++j) {
@@ -238,7 +250,10 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
       }
     }
   }
-  std::vector<float> cos_t(e), sin_t(e), cos_a(e), sin_a(e), rbf(static_cast<size_t>(e) * r_count);
+  for (auto* v : {&scratch.cos_t, &scratch.sin_t, &scratch.cos_a, &scratch.sin_a}) v->resize(e);
+  scratch.rbf.resize(static_cast<size_t>(e) * r_count);
+  float *cos_t = scratch.cos_t.data(), *sin_t = scratch.sin_t.data();
+  float *cos_a = scratch.cos_a.data(), *sin_a = scratch.sin_a.data(), *rbf = scratch.rbf.data();
   for (int j = 0; j < e; ++j) {
     const float px = pos[2 * j], py = pos[2 * j + 1], vx = vel[2 * j], vy = vel[2 * j + 1];
     const float d = std::sqrt(px * px + py * py), vn = std::sqrt(vx * vx + vy * vy);
@@ -255,7 +270,8 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
   const int k = static_cast<int>(refs.size());
   const int n = static_cast<int>(classes_.size()) * outer_;
   scratch.outer.assign(static_cast<size_t>(k) * n, 0.0f);
-  std::vector<float> f(f_);
+  scratch.f.resize(f_);
+  float* f = scratch.f.data();
   scratch.h.resize(hyper_);
   row.k = k;
   row.ref_cos.resize(k);
@@ -282,7 +298,7 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
         const float rx = vel[2 * j] - vel[2 * ref], ry = vel[2 * j + 1] - vel[2 * ref + 1];
         f[r_count + 4] = c.authors_compat ? rx : rx * ck + ry * sk;
         f[r_count + 5] = c.authors_compat ? ry : ry * ck - rx * sk;
-        kernels::AddPairEmbedding(f.data(), f_, block.w_in_t.data(), block.b_in.data(), hyper_,
+        kernels::AddPairEmbedding(f, f_, block.w_in_t.data(), block.b_in.data(), hyper_,
                                   kLeakySlope, mask ? mask[j] : 1.0f, scratch.h.data(), outer);
       }
     }
@@ -315,10 +331,15 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
                              row.hidden.data());
 }
 
-void FastRdhNet::Score(const Row& row, const float* actions, int samples, float* q) const {
+void FastRdhNet::Score(const Row& row, const float* actions, int samples, float* q,
+                       Scratch& scratch) const {
   const float eps = static_cast<float>(config_.eps);
   const bool compat = config_.authors_compat;
-  std::vector<float> norm(samples), ux(samples), uy(samples), sn(samples), cs(samples);
+  for (auto* v : {&scratch.norm, &scratch.ux, &scratch.uy, &scratch.sn, &scratch.cs}) {
+    v->resize(samples);
+  }
+  float *norm = scratch.norm.data(), *ux = scratch.ux.data(), *uy = scratch.uy.data();
+  float *sn = scratch.sn.data(), *cs = scratch.cs.data();
   for (int s = 0; s < samples; ++s) {
     const float x = actions[2 * s], y = actions[2 * s + 1];
     norm[s] = std::sqrt(x * x + y * y);
@@ -338,7 +359,7 @@ void FastRdhNet::Score(const Row& row, const float* actions, int samples, float*
     }
     kernels::AddHeadScores(row.hidden.data() + static_cast<long>(kk) * padded_hidden_,
                            w_norm_.data(), w_sin_.data(), w_cos_.data(), w2_.data(), b2_, hidden_,
-                           norm.data(), sn.data(), cs.data(), samples, row.weight[kk], q);
+                           norm, sn, cs, samples, row.weight[kk], q);
   }
 }
 
@@ -356,7 +377,7 @@ torch::Tensor FastRdhNet::Q(const ObsBatch& obs, const torch::Tensor& actions) {
   for (int b = 0; b < in.b; ++b) {
     EncodeRow(in, b, refs[b], row, scratch);
     Score(row, FloatData(a, "actions") + b * samples * 2, samples,
-          q.data_ptr<float>() + b * samples);
+          q.data_ptr<float>() + b * samples, scratch);
   }
   return q;
 }
@@ -427,7 +448,7 @@ void FastRdhNet::Finish(const Call& call, int64_t begin, int64_t end, float* out
         act[2 * s] = x;
         act[2 * s + 1] = y;
       }
-      Score(row, act.data(), s_count, q.data());
+      Score(row, act.data(), s_count, q.data(), scratch);
       if (it + 1 == cc.iterations) {
         const int best = static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
         if (out_actions) {

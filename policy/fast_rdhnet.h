@@ -72,7 +72,7 @@ class FastRdhNet {
   Inputs Read(const ObsBatch& obs) const;
   void EncodeRow(const Inputs& in, int b, const std::vector<int>& refs, Row& row,
                  Scratch& scratch) const;
-  void Score(const Row& row, const float* actions, int samples, float* q) const;
+  void Score(const Row& row, const float* actions, int samples, float* q, Scratch& scratch) const;
   std::vector<std::vector<int>> References(const Inputs& in);
 
   RdhNetImpl& net_;

@@ -112,14 +112,17 @@ TEST(FastRdhNetTest, GreedyActionEqualsTheLibTorchCemForEveryVariant) {
       FastRdhNet fast(*net);
       net->generator().set_current_seed(seed);
       const CemResult want = reference.Greedy(*net, obs);
+      const torch::Tensor net_next = torch::rand({3}, net->generator());
       net->generator().set_current_seed(seed);
       const CemResult got = fast.Greedy(obs, fused);
       ExpectClose(got.actions, want.actions, 1e-5, what + " actions");
       ExpectClose(got.q, want.q, 3e-5, what + " q");
-      // Both consumed the same draws: the next CEM draw of either generator is the same.
+      // Both consumed the same draws: the next draw of either CEM generator, and of the
+      // network's (the references), is the same.
       EXPECT_TRUE(torch::equal(torch::randn({3}, reference.generator()),
                                torch::randn({3}, fused.generator())))
           << what;
+      EXPECT_TRUE(torch::equal(torch::rand({3}, net->generator()), net_next)) << what;
       compared += static_cast<int>(obs.size());
     }
   });

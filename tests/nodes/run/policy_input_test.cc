@@ -38,6 +38,12 @@ TEST(PolicyInputTest, BuilderRowsHoldTheAgentsObservations) {
     EXPECT_EQ(b.agent_id[row].item<int64_t>(), i);
   }
   EXPECT_THROW(builder.Set(10, env, 0), std::out_of_range);
+  // Fewer rows are the first rows, as views of the same storage.
+  const policy::ObsBatch first = builder.Batch(4);
+  EXPECT_EQ(first.entity_pos.size(0), 4);
+  EXPECT_TRUE(torch::equal(first.entity_pos, b.entity_pos.narrow(0, 0, 4)));
+  EXPECT_EQ(first.flat.data_ptr<float>(), b.flat.data_ptr<float>());
+  EXPECT_THROW(builder.Batch(11), std::exception);
 }
 
 }  // namespace
