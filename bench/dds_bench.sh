@@ -2,7 +2,8 @@
 # Closed-loop env steps per second over DDS (the simulator and one process per agent, greedy
 # RDHNet, no learner) next to the same policy and world in one process, for cn3 and cn7, with the
 # agents on the fused greedy path (the default) and through LibTorch (--libtorch-greedy), and the
-# DDS round trip floor from ddsperf; all in one run on this machine.
+# DDS round trip floor from ddsperf; all in one run on this machine. Run it on an otherwise idle
+# machine: the CPU cost per step is read from the machine's busy time.
 #   bench/dds_bench.sh [EPISODES=400]  (25 steps each: long enough that start-up does not count)
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -13,6 +14,15 @@ work="$(mktemp -d)"
 trap 'pkill -INT -f "runtime.namespace=bench_$$" 2>/dev/null; rm -rf "$work"' EXIT
 "$ROOT/launch_scripts/setup.sh" || exit 1
 echo "machine: $(nproc) vCPU, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+# sim_run EPISODES: the machine's busy clock ticks (all CPUs) while the simulator runs, its steps,
+# and its "env steps/s" line.
+busy_ticks() { awk '/^cpu / { print $2 + $3 + $4 + $7 + $8 + $9 }' /proc/stat; }
+sim_run() {
+  local before line
+  before=$(busy_ticks)
+  line=$("$BIN/sim_node" --config "$cfg" "${ns[@]}" --evaluate "$1" 2>/dev/null | grep "env steps/s")
+  echo "$(($(busy_ticks) - before)) ${line%% steps:*} $line"
+}
 for task in cn3 cn7; do
   ns=(--set "runtime.namespace=bench_$$")
   # A model file of the preset's network (its values do not change the cost of a step).
@@ -29,11 +39,19 @@ for task in cn3 cn7; do
         2> "$work/agent_${task}_$i.log" &
       pids+=($!)
     done
-    dds=$("$BIN/sim_node" --config "$cfg" "${ns[@]}" --evaluate "$episodes" 2>/dev/null | grep "env steps/s")
+    # Two simulator runs against the same agents, a tenth and the whole of the episodes: the
+    # difference of the machine's busy CPU time over the difference of their steps is what one
+    # env step costs every process together (inference, DDS, wake-ups), start-up excluded.
+    short=$(sim_run $((episodes / 10)))
+    dds=$(sim_run "$episodes")
     kill -INT "${pids[@]}"; wait "${pids[@]}" 2>/dev/null
     act=$(sed -n 's/.*, \([0-9.]*\) ms per action/\1/p' "$work"/agent_"$task"_*.log | sort -n | tail -1)
+    cpu=$(awk -v a="$short" -v b="$dds" -v hz="$(getconf CLK_TCK)" -v cores="$(nproc)" 'BEGIN {
+      split(a, x, " "); split(b, y, " "); ms = 1000 * (y[1] - x[1]) / hz / (y[2] - x[2]);
+      printf "%.3f ms of CPU per env step (all processes), a ceiling of %.0f env steps/s on %d cores", ms, 1000 * cores / ms, cores }')
     echo "$task $path in-process: $inproc"
-    echo "$task $path over DDS ($n agent processes): $dds; slowest agent's inference $act ms per action"
+    echo "$task $path over DDS ($n agent processes): ${dds#* * }; slowest agent's inference $act ms per action"
+    echo "$task $path over DDS: $cpu"
   done
 done
 echo "ddsperf round trip, 1 KiB at 100 Hz, reliable (the floor of one lockstep step):"
