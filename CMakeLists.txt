@@ -19,6 +19,9 @@ option(RDH_BUILD_BENCH "Build the benchmarks" ON)
 # Every dependency is found once, here. All come from Debian packages.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Torch REQUIRED)
+# LibTorch's at::parallel_for is a header template: the code that calls it (the learner's target
+# CEM blocks) must itself be compiled with OpenMP, or it runs every block on the calling thread.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CycloneDDS REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -66,19 +66,24 @@ void BM_GradientStepThreads(benchmark::State& state, const char* preset) {
 }
 
 // The TD targets alone (the target networks' CEM over the next observations), the part of a COMIX
-// step that runs no backward pass.
+// step that runs no backward pass; args: fused targets (0/1), threads.
 void BM_ComixTargets(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);
   s.config.learner.comix.fused_targets = state.range(0) != 0;
   auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
   auto& comix = dynamic_cast<learner::Comix&>(*algorithm);
   const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
+  torch::set_num_threads(static_cast<int>(state.range(1)));
   for (auto _ : state) benchmark::DoNotOptimize(comix.Targets(batch).data_ptr());
+  torch::set_num_threads(1);
 }
 
+// One acting step of every agent (Greedy + exploration noise); arg: 1 the fused greedy path
+// where the network has one, 0 LibTorch.
 void BM_ActingStep(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);
   auto policy = nodes::MakePolicyFactory(s.config, s.layout)();
+  policy->set_fused(state.range(0) != 0);
   nodes::ObsBatchBuilder builder(s.layout, s.env->num_agents());
   policy::Cem cem(s.config.policy.cem, 1);
   torch::NoGradGuard no_grad;
@@ -126,15 +131,33 @@ BENCHMARK_CAPTURE(BM_GradientStepThreads, comix_cn3, "cn3_comix")
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ComixTargets, rdhnet_cn3_ref3, "cn3")
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ComixTargets, comix_cn3, "cn3_comix")->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_pp3_ref1, "pp3")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ActingStep, comix_cn3, "cn3_comix")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ActingStep, comix_pp3, "pp3_comix")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ActingStep, hpn_cn3, "cn3_hpn")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ActingStep, actor_cn3, "cn3_facmac")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ComixTargets, comix_cn3, "cn3_comix")
+    ->ArgsProduct({{0}, {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_cn3_ref3, "cn3")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_pp3_ref1, "pp3")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, comix_cn3, "cn3_comix")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, comix_pp3, "pp3_comix")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, hpn_cn3, "cn3_hpn")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ActingStep, actor_cn3, "cn3_facmac")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

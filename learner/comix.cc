@@ -44,6 +44,29 @@ torch::Tensor Comix::Frame(const policy::ObsBatch& obs) const {
   return config_.nearest_frame ? policy::NearestEntityFrame(obs) : torch::Tensor();
 }
 
+torch::Tensor Comix::FusedTargetQ(policy::FastRdhNet& fast, const policy::ObsBatch& next) {
+  if (!fast.Current()) fast.Pack();  // after every soft update
+  // Every block's draws first, in the LibTorch path's order; then the blocks on the intra-op
+  // threads (learner.threads), the fused computation touching no LibTorch state.
+  const int64_t rows = next.size();
+  std::vector<std::unique_ptr<policy::FastRdhNet::Call>> calls;
+  std::vector<int64_t> starts;
+  for (int64_t r0 = 0; r0 < rows; r0 += kTargetBlockRows) {
+    const policy::ObsBatch block = next.Rows(r0, std::min(kTargetBlockRows, rows - r0));
+    calls.push_back(fast.Begin(block, cem_, Frame(block)));
+    starts.push_back(r0);
+  }
+  torch::Tensor q_all = torch::empty({rows}, torch::kFloat32);
+  float* q = q_all.data_ptr<float>();
+  at::parallel_for(0, static_cast<int64_t>(calls.size()), 1, [&](int64_t c0, int64_t c1) {
+    for (int64_t c = c0; c < c1; ++c) {
+      const int64_t n_rows = std::min(kTargetBlockRows, rows - starts[c]);
+      fast.Finish(*calls[c], 0, n_rows, nullptr, q + starts[c]);
+    }
+  });
+  return q_all;
+}
+
 torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
   torch::NoGradGuard no_grad;
   const int64_t b = batch.size(), t = batch.reward.size(1), n = num_agents_;
@@ -53,33 +76,17 @@ torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
   const policy::ObsBatch next = batch.Observations(1, t);  // rows (b, t, agent)
   const int64_t rows = next.size();
   std::vector<torch::Tensor> q_blocks;
+  // The MLP utility keeps LibTorch here: its fused path (policy/fast_mlp.h) was not measurably
+  // faster on the target batch with two threads (one large product per layer is what OpenBLAS
+  // does well) and it would move COMIX's recorded training runs at float rounding.
   const bool fused = config_.fused_targets && next.entity_pos.scalar_type() == torch::kFloat32 &&
                      policy::FastRdhNet::Supports(*target_utility_, config_.cem);
-  if (fused && !fast_target_) {
-    fast_target_ =
-        std::make_unique<policy::FastRdhNet>(static_cast<policy::RdhNetImpl&>(*target_utility_));
-  } else if (fused && !fast_target_->Current()) {
-    fast_target_->Pack();  // after every soft update
-  }
   if (fused) {
-    // Every block's draws first, in the LibTorch path's order; then the blocks on the intra-op
-    // threads (learner.threads), the fused computation touching no LibTorch state.
-    std::vector<std::unique_ptr<policy::FastRdhNet::Call>> calls;
-    std::vector<int64_t> starts;
-    for (int64_t r0 = 0; r0 < rows; r0 += kTargetBlockRows) {
-      const policy::ObsBatch block = next.Rows(r0, std::min(kTargetBlockRows, rows - r0));
-      calls.push_back(fast_target_->Begin(block, cem_, Frame(block)));
-      starts.push_back(r0);
+    if (!fast_target_) {
+      fast_target_ =
+          std::make_unique<policy::FastRdhNet>(static_cast<policy::RdhNetImpl&>(*target_utility_));
     }
-    torch::Tensor q_all = torch::empty({rows}, torch::kFloat32);
-    float* q = q_all.data_ptr<float>();
-    at::parallel_for(0, static_cast<int64_t>(calls.size()), 1, [&](int64_t c0, int64_t c1) {
-      for (int64_t c = c0; c < c1; ++c) {
-        const int64_t n_rows = std::min(kTargetBlockRows, rows - starts[c]);
-        fast_target_->Finish(*calls[c], 0, n_rows, nullptr, q + starts[c]);
-      }
-    });
-    q_blocks.push_back(q_all);
+    q_blocks.push_back(FusedTargetQ(*fast_target_, next));
   }
   // The LibTorch path, block c: encode, then CEM with `draws` (null: Maximize draws its own).
   std::vector<int64_t> block_starts;

@@ -62,6 +62,8 @@ class Comix : public Algorithm {
  private:
   static constexpr int64_t kTargetBlockRows = 256;  // rows per CEM block of the targets
   torch::Tensor Frame(const policy::ObsBatch& obs) const;
+  // Q of the target CEM's best action for every row of `next`, on the fused path `fast`.
+  torch::Tensor FusedTargetQ(policy::FastRdhNet& fast, const policy::ObsBatch& next);
   ComixConfig config_;
   int num_agents_;
   std::shared_ptr<policy::UtilityNet> utility_, target_utility_;

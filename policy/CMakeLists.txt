@@ -3,7 +3,9 @@ add_library(rdh_policy STATIC
   agent_policy.cc
   allocator.cc
   cem.cc
+  fast_cem.cc
   fast_kernels.cc
+  fast_mlp.cc
   fast_rdhnet.cc
   hpn.cc
   hypernet.cc
@@ -13,7 +15,7 @@ add_library(rdh_policy STATIC
   weights.cc
 )
 target_include_directories(rdh_policy PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rdh_policy PUBLIC ${TORCH_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(rdh_policy PUBLIC ${TORCH_LIBRARIES} Eigen3::Eigen OpenMP::OpenMP_CXX)
 # <torch/torch.h> costs ~20 s per file to parse: parse it once for the whole library.
 target_precompile_headers(rdh_policy PRIVATE <torch/torch.h>)
 # The fused path's loops include no LibTorch header (and are built once per x86-64 ISA level);

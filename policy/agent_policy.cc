@@ -15,24 +15,30 @@ AgentPolicy::AgentPolicy(Actor actor) : actor_(std::move(actor)) {
 
 bool AgentPolicy::fused(const Cem& cem) {
   if (!fused_allowed_ || !utility_ || cem.config().action_dim != 2) return false;
-  if (fast_ && fast_->Current()) return true;  // the common case: a few version counters read
-  if (!FastRdhNet::Supports(*utility_, cem.config())) {
-    fast_.reset();
-    return false;
-  }
-  if (fast_) {
+  // The common case: a few version counters read.
+  if ((fast_ && fast_->Current()) || (fast_mlp_ && fast_mlp_->Current())) return true;
+  if (FastRdhNet::Supports(*utility_, cem.config())) {
+    if (!fast_) fast_ = std::make_unique<FastRdhNet>(static_cast<RdhNetImpl&>(*utility_));
     fast_->Pack();
-  } else {
-    fast_ = std::make_unique<FastRdhNet>(static_cast<RdhNetImpl&>(*utility_));
+    return true;
   }
-  return true;
+  if (FastMlp::Supports(*utility_, cem.config())) {
+    if (!fast_mlp_) fast_mlp_ = std::make_unique<FastMlp>(static_cast<MlpUtilityImpl&>(*utility_));
+    fast_mlp_->Pack();
+    return true;
+  }
+  fast_.reset();
+  fast_mlp_.reset();
+  return false;
 }
 
 torch::Tensor AgentPolicy::Greedy(const ObsBatch& obs, Cem& cem) {
   torch::NoGradGuard no_grad;
-  if (utility_ && obs.entity_pos.scalar_type() == torch::kFloat32 && fused(cem)) {
+  const torch::Tensor& input = obs.entity_pos.defined() ? obs.entity_pos : obs.flat;
+  if (utility_ && input.scalar_type() == torch::kFloat32 && fused(cem)) {
     const torch::Tensor frame = nearest_frame_ ? NearestEntityFrame(obs) : torch::Tensor();
-    return fast_->Greedy(obs, cem, frame).actions;
+    return fast_ ? fast_->Greedy(obs, cem, frame).actions
+                 : fast_mlp_->Greedy(obs, cem, frame).actions;
   }
   return GreedyLibTorch(obs, cem);
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "policy/cem.h"
+#include "policy/fast_mlp.h"
 #include "policy/fast_rdhnet.h"
 #include "policy/mlp.h"
 #include "policy/utility.h"
@@ -19,8 +20,9 @@ class AgentPolicy {
   explicit AgentPolicy(Actor actor);
 
   // Greedy actions [B, action_dim] for B observations, without gradients. `cem` maximises a
-  // utility (an actor ignores it). An RDHNet of float weights takes the fused path
-  // (policy/fast_rdhnet.h, repacked whenever the weights change), unless it is switched off.
+  // utility (an actor ignores it). An RDHNet or MLP utility of float weights takes the fused
+  // path (policy/fast_rdhnet.h, policy/fast_mlp.h, repacked whenever the weights change), unless
+  // it is switched off.
   torch::Tensor Greedy(const ObsBatch& obs, Cem& cem);
   // The same through LibTorch's Encode/Evaluate always: the reference the fused path is tested
   // against, and what the in-process trainer's exploring episodes act with.
@@ -41,7 +43,8 @@ class AgentPolicy {
   Actor actor_{nullptr};
   bool nearest_frame_ = false;
   bool fused_allowed_ = true;
-  std::unique_ptr<FastRdhNet> fast_;  // packed on first use
+  std::unique_ptr<FastRdhNet> fast_;   // packed on first use (RDHNet)
+  std::unique_ptr<FastMlp> fast_mlp_;  // packed on first use (the MLP utility)
 };
 
 // Each call returns a freshly initialised policy (weights from torch's global generator).

@@ -65,15 +65,7 @@ bool FastRdhNet::Supports(UtilityNet& net, const CemConfig& cem) {
 
 FastRdhNet::FastRdhNet(RdhNetImpl& net) : net_(net), config_(net.config()) { Pack(); }
 
-bool FastRdhNet::Current() const {
-  for (size_t i = 0; i < params_.size(); ++i) {
-    if (params_[i]._version() != versions_[i] || params_[i].data_ptr() != storage_[i] ||
-        params_[i].scalar_type() != torch::kFloat32) {
-      return false;
-    }
-  }
-  return !params_.empty();
-}
+bool FastRdhNet::Current() const { return packed_from_.Current(); }
 
 void FastRdhNet::Pack() {
   torch::NoGradGuard no_grad;
@@ -83,14 +75,7 @@ void FastRdhNet::Pack() {
     if (t == nullptr) throw std::logic_error("FastRdhNet: RDHNet has no parameter " + name);
     return *t;
   };
-  params_.clear();
-  versions_.clear();
-  storage_.clear();
-  for (const auto& p : named) {
-    params_.push_back(p.value());
-    versions_.push_back(p.value()._version());
-    storage_.push_back(p.value().data_ptr());
-  }
+  packed_from_.Record(net_.parameters());
 
   const RdhNetConfig& c = config_;
   f_ = c.pair_features();
@@ -412,69 +397,16 @@ std::unique_ptr<FastRdhNet::Call> FastRdhNet::Begin(const ObsBatch& obs, Cem& ce
 
 void FastRdhNet::Finish(const Call& call, int64_t begin, int64_t end, float* out_actions,
                         float* out_q) const {
-  const CemConfig& cc = call.cem;
-  const int s_count = cc.samples, elites = cc.elites;
   const float* fr = call.frame.defined() ? call.frame.data_ptr<float>() : nullptr;
-  std::vector<float> pre(2 * s_count), act(2 * s_count), q(s_count);
-  std::vector<int> order(s_count);
   Row row;
   Scratch scratch;
+  CemRowScratch cem_scratch;
   for (int64_t b = begin; b < end; ++b) {
     EncodeRow(call.in, static_cast<int>(b), call.refs[b], row, scratch);
-    float mean[2] = {0.0f, 0.0f};
-    float sd[2] = {static_cast<float>(cc.init_std), static_cast<float>(cc.init_std)};
-    for (int it = 0; it < cc.iterations; ++it) {
-      const float* zb = call.z[it].data_ptr<float>() + b * s_count * 2;
-      for (int s = 0; s < s_count; ++s) {
-        float x = mean[0] + sd[0] * zb[2 * s];
-        float y = mean[1] + sd[1] * zb[2 * s + 1];
-        pre[2 * s] = x;
-        pre[2 * s + 1] = y;
-        if (cc.squash == CemSquash::kBox) {
-          x = std::tanh(x);
-          y = std::tanh(y);
-        } else {
-          const float len = std::sqrt(x * x + y * y);
-          const float scale = std::tanh(len) / std::max(len, 1e-12f);
-          x *= scale;
-          y *= scale;
-        }
-        if (fr) {
-          const float c = fr[2 * b], sn = fr[2 * b + 1];
-          const float rx = c * x - sn * y, ry = sn * x + c * y;
-          x = rx;
-          y = ry;
-        }
-        act[2 * s] = x;
-        act[2 * s + 1] = y;
-      }
-      Score(row, act.data(), s_count, q.data(), scratch);
-      if (it + 1 == cc.iterations) {
-        const int best = static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
-        if (out_actions) {
-          out_actions[2 * b] = act[2 * best];
-          out_actions[2 * b + 1] = act[2 * best + 1];
-        }
-        if (out_q) out_q[b] = q[best];
-        break;
-      }
-      // Refit the mean and unbiased std of the elites' pre-squash values.
-      std::iota(order.begin(), order.end(), 0);
-      std::partial_sort(order.begin(), order.begin() + elites, order.end(),
-                        [&](int x, int y) { return q[x] > q[y]; });
-      for (int d = 0; d < 2; ++d) {
-        float sum = 0;
-        for (int i = 0; i < elites; ++i) sum += pre[2 * order[i] + d];
-        const float m = sum / static_cast<float>(elites);
-        float ss = 0;
-        for (int i = 0; i < elites; ++i) {
-          const float dev = pre[2 * order[i] + d] - m;
-          ss += dev * dev;
-        }
-        mean[d] = m;
-        sd[d] = std::sqrt(ss / static_cast<float>(elites - 1));
-      }
-    }
+    CemRow(
+        call.cem, call.z, b, fr ? fr + 2 * b : nullptr, cem_scratch,
+        [&](const float* act, float* q) { Score(row, act, call.cem.samples, q, scratch); },
+        out_actions ? out_actions + 2 * b : nullptr, out_q ? out_q + b : nullptr);
   }
 }
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "policy/cem.h"
+#include "policy/fast_cem.h"
 #include "policy/rdhnet.h"
 
 namespace rdh::policy {
@@ -77,9 +78,7 @@ class FastRdhNet {
 
   RdhNetImpl& net_;
   RdhNetConfig config_;
-  std::vector<torch::Tensor> params_;  // the parameters packed, and their versions at packing
-  std::vector<int64_t> versions_;
-  std::vector<const void*> storage_;
+  PackedFrom packed_from_;
 
   struct ClassBlock {
     int begin = 0, end = 0;     // entities [begin, end)

@@ -39,6 +39,7 @@ class MlpUtilityImpl : public UtilityNet {
   Encoding Encode(const ObsBatch& obs) override;  // hidden [B, 1, hidden0] (pre-activation)
   torch::Tensor Evaluate(const Encoding& enc, const torch::Tensor& actions) override;
   std::string Architecture() const override;
+  const MlpUtilityConfig& config() const { return config_; }
 
  private:
   torch::Tensor Input(const ObsBatch& obs) const;  // [B, D (+ n)]

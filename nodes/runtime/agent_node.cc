@@ -184,7 +184,7 @@ void AgentNode::Run() {
   NodeLog(Topics::Agent(options_.agent), "%s on %s; %s; greedy actions %s", architecture_.c_str(),
           topics_.Observation(options_.agent).c_str(),
           version_ ? "model file loaded" : "waiting for weights",
-          net_->fused(cem_) ? "fused (policy/fast_rdhnet.h)" : "through LibTorch");
+          net_->fused(cem_) ? "fused (policy/fast_rdhnet.h, fast_mlp.h)" : "through LibTorch");
   double last_log = MonotonicSeconds();
   while (!StopRequested()) {
     waitset_.Wait(std::chrono::milliseconds(100));

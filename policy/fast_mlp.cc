@@ -1,0 +1,203 @@
+#include "policy/fast_mlp.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <string>
+
+#include "policy/check.h"
+#include "policy/fast_kernels.h"
+
+namespace rdh::policy {
+namespace {
+
+std::vector<float> Floats(const torch::Tensor& t) {
+  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+
+// `rows` x `cols` of t, zero padded to `padded_rows` x `padded_cols`, row-major.
+std::vector<float> Padded(const torch::Tensor& t, int padded_rows, int padded_cols) {
+  const std::vector<float> v = Floats(t);
+  const int rows = static_cast<int>(t.size(0)), cols = static_cast<int>(t.size(1));
+  std::vector<float> out(static_cast<size_t>(padded_rows) * padded_cols, 0.0f);
+  for (int r = 0; r < rows; ++r) {
+    std::copy(v.begin() + static_cast<long>(r) * cols, v.begin() + static_cast<long>(r + 1) * cols,
+              out.begin() + static_cast<long>(r) * padded_cols);
+  }
+  return out;
+}
+
+std::vector<float> PaddedVector(const torch::Tensor& t, int padded) {
+  std::vector<float> v = Floats(t);
+  v.resize(padded, 0.0f);
+  return v;
+}
+
+}  // namespace
+
+struct FastMlp::Scratch {
+  std::vector<float> a, b;  // one layer's input and output for every candidate [S, width]
+  std::vector<float> hidden;
+};
+
+bool FastMlp::Supports(UtilityNet& net, const CemConfig& cem) {
+  auto* mlp = dynamic_cast<MlpUtilityImpl*>(&net);
+  if (cem.action_dim != 2 || mlp == nullptr || mlp->config().action_dim != 2) return false;
+  for (const torch::Tensor& p : net.parameters()) {
+    if (p.scalar_type() != torch::kFloat32 || !p.device().is_cpu()) return false;
+  }
+  return true;
+}
+
+FastMlp::FastMlp(MlpUtilityImpl& net) : net_(net), config_(net.config()) { Pack(); }
+
+void FastMlp::Pack() {
+  torch::NoGradGuard no_grad;
+  const auto named = net_.named_parameters(/*recurse=*/true);
+  auto param = [&](const std::string& name) {
+    const torch::Tensor* t = named.find(name);
+    if (t == nullptr) throw std::logic_error("FastMlp: the MLP utility has no parameter " + name);
+    return t->detach();
+  };
+  packed_from_.Record(net_.parameters());
+  obs_in_ = config_.obs_dim + config_.num_agents;
+  const torch::Tensor w = param("first.weight");  // [h0, obs_in_ + 2]
+  first_ = kernels::PaddedColumns(static_cast<int>(w.size(0)));
+  w_obs_ = Padded(w.narrow(1, 0, obs_in_), first_, obs_in_);
+  w_act0_ = PaddedVector(w.select(1, obs_in_), first_);
+  w_act1_ = PaddedVector(w.select(1, obs_in_ + 1), first_);
+  b0_ = PaddedVector(param("first.bias"), first_);
+  hidden_.clear();
+  const int layers = static_cast<int>(config_.hidden.size());  // rest: hidden[1:], then 1
+  int in = first_;
+  for (int i = 0; i + 1 < layers; ++i) {
+    const std::string name = "rest.layers." + std::to_string(i);
+    const torch::Tensor wi = param(name + ".weight");  // [out, in]
+    Layer l;
+    l.in = in;
+    l.out = kernels::PaddedColumns(static_cast<int>(wi.size(0)));
+    l.w_t = Padded(wi.t(), l.in, l.out);
+    l.b = PaddedVector(param(name + ".bias"), l.out);
+    in = l.out;
+    hidden_.push_back(std::move(l));
+  }
+  const std::string last = "rest.layers." + std::to_string(layers - 1);
+  w_out_ = PaddedVector(param(last + ".weight").reshape({-1}), in);
+  b_out_ = param(last + ".bias").item<float>();
+}
+
+void FastMlp::EncodeRow(const float* flat, int64_t id, float* hidden) const {
+  const int d = config_.obs_dim;
+  for (int j = 0; j < first_; ++j) {
+    const float* w = w_obs_.data() + static_cast<long>(j) * obs_in_;
+    float h = b0_[j];
+    for (int i = 0; i < d; ++i) h += w[i] * flat[i];
+    if (config_.num_agents > 0) h += w[d + id];
+    hidden[j] = h;
+  }
+}
+
+void FastMlp::Score(const float* hidden, const float* actions, int samples, float* q,
+                    Scratch& scratch) const {
+  scratch.a.resize(static_cast<size_t>(samples) * first_);
+  for (int s = 0; s < samples; ++s) {
+    const float x = actions[2 * s], y = actions[2 * s + 1];
+    float* h = scratch.a.data() + static_cast<long>(s) * first_;
+    for (int j = 0; j < first_; ++j) {
+      h[j] = std::max(hidden[j] + w_act0_[j] * x + w_act1_[j] * y, 0.0f);
+    }
+  }
+  for (const Layer& l : hidden_) {
+    scratch.b.resize(static_cast<size_t>(samples) * l.out);
+    for (int s = 0; s < samples; ++s) {
+      std::copy(l.b.begin(), l.b.end(), scratch.b.begin() + static_cast<long>(s) * l.out);
+    }
+    kernels::AccumulateProduct(scratch.a.data(), samples, l.in, l.w_t.data(), l.out,
+                               scratch.b.data());
+    for (float& v : scratch.b) v = std::max(v, 0.0f);
+    std::swap(scratch.a, scratch.b);
+  }
+  const int width = static_cast<int>(w_out_.size());
+  for (int s = 0; s < samples; ++s) {
+    const float* h = scratch.a.data() + static_cast<long>(s) * width;
+    float v = b_out_;
+    for (int j = 0; j < width; ++j) v += w_out_[j] * h[j];
+    q[s] = v;
+  }
+}
+
+torch::Tensor FastMlp::Q(const ObsBatch& obs, const torch::Tensor& actions) const {
+  const torch::Tensor flat = obs.flat.to(torch::kFloat32).contiguous();
+  const torch::Tensor ids = obs.agent_id.to(torch::kInt64).contiguous();
+  const torch::Tensor a = actions.to(torch::kFloat32).contiguous();
+  Require(a.dim() == 3 && a.size(0) == flat.size(0) && a.size(2) == 2,
+          "FastMlp::Q needs actions [B, S, 2]", a.sizes());
+  const int samples = static_cast<int>(a.size(1));
+  torch::Tensor q = torch::empty({a.size(0), a.size(1)}, torch::kFloat32);
+  std::vector<float> hidden(first_);
+  Scratch scratch;
+  for (int64_t b = 0; b < flat.size(0); ++b) {
+    EncodeRow(flat.data_ptr<float>() + b * config_.obs_dim,
+              config_.num_agents ? ids.data_ptr<int64_t>()[b] : 0, hidden.data());
+    Score(hidden.data(), a.data_ptr<float>() + b * samples * 2, samples,
+          q.data_ptr<float>() + b * samples, scratch);
+  }
+  return q;
+}
+
+CemResult FastMlp::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
+  const std::unique_ptr<Call> call = Begin(obs, cem, frame);
+  CemResult result{torch::empty({call->b, 2}, torch::kFloat32),
+                   torch::empty({call->b}, torch::kFloat32)};
+  Finish(*call, 0, call->b, result.actions.data_ptr<float>(), result.q.data_ptr<float>());
+  return result;
+}
+
+std::unique_ptr<FastMlp::Call> FastMlp::Begin(const ObsBatch& obs, Cem& cem,
+                                              const torch::Tensor& frame) {
+  torch::NoGradGuard no_grad;
+  Require(cem.config().action_dim == 2, "FastMlp::Greedy needs CemConfig.action_dim 2",
+          cem.config().action_dim);
+  Require(obs.flat.defined() && obs.flat.dim() == 2 && obs.flat.size(1) == config_.obs_dim,
+          "ObsBatch.flat must be [B, obs_dim]",
+          obs.flat.defined() ? obs.flat.sizes() : c10::IntArrayRef{});
+  auto call = std::make_unique<Call>();
+  call->b = obs.flat.size(0);
+  call->flat = obs.flat.to(torch::kFloat32).contiguous();
+  if (config_.num_agents > 0) {
+    Require(obs.agent_id.defined() && obs.agent_id.numel() == call->b,
+            "ObsBatch.agent_id must be [B] for an MLP utility with agent ids",
+            obs.agent_id.defined() ? obs.agent_id.numel() : 0);
+    call->ids = obs.agent_id.to(torch::kInt64).contiguous();
+    const int64_t* id = call->ids.data_ptr<int64_t>();
+    for (int64_t b = 0; b < call->b; ++b) {
+      Require(id[b] >= 0 && id[b] < config_.num_agents, "ObsBatch.agent_id out of range", id[b]);
+    }
+  }
+  call->cem = cem.config();
+  call->z = cem.Draw(call->b, torch::kFloat32);  // Cem::Maximize's draw per iteration
+  if (frame.defined()) call->frame = frame.to(torch::kFloat32).contiguous();
+  return call;
+}
+
+void FastMlp::Finish(const Call& call, int64_t begin, int64_t end, float* out_actions,
+                     float* out_q) const {
+  const float* fr = call.frame.defined() ? call.frame.data_ptr<float>() : nullptr;
+  const float* flat = call.flat.data_ptr<float>();
+  const int64_t* ids = call.ids.defined() ? call.ids.data_ptr<int64_t>() : nullptr;
+  std::vector<float> hidden(first_);
+  Scratch scratch;
+  CemRowScratch cem_scratch;
+  for (int64_t b = begin; b < end; ++b) {
+    EncodeRow(flat + b * config_.obs_dim, ids ? ids[b] : 0, hidden.data());
+    CemRow(
+        call.cem, call.z, b, fr ? fr + 2 * b : nullptr, cem_scratch,
+        [&](const float* act, float* q) {
+          Score(hidden.data(), act, call.cem.samples, q, scratch);
+        },
+        out_actions ? out_actions + 2 * b : nullptr, out_q ? out_q + b : nullptr);
+  }
+}
+
+}  // namespace rdh::policy
