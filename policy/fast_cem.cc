@@ -1,6 +1,24 @@
 #include "policy/fast_cem.h"
 
+#include <algorithm>
+
 namespace rdh::policy {
+
+std::vector<float> Floats(const torch::Tensor& t) {
+  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+
+std::vector<float> PaddedMatrix(const torch::Tensor& t, int64_t padded_rows, int64_t padded_cols) {
+  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+  const int64_t rows = c.size(0), cols = c.size(1);
+  std::vector<float> out(static_cast<size_t>(padded_rows * padded_cols), 0.0f);
+  const float* src = c.data_ptr<float>();
+  for (int64_t r = 0; r < std::min(rows, padded_rows); ++r) {
+    std::copy_n(src + r * cols, std::min(cols, padded_cols), out.data() + r * padded_cols);
+  }
+  return out;
+}
 
 void PackedFrom::Record(const std::vector<torch::Tensor>& params) {
   params_ = params;

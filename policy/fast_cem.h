@@ -1,6 +1,7 @@
 #pragma once
 // What the fused greedy paths (policy/fast_rdhnet.h, policy/fast_mlp.h) share: Cem::Maximize for
-// one observation row on float arrays, and the record of which weights a pack was made from.
+// one observation row on float arrays, packing helpers, and the record of which weights a pack
+// was made from.
 #include <torch/types.h>
 
 #include <algorithm>
@@ -24,6 +25,11 @@ class PackedFrom {
   std::vector<int64_t> versions_;
   std::vector<const void*> storage_;
 };
+
+// `t` as a contiguous float vector, and the [rows, cols] matrix `t` zero padded to
+// [padded_rows, padded_cols], row-major: how the fused paths pack weights.
+std::vector<float> Floats(const torch::Tensor& t);
+std::vector<float> PaddedMatrix(const torch::Tensor& t, int64_t padded_rows, int64_t padded_cols);
 
 // Working arrays of CemRow, reused from row to row.
 struct CemRowScratch {

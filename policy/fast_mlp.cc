@@ -11,23 +11,7 @@
 namespace rdh::policy {
 namespace {
 
-std::vector<float> Floats(const torch::Tensor& t) {
-  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
-  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
-}
-
-// `rows` x `cols` of t, zero padded to `padded_rows` x `padded_cols`, row-major.
-std::vector<float> Padded(const torch::Tensor& t, int padded_rows, int padded_cols) {
-  const std::vector<float> v = Floats(t);
-  const int rows = static_cast<int>(t.size(0)), cols = static_cast<int>(t.size(1));
-  std::vector<float> out(static_cast<size_t>(padded_rows) * padded_cols, 0.0f);
-  for (int r = 0; r < rows; ++r) {
-    std::copy(v.begin() + static_cast<long>(r) * cols, v.begin() + static_cast<long>(r + 1) * cols,
-              out.begin() + static_cast<long>(r) * padded_cols);
-  }
-  return out;
-}
-
+// The vector `t` zero padded to `padded` values.
 std::vector<float> PaddedVector(const torch::Tensor& t, int padded) {
   std::vector<float> v = Floats(t);
   v.resize(padded, 0.0f);
@@ -38,7 +22,6 @@ std::vector<float> PaddedVector(const torch::Tensor& t, int padded) {
 
 struct FastMlp::Scratch {
   std::vector<float> a, b;  // one layer's input and output for every candidate [S, width]
-  std::vector<float> hidden;
 };
 
 bool FastMlp::Supports(UtilityNet& net, const CemConfig& cem) {
@@ -64,7 +47,7 @@ void FastMlp::Pack() {
   obs_in_ = config_.obs_dim + config_.num_agents;
   const torch::Tensor w = param("first.weight");  // [h0, obs_in_ + 2]
   first_ = kernels::PaddedColumns(static_cast<int>(w.size(0)));
-  w_obs_ = Padded(w.narrow(1, 0, obs_in_), first_, obs_in_);
+  w_obs_ = PaddedMatrix(w.narrow(1, 0, obs_in_), first_, obs_in_);
   w_act0_ = PaddedVector(w.select(1, obs_in_), first_);
   w_act1_ = PaddedVector(w.select(1, obs_in_ + 1), first_);
   b0_ = PaddedVector(param("first.bias"), first_);
@@ -77,7 +60,7 @@ void FastMlp::Pack() {
     Layer l;
     l.in = in;
     l.out = kernels::PaddedColumns(static_cast<int>(wi.size(0)));
-    l.w_t = Padded(wi.t(), l.in, l.out);
+    l.w_t = PaddedMatrix(wi.t(), l.in, l.out);
     l.b = PaddedVector(param(name + ".bias"), l.out);
     in = l.out;
     hidden_.push_back(std::move(l));

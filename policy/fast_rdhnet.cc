@@ -18,22 +18,6 @@ namespace {
 
 constexpr float kLeakySlope = 0.01f;  // torch::nn::functional::leaky_relu's default
 
-// `t` as a contiguous float vector.
-std::vector<float> Floats(const torch::Tensor& t) {
-  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
-  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
-}
-
-// The [rows, cols] matrix `t` with its columns zero-padded to `padded`, row-major.
-std::vector<float> PaddedRows(const torch::Tensor& t, int padded) {
-  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
-  const int64_t rows = c.size(0), cols = c.size(1);
-  std::vector<float> out(static_cast<size_t>(rows * padded), 0.0f);
-  const float* src = c.data_ptr<float>();
-  for (int64_t r = 0; r < rows; ++r) std::copy_n(src + r * cols, cols, out.data() + r * padded);
-  return out;
-}
-
 const float* FloatData(const torch::Tensor& t, const char* what) {
   Require(t.scalar_type() == torch::kFloat32 && t.is_contiguous(),
           "the fused RDHNet path takes contiguous float32 tensors", what);
@@ -118,11 +102,11 @@ void FastRdhNet::Pack() {
   }
   const torch::Tensor stacked = torch::cat(blocks, 0);
   if (c.authors_compat) {
-    packed_ = PaddedRows(stacked, padded_width_);
+    packed_ = PaddedMatrix(stacked, stacked.size(0), padded_width_);
     merge_ = Floats(merge.reshape({-1}));
-    w_obs_t_ = PaddedRows(w_obs.t(), padded_hidden_);
+    w_obs_t_ = PaddedMatrix(w_obs.t(), w_obs.size(1), padded_hidden_);
   } else {
-    packed_ = PaddedRows(stacked, padded_hidden_);
+    packed_ = PaddedMatrix(stacked, stacked.size(0), padded_hidden_);
   }
   b1_.assign(padded_hidden_, 0.0f);
   const std::vector<float> b1 = Floats(param("head1.bias"));
