@@ -112,7 +112,8 @@ void FastMlp::Score(const float* hidden, const float* actions, int samples, floa
 
 torch::Tensor FastMlp::Q(const ObsBatch& obs, const torch::Tensor& actions) const {
   const torch::Tensor flat = obs.flat.to(torch::kFloat32).contiguous();
-  const torch::Tensor ids = obs.agent_id.to(torch::kInt64).contiguous();
+  const torch::Tensor ids =
+      config_.num_agents > 0 ? obs.agent_id.to(torch::kInt64).contiguous() : torch::Tensor();
   const torch::Tensor a = actions.to(torch::kFloat32).contiguous();
   Require(a.dim() == 3 && a.size(0) == flat.size(0) && a.size(2) == 2,
           "FastMlp::Q needs actions [B, S, 2]", a.sizes());
@@ -122,7 +123,7 @@ torch::Tensor FastMlp::Q(const ObsBatch& obs, const torch::Tensor& actions) cons
   Scratch scratch;
   for (int64_t b = 0; b < flat.size(0); ++b) {
     EncodeRow(flat.data_ptr<float>() + b * config_.obs_dim,
-              config_.num_agents ? ids.data_ptr<int64_t>()[b] : 0, hidden.data());
+              ids.defined() ? ids.data_ptr<int64_t>()[b] : 0, hidden.data());
     Score(hidden.data(), a.data_ptr<float>() + b * samples * 2, samples,
           q.data_ptr<float>() + b * samples, scratch);
   }

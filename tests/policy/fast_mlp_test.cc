@@ -63,14 +63,20 @@ void ForEveryCase(uint64_t first_seed, F f) {
 }
 
 TEST(FastMlpTest, QEqualsTheLibTorchUtility) {
-  ForEveryCase(
-      10, [](const std::string& what, const ObsBatch& obs, MlpUtility& net, uint64_t seed) {
-        FastMlp fast(*net);
-        torch::manual_seed(seed);
-        const torch::Tensor actions = torch::rand({obs.size(), 33, 2}) * 2 - 1;
-        torch::NoGradGuard no_grad;
-        ExpectClose(fast.Q(obs, actions), net->Evaluate(net->Encode(obs), actions), 1e-5, what);
-      });
+  ForEveryCase(10,
+               [](const std::string& what, const ObsBatch& obs, MlpUtility& net, uint64_t seed) {
+                 FastMlp fast(*net);
+                 torch::manual_seed(seed);
+                 const torch::Tensor actions = torch::rand({obs.size(), 33, 2}) * 2 - 1;
+                 torch::NoGradGuard no_grad;
+                 const torch::Tensor want = net->Evaluate(net->Encode(obs), actions);
+                 ExpectClose(fast.Q(obs, actions), want, 1e-5, what);
+                 if (net->config().num_agents == 0) {  // no agent ids needed then
+                   ObsBatch no_ids = obs;
+                   no_ids.agent_id = torch::Tensor();
+                   ExpectClose(fast.Q(no_ids, actions), want, 1e-5, what + " without ids");
+                 }
+               });
 }
 
 // Greedy on both paths for one squash and frame; counts the rows compared and the ties.
