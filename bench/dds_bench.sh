@@ -4,11 +4,15 @@
 # agents on the fused greedy path (the default) and through LibTorch (--libtorch-greedy), and the
 # DDS round trip floor from ddsperf; all in one run on this machine. Run it on an otherwise idle
 # machine: the CPU cost per step is read from the machine's busy time.
-#   bench/dds_bench.sh [EPISODES=400]  (25 steps each: long enough that start-up does not count)
+#   bench/dds_bench.sh [EPISODES=400]  (25 steps each, >= 20 episodes: long enough that start-up
+#                                      does not count)
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/launch_scripts/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 episodes="${1:-400}"
+# The CPU figure subtracts a run of a tenth of the episodes from the whole: it needs >= 20.
+[[ "$episodes" =~ ^[0-9]+$ ]] && ((episodes >= 20)) ||
+  { echo "dds_bench.sh: EPISODES must be an integer >= 20, got '$episodes'" >&2; exit 2; }
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-77}"
 work="$(mktemp -d)"
 trap 'pkill -INT -f "runtime.namespace=bench_$$" 2>/dev/null; rm -rf "$work"' EXIT

@@ -9,6 +9,12 @@ std::vector<float> Floats(const torch::Tensor& t) {
   return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
 }
 
+bool FloatCpuParameters(const std::vector<torch::Tensor>& params) {
+  return std::all_of(params.begin(), params.end(), [](const torch::Tensor& p) {
+    return p.scalar_type() == torch::kFloat32 && p.device().is_cpu();
+  });
+}
+
 std::vector<float> PaddedMatrix(const torch::Tensor& t, int64_t padded_rows, int64_t padded_cols) {
   const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
   const int64_t rows = c.size(0), cols = c.size(1);

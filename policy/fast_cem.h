@@ -31,6 +31,19 @@ class PackedFrom {
 std::vector<float> Floats(const torch::Tensor& t);
 std::vector<float> PaddedMatrix(const torch::Tensor& t, int64_t padded_rows, int64_t padded_cols);
 
+// Whether every one of `params` is float32 on the CPU: what the fused paths can read.
+bool FloatCpuParameters(const std::vector<torch::Tensor>& params);
+
+// Greedy of a fused path (FastRdhNet, FastMlp) through its Begin and Finish, every row here.
+template <class Fused>
+CemResult FusedGreedy(Fused& fused, const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
+  const auto call = fused.Begin(obs, cem, frame);
+  const int64_t rows = call->rows();
+  CemResult result{torch::empty({rows, 2}, torch::kFloat32), torch::empty({rows}, torch::kFloat32)};
+  fused.Finish(*call, 0, rows, result.actions.data_ptr<float>(), result.q.data_ptr<float>());
+  return result;
+}
+
 // Working arrays of CemRow, reused from row to row.
 struct CemRowScratch {
   std::vector<float> pre, act, q;

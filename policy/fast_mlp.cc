@@ -27,10 +27,7 @@ struct FastMlp::Scratch {
 bool FastMlp::Supports(UtilityNet& net, const CemConfig& cem) {
   auto* mlp = dynamic_cast<MlpUtilityImpl*>(&net);
   if (cem.action_dim != 2 || mlp == nullptr || mlp->config().action_dim != 2) return false;
-  for (const torch::Tensor& p : net.parameters()) {
-    if (p.scalar_type() != torch::kFloat32 || !p.device().is_cpu()) return false;
-  }
-  return true;
+  return FloatCpuParameters(net.parameters());
 }
 
 FastMlp::FastMlp(MlpUtilityImpl& net) : net_(net), config_(net.config()) { Pack(); }
@@ -131,11 +128,7 @@ torch::Tensor FastMlp::Q(const ObsBatch& obs, const torch::Tensor& actions) cons
 }
 
 CemResult FastMlp::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
-  const std::unique_ptr<Call> call = Begin(obs, cem, frame);
-  CemResult result{torch::empty({call->b, 2}, torch::kFloat32),
-                   torch::empty({call->b}, torch::kFloat32)};
-  Finish(*call, 0, call->b, result.actions.data_ptr<float>(), result.q.data_ptr<float>());
-  return result;
+  return FusedGreedy(*this, obs, cem, frame);
 }
 
 std::unique_ptr<FastMlp::Call> FastMlp::Begin(const ObsBatch& obs, Cem& cem,
@@ -147,20 +140,20 @@ std::unique_ptr<FastMlp::Call> FastMlp::Begin(const ObsBatch& obs, Cem& cem,
           "ObsBatch.flat must be [B, obs_dim]",
           obs.flat.defined() ? obs.flat.sizes() : c10::IntArrayRef{});
   auto call = std::make_unique<Call>();
-  call->b = obs.flat.size(0);
+  const int64_t rows = obs.flat.size(0);
   call->flat = obs.flat.to(torch::kFloat32).contiguous();
   if (config_.num_agents > 0) {
-    Require(obs.agent_id.defined() && obs.agent_id.numel() == call->b,
+    Require(obs.agent_id.defined() && obs.agent_id.numel() == rows,
             "ObsBatch.agent_id must be [B] for an MLP utility with agent ids",
             obs.agent_id.defined() ? obs.agent_id.numel() : 0);
     call->ids = obs.agent_id.to(torch::kInt64).contiguous();
     const int64_t* id = call->ids.data_ptr<int64_t>();
-    for (int64_t b = 0; b < call->b; ++b) {
+    for (int64_t b = 0; b < rows; ++b) {
       Require(id[b] >= 0 && id[b] < config_.num_agents, "ObsBatch.agent_id out of range", id[b]);
     }
   }
   call->cem = cem.config();
-  call->z = cem.Draw(call->b, torch::kFloat32);  // Cem::Maximize's draw per iteration
+  call->z = cem.Draw(rows, torch::kFloat32);  // Cem::Maximize's draw per iteration
   if (frame.defined()) call->frame = frame.to(torch::kFloat32).contiguous();
   return call;
 }

@@ -38,7 +38,7 @@ class FastMlp {
     torch::Tensor flat, ids, frame;  // [B, D] float, [B] int64, [B, 2] float or undefined
     std::vector<torch::Tensor> z;    // per CEM iteration [B, S, 2]
     CemConfig cem;
-    int64_t b = 0;
+    int64_t rows() const { return flat.size(0); }
   };
   std::unique_ptr<Call> Begin(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame = {});
   void Finish(const Call& call, int64_t begin, int64_t end, float* actions, float* q) const;

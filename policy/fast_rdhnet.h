@@ -59,6 +59,7 @@ class FastRdhNet {
     std::vector<torch::Tensor> z;        // per CEM iteration [B, S, 2]
     torch::Tensor frame;                 // [B, 2] contiguous, or undefined
     CemConfig cem;
+    int64_t rows() const { return in.b; }
   };
   // Greedy in two halves, for several batches on several threads: Begin makes every random
   // draw of one Greedy call (in Greedy's order); Finish computes rows [begin, end) of it into

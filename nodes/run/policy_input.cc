@@ -81,12 +81,12 @@ void ObsBatchBuilder::Set(int64_t row, const sim::Observation& obs, std::span<co
 }
 
 policy::ObsBatch ObsBatchBuilder::Batch(int64_t rows) const {
-  // All rows: the tensors themselves (an agent process asks for its one row every step, and six
-  // narrow() calls through LibTorch's dispatcher cost more than the rest of building it).
   if (rows < 0 || rows > capacity_) {
     throw std::out_of_range("ObsBatchBuilder.Batch(" + std::to_string(rows) + "): outside [0, " +
                             std::to_string(capacity_) + "]");
   }
+  // All rows: the tensors themselves (an agent process asks for its one row every step, and six
+  // narrow() calls through LibTorch's dispatcher cost more than the rest of building it).
   if (rows == capacity_) return full_;
   auto first = [rows](const torch::Tensor& t) { return t.narrow(0, 0, rows); };
   policy::ObsBatch b;
