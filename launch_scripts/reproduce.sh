@@ -8,8 +8,8 @@
 #                                 [--eval-episodes N] [--set key=value ...] [--list] [--no-report]
 # Defaults: cn3 and pp3, all seven algorithms (rdhnet comix covdn facmac maddpg iddpg hpn), seeds
 # 0 1 2, 10000 env steps per run, two runs at a time, results/reproduce. --paper trains 500000 env
-# steps per run (the authors' usual budget). rdhnet_zero and rdhnet_relative are RDHNet with the
-# given policy.static_velocity input. Resumable: a run that reached the budget is not redone, a
+# steps per run (the authors' usual budget). rdhnet_zero, rdhnet_relative and rdhnet_direction
+# are RDHNet with the given policy.static_velocity input. Resumable: a run that reached the budget is not redone, a
 # stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C stops every run with
 # a checkpoint. --list prints one self-contained command per run (to spread them over machines;
 # run them from the repository root, then rerun without --list, or rdh_report, on the collected
@@ -47,7 +47,7 @@ done
 
 preset() {  # task alg -> the preset file (rdhnet and its input variants: the task's own preset)
   case "$2" in
-    rdhnet|rdhnet_zero|rdhnet_relative) echo "$ROOT/config/$1.yaml" ;;
+    rdhnet|rdhnet_zero|rdhnet_relative|rdhnet_direction) echo "$ROOT/config/$1.yaml" ;;
     *) echo "$ROOT/config/$1_$2.yaml" ;;
   esac
 }
@@ -55,6 +55,7 @@ variant() {  # alg -> the --set that makes the variant (none for a preset of its
   case "$1" in
     rdhnet_zero) echo "policy.static_velocity=zero" ;;
     rdhnet_relative) echo "policy.static_velocity=relative" ;;
+    rdhnet_direction) echo "policy.static_velocity=direction" ;;
   esac
 }
 # Every preset must exist before anything starts.

@@ -41,10 +41,7 @@ struct FastRdhNet::Scratch {
 
 bool FastRdhNet::Supports(UtilityNet& net, const CemConfig& cem) {
   if (cem.action_dim != 2 || dynamic_cast<RdhNetImpl*>(&net) == nullptr) return false;
-  for (const torch::Tensor& p : net.parameters()) {
-    if (p.scalar_type() != torch::kFloat32 || !p.device().is_cpu()) return false;
-  }
-  return true;
+  return FloatCpuParameters(net.parameters());
 }
 
 FastRdhNet::FastRdhNet(RdhNetImpl& net) : net_(net), config_(net.config()) { Pack(); }
@@ -186,10 +183,10 @@ FastRdhNet::Inputs FastRdhNet::Read(const ObsBatch& obs) const {
     in.mask_t = obs.entity_mask.contiguous();
     in.mask = FloatData(in.mask_t, "ObsBatch.entity_mask");
   }
-  if (config_.static_velocity == StaticVelocity::kRelative) {
+  if (config_.static_velocity != StaticVelocity::kZero) {
     Require(obs.own_vel.defined() && obs.own_vel.dim() == 2 && obs.own_vel.size(0) == in.b &&
                 obs.own_vel.size(1) == 2,
-            "ObsBatch.own_vel must be [B, 2] for static_velocity relative",
+            "ObsBatch.own_vel must be [B, 2] for static_velocity relative or direction",
             obs.own_vel.defined() ? obs.own_vel.sizes() : torch::IntArrayRef{});
     in.own_t = obs.own_vel.contiguous();
     in.own = FloatData(in.own_t, "ObsBatch.own_vel");
@@ -206,16 +203,28 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
   const float* obs_vel = in.vel + static_cast<long>(b) * e * 2;
   const float* mask = in.mask ? in.mask + static_cast<long>(b) * e : nullptr;
 
-  // Per entity: its velocity (relative to the agent for static classes in kRelative mode), the
-  // directions of its position and velocity, and the RBFs of its distance.
+  // Per entity: its velocity (for static classes: relative to the agent, or only its direction,
+  // as RdhNetImpl::EntityVelocity), the directions of its position and velocity, and the RBFs of
+  // its distance.
   std::vector<float>& vel = scratch.vel;
   vel.assign(obs_vel, obs_vel + 2 * e);
   if (in.own) {
+    float ox = in.own[2 * b], oy = in.own[2 * b + 1];
+    if (c.static_velocity == StaticVelocity::kDirection) {
+      const float n = std::sqrt(ox * ox + oy * oy) + eps;
+      ox /= n;
+      oy /= n;
+    }
+    if (c.static_velocity_scale != 1.0) {
+      const auto scale = static_cast<float>(c.static_velocity_scale);
+      ox *= scale;
+      oy *= scale;
+    }
     for (int k : c.static_classes) {
       for (int j = 0; j < e; ++j) {
         if (c.entity_classes[j] != k) continue;
-        vel[2 * j] -= in.own[2 * b];
-        vel[2 * j + 1] -= in.own[2 * b + 1];
+        vel[2 * j] -= ox;
+        vel[2 * j + 1] -= oy;
       }
     }
   }
@@ -352,11 +361,7 @@ torch::Tensor FastRdhNet::Q(const ObsBatch& obs, const torch::Tensor& actions) {
 }
 
 CemResult FastRdhNet::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
-  const std::unique_ptr<Call> call = Begin(obs, cem, frame);
-  const int64_t b = call->in.b;
-  CemResult result{torch::empty({b, 2}, torch::kFloat32), torch::empty({b}, torch::kFloat32)};
-  Finish(*call, 0, b, result.actions.data_ptr<float>(), result.q.data_ptr<float>());
-  return result;
+  return FusedGreedy(*this, obs, cem, frame);
 }
 
 std::unique_ptr<FastRdhNet::Call> FastRdhNet::Begin(const ObsBatch& obs, Cem& cem,

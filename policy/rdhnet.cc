@@ -3,6 +3,7 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <torch/nn.h>
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -30,6 +31,8 @@ std::string_view StaticVelocityName(StaticVelocity v) {
       return "zero";
     case StaticVelocity::kRelative:
       return "relative";
+    case StaticVelocity::kDirection:
+      return "direction";
   }
   return "unknown";
 }
@@ -52,6 +55,11 @@ void RdhNetConfig::Validate() const {
     Require(c >= 0 && c < num_classes(),
             "RdhNetConfig.static_classes must name classes of entity_classes", c);
   }
+  Require(std::isfinite(static_velocity_scale) && static_velocity_scale > 0,
+          "RdhNetConfig.static_velocity_scale must be > 0", static_velocity_scale);
+  Require(static_velocity != StaticVelocity::kZero || static_velocity_scale == 1.0,
+          "RdhNetConfig.static_velocity_scale must be 1 with static_velocity zero",
+          static_velocity_scale);
   Require(rbf_count >= 1, "RdhNetConfig.rbf_count must be >= 1", rbf_count);
   Require(rbf_max >= 0, "RdhNetConfig.rbf_max must be >= 0", rbf_max);
   Require(rbf_gamma > 0, "RdhNetConfig.rbf_gamma must be > 0", rbf_gamma);
@@ -83,7 +91,7 @@ RdhNetImpl::RdhNetImpl(RdhNetConfig config)
   merge_weight_ = register_parameter("merge_weight", torch::ones({config_.heads, config_.embed}));
   head1_ = register_module("head1", torch::nn::Linear(config_.embed + 3, config_.head_hidden));
   head2_ = register_module("head2", torch::nn::Linear(config_.head_hidden, 1));
-  if (config_.static_velocity == StaticVelocity::kRelative) {
+  if (config_.static_velocity != StaticVelocity::kZero) {
     std::vector<float> is_static(config_.entity_classes.size(), 0.0f);
     for (size_t j = 0; j < is_static.size(); ++j) {
       for (int c : config_.static_classes) is_static[j] += config_.entity_classes[j] == c ? 1 : 0;
@@ -106,6 +114,7 @@ std::string RdhNetImpl::Architecture() const {
   // Zero, the original input, adds nothing: blobs written before the option existed still load.
   if (config_.static_velocity != StaticVelocity::kZero) {
     s << " static_vel=" << StaticVelocityName(config_.static_velocity);
+    if (config_.static_velocity_scale != 1.0) s << "*" << config_.static_velocity_scale;
   }
   s << (config_.authors_compat ? " compat" : "");
   return s.str();
@@ -137,11 +146,16 @@ torch::Tensor RdhNetImpl::EntityVelocity(const ObsBatch& obs) const {
   if (config_.static_velocity == StaticVelocity::kZero) return obs.entity_vel;
   Require(obs.own_vel.defined() && obs.own_vel.dim() == 2 &&
               obs.own_vel.size(0) == obs.entity_vel.size(0) && obs.own_vel.size(1) == 2,
-          "ObsBatch.own_vel must be [B, 2] for static_velocity relative",
+          "ObsBatch.own_vel must be [B, 2] for static_velocity relative or direction",
           obs.own_vel.defined() ? obs.own_vel.sizes() : torch::IntArrayRef{});
   // v_j - own_vel for the static entities: a landmark moves towards an agent flying away from it.
+  torch::Tensor own = obs.own_vel;  // [B, 2]
+  if (config_.static_velocity == StaticVelocity::kDirection) {
+    own = own / (own.norm(2, -1, /*keepdim=*/true) + config_.eps);
+  }
+  if (config_.static_velocity_scale != 1.0) own = own * config_.static_velocity_scale;
   const torch::Tensor mask = static_mask_.to(obs.entity_vel.dtype());  // [E, 1]
-  return obs.entity_vel - mask * obs.own_vel.unsqueeze(1);             // [B, E, 2]
+  return obs.entity_vel - mask * own.unsqueeze(1);                     // [B, E, 2]
 }
 
 RdhNetImpl::Geometry RdhNetImpl::Prepare(const ObsBatch& obs, const torch::Tensor& refs) const {

@@ -21,8 +21,9 @@ std::string_view ReferenceModeName(ReferenceMode m);
 
 // The velocity a static entity (landmark, obstacle) contributes to the pair features.
 enum class StaticVelocity {
-  kZero,      // its own velocity, 0: the agent's own motion never reaches the network
-  kRelative,  // its velocity relative to the agent, 0 - own_vel (the authors' `_build_input`)
+  kZero,       // its own velocity, 0: the agent's own motion never reaches the network
+  kRelative,   // its velocity relative to the agent, 0 - own_vel (the authors' `_build_input`)
+  kDirection,  // only the direction of that: -own_vel / |own_vel|, a unit vector (0 at rest)
 };
 std::string_view StaticVelocityName(StaticVelocity v);
 
@@ -40,6 +41,7 @@ struct RdhNetConfig {
   int num_references = 3;           // K for kNearest / kRandom (clamped to E)
   std::vector<int> static_classes;  // classes whose entities never move (landmarks, obstacles)
   StaticVelocity static_velocity = StaticVelocity::kZero;  // what those entities' velocity is
+  double static_velocity_scale = 1.0;  // multiplies it (kRelative, kDirection; 1 with kZero)
   bool authors_compat = false;  // the authors' two quirks: raw (unrotated) relative velocity,
                                 // and a ReLU over the head's whole input (clips sin/cos at 0)
   // Large batches with gradients (the learner's online pass): the head merger and head1's

@@ -126,9 +126,16 @@ std::string AlgorithmLabel(const RunConfig& c) {
   const NetworkKind net = c.policy.network;
   if (a == "comix" && net == NetworkKind::kRdhNet) {
     // The input other than the default is a row of its own (reproduce.sh rdhnet_<input>).
-    if (c.policy.static_velocity == PolicySection{}.static_velocity) return "RDHNet";
-    return "RDHNet (" + std::string(policy::StaticVelocityName(c.policy.static_velocity)) +
-           " vel.)";
+    const PolicySection defaults;
+    if (c.policy.static_velocity == defaults.static_velocity &&
+        c.policy.static_velocity_scale == defaults.static_velocity_scale) {
+      return "RDHNet";
+    }
+    std::ostringstream label;
+    label << "RDHNet (" << policy::StaticVelocityName(c.policy.static_velocity);
+    if (c.policy.static_velocity_scale != 1.0) label << " x" << c.policy.static_velocity_scale;
+    label << " vel.)";
+    return label.str();
   }
   if (a == "comix" && net == NetworkKind::kMlp) return "COMIX";
   if (a == "covdn" && net == NetworkKind::kMlp) return "COVDN";

@@ -20,6 +20,7 @@ learner::UtilityFactory MakeUtilityFactory(const PolicySection& p, const PolicyL
       c.references = p.references;
       c.num_references = p.num_references;
       c.static_velocity = p.static_velocity;
+      c.static_velocity_scale = p.static_velocity_scale;
       for (size_t k = 0; k < layout.class_kinds.size(); ++k) {
         const sim::EntityKind kind = layout.class_kinds[k];
         if (kind == sim::EntityKind::kLandmark || kind == sim::EntityKind::kObstacle) {

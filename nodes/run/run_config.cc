@@ -70,11 +70,21 @@ PolicySection ReadPolicy(YamlSection s) {
                  : refs == "nearest" ? policy::ReferenceMode::kNearest
                                      : policy::ReferenceMode::kRandom;
   p.num_references = static_cast<int>(s.Int("num_references", p.num_references, 1, 1000));
-  p.static_velocity =
+  const std::string vel =
       s.Choice("static_velocity", std::string(policy::StaticVelocityName(p.static_velocity)),
-               {"zero", "relative"}) == "zero"
-          ? policy::StaticVelocity::kZero
-          : policy::StaticVelocity::kRelative;
+               {"zero", "relative", "direction"});
+  p.static_velocity = vel == "zero"       ? policy::StaticVelocity::kZero
+                      : vel == "relative" ? policy::StaticVelocity::kRelative
+                                          : policy::StaticVelocity::kDirection;
+  p.static_velocity_scale =
+      s.Real("static_velocity_scale", p.static_velocity_scale, 0.0, 1e6, /*max_exclusive=*/false);
+  if (p.static_velocity_scale <= 0) s.Fail("static_velocity_scale", "must be > 0", "0");
+  if (p.static_velocity == policy::StaticVelocity::kZero && p.static_velocity_scale != 1.0) {
+    std::ostringstream value;
+    value << p.static_velocity_scale;
+    s.Fail("static_velocity_scale",
+           "applies to static_velocity relative or direction; must be 1 with zero", value.str());
+  }
   p.authors_compat = s.Bool("authors_compat", p.authors_compat);
   p.fold_head = s.Bool("fold_head", p.fold_head);
   YamlSection c = s.Child("cem");
@@ -265,6 +275,7 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "num_references" << YAML::Value << p.num_references;
   out << YAML::Key << "static_velocity" << YAML::Value
       << std::string(policy::StaticVelocityName(p.static_velocity));
+  out << YAML::Key << "static_velocity_scale" << YAML::Value << p.static_velocity_scale;
   out << YAML::Key << "authors_compat" << YAML::Value << p.authors_compat;
   out << YAML::Key << "fold_head" << YAML::Value << p.fold_head;
   out << YAML::Key << "cem" << YAML::Value << YAML::BeginMap;

@@ -21,9 +21,11 @@ struct PolicySection {
   NetworkKind network = NetworkKind::kRdhNet;
   policy::ReferenceMode references = policy::ReferenceMode::kRandom;  // RDHNet
   int num_references = 3;  // K for nearest / random (RDHNet)
-  // RDHNet: velocity of landmarks and obstacles in the pair features, 0 or relative to the agent
-  // (-own_vel, the authors' input). See the README, "RDHNet's input".
+  // RDHNet: velocity of landmarks and obstacles in the pair features, 0, relative to the agent
+  // (-own_vel, the authors' input) or only that direction, times static_velocity_scale. See the
+  // README, "RDHNet's input".
   policy::StaticVelocity static_velocity = policy::StaticVelocity::kZero;
+  double static_velocity_scale = 1.0;
   bool authors_compat = false;  // RDHNet: the authors' raw relative velocity and action ReLU
   bool fold_head = true;        // RDHNet: policy::RdhNetConfig::fold_head (training arithmetic)
   policy::CemConfig cem;        // acting and the learner's targets

@@ -24,17 +24,22 @@ struct Variant {
   int k;
   bool compat;
   StaticVelocity velocity;
+  double velocity_scale = 1.0;
 };
 
-// Every reference mode, both static-velocity inputs and the authors' compatibility mode.
+// Every reference mode, every static-velocity input and the authors' compatibility mode.
 std::vector<Variant> Variants() {
-  return {{"all", ReferenceMode::kAll, 1, false, StaticVelocity::kZero},
-          {"nearest3", ReferenceMode::kNearest, 3, false, StaticVelocity::kZero},
-          {"nearest1", ReferenceMode::kNearest, 1, false, StaticVelocity::kRelative},
-          {"random3", ReferenceMode::kRandom, 3, false, StaticVelocity::kZero},
-          {"all_relative", ReferenceMode::kAll, 1, false, StaticVelocity::kRelative},
-          {"all_compat", ReferenceMode::kAll, 1, true, StaticVelocity::kZero},
-          {"random2_compat", ReferenceMode::kRandom, 2, true, StaticVelocity::kRelative}};
+  return {
+      {"all", ReferenceMode::kAll, 1, false, StaticVelocity::kZero},
+      {"nearest3", ReferenceMode::kNearest, 3, false, StaticVelocity::kZero},
+      {"nearest1", ReferenceMode::kNearest, 1, false, StaticVelocity::kRelative},
+      {"random3", ReferenceMode::kRandom, 3, false, StaticVelocity::kZero},
+      {"all_relative", ReferenceMode::kAll, 1, false, StaticVelocity::kRelative},
+      {"all_compat", ReferenceMode::kAll, 1, true, StaticVelocity::kZero},
+      {"random2_compat", ReferenceMode::kRandom, 2, true, StaticVelocity::kRelative},
+      {"nearest2_direction", ReferenceMode::kNearest, 2, false, StaticVelocity::kDirection},
+      {"all_relative_x0.25", ReferenceMode::kAll, 1, false, StaticVelocity::kRelative, 0.25},
+      {"random2_direction_x2", ReferenceMode::kRandom, 2, false, StaticVelocity::kDirection, 2.0}};
 }
 
 RdhNet MakeNet(const sim::Env& env, const Variant& v, uint64_t seed) {
@@ -51,6 +56,7 @@ RdhNet MakeNet(const sim::Env& env, const Variant& v, uint64_t seed) {
   c.num_references = v.k;
   c.authors_compat = v.compat;
   c.static_velocity = v.velocity;
+  c.static_velocity_scale = v.velocity_scale;
   c.seed = seed;
   torch::manual_seed(seed);
   RdhNet net(c);

@@ -44,7 +44,8 @@ RdhNet MakeNet(const sim::Env& env, ReferenceMode refs, int k, bool compat = fal
   return RdhNet(c);
 }
 
-constexpr StaticVelocity kStaticVelocities[] = {StaticVelocity::kZero, StaticVelocity::kRelative};
+constexpr StaticVelocity kStaticVelocities[] = {StaticVelocity::kZero, StaticVelocity::kRelative,
+                                                StaticVelocity::kDirection};
 
 torch::Tensor RandomActions(int64_t rows, uint64_t seed) {
   torch::manual_seed(seed);
@@ -145,12 +146,13 @@ ObsBatch HandBuiltObservation() {
   return b;
 }
 
-RdhNet HandBuiltNet(StaticVelocity v, ReferenceMode refs = ReferenceMode::kAll,
-                    bool compat = false) {
+RdhNet HandBuiltNet(StaticVelocity v, ReferenceMode refs = ReferenceMode::kAll, bool compat = false,
+                    double scale = 1.0) {
   RdhNetConfig c;
   c.entity_classes = {0, 1};
   c.static_classes = {1};
   c.static_velocity = v;
+  c.static_velocity_scale = scale;
   c.references = refs;
   c.num_references = 1;
   c.authors_compat = compat;
@@ -187,28 +189,50 @@ TEST(RdhNetTest, PairFeaturesOfAHandBuiltWorldEqualHandComputedValues) {
       row(1, {-1, 0, 0, 1, 0.5, 0}),  // v_0 - 0 = (0, 0.5) -> (0.5, 0)
       row(2, {0, 1, 0, 0, 0, 0}),
   };
+  // Only the direction: the landmark's velocity is the unit vector (-0.6, 0.8); the relative input
+  // scaled by 0.5: (-0.15, 0.2). The bearing of the landmark's velocity is the same in all three.
+  const std::vector<std::vector<double>> direction = {
+      row(1, {0, 1, 1, 0, 0, 0}),
+      row(2, {1, 0, 0.8, -0.6, -0.6, 0.3}),  // v_1 - v_0 = (-0.6, 0.3)
+      row(1, {-1, 0, 0, 1, -0.3, -0.6}),     // v_0 - v_1 = (0.6, -0.3) -> (-0.3, -0.6)
+      row(2, {0, 1, 0.6, 0.8, 0, 0}),
+  };
+  const std::vector<std::vector<double>> half = {
+      row(1, {0, 1, 1, 0, 0, 0}),
+      row(2, {1, 0, 0.8, -0.6, -0.15, -0.3}),  // v_1 - v_0 = (-0.15, -0.3)
+      row(1, {-1, 0, 0, 1, 0.3, -0.15}),       // v_0 - v_1 = (0.15, 0.3) -> (0.3, -0.15)
+      row(2, {0, 1, 0.6, 0.8, 0, 0}),
+  };
+  struct Case {
+    StaticVelocity mode;
+    double scale;
+    const std::vector<std::vector<double>>& expected;
+  };
   const ObsBatch obs = HandBuiltObservation();
   const torch::Tensor refs = torch::tensor({int64_t{0}, int64_t{1}}).view({1, 2});
-  for (const auto& [mode, expected] :
-       {std::pair{StaticVelocity::kRelative, relative}, std::pair{StaticVelocity::kZero, zero}}) {
-    RdhNet net = HandBuiltNet(mode);
+  for (const auto& [mode, scale, expected] :
+       {Case{StaticVelocity::kRelative, 1.0, relative}, Case{StaticVelocity::kZero, 1.0, zero},
+        Case{StaticVelocity::kDirection, 1.0, direction},
+        Case{StaticVelocity::kRelative, 0.5, half}}) {
+    RdhNet net = HandBuiltNet(mode, ReferenceMode::kAll, /*compat=*/false, scale);
     const torch::Tensor f = net->PairFeatures(obs, refs);  // [1, K=2, E=2, 9]
     ASSERT_EQ(f.sizes(), (torch::IntArrayRef{1, 2, 2, 9}));
     for (int k = 0; k < 2; ++k) {
       for (int j = 0; j < 2; ++j) {
         for (int x = 0; x < 9; ++x) {
           EXPECT_NEAR(f[0][k][j][x].item<double>(), expected[2 * k + j][x], 1e-9)
-              << StaticVelocityName(mode) << " k=" << k << " j=" << j << " feature " << x;
+              << StaticVelocityName(mode) << " x" << scale << " k=" << k << " j=" << j
+              << " feature " << x;
         }
       }
     }
   }
 }
 
-TEST(RdhNetTest, QDependsOnTheAgentsOwnVelocityOnlyWithTheRelativeInput) {
+TEST(RdhNetTest, QDependsOnTheAgentsOwnVelocityExceptWithTheZeroInput) {
   // The same relative world seen by an agent at rest and by one moving: with the authors' input
-  // the landmarks move relative to the agent and Q changes; with the zero input nothing that Q
-  // reads depends on the agent's own velocity.
+  // (and its direction-only variant) the landmarks move relative to the agent and Q changes; with
+  // the zero input nothing that Q reads depends on the agent's own velocity.
   const sim::Env env = RandomWorld("navigation", 3, 31);
   const torch::Tensor a = RandomActions(3, 4);
   ObsBatch resting = AllAgents(env);
@@ -219,11 +243,21 @@ TEST(RdhNetTest, QDependsOnTheAgentsOwnVelocityOnlyWithTheRelativeInput) {
   for (const StaticVelocity v : kStaticVelocities) {
     torch::manual_seed(3);
     RdhNet net = MakeNet(env, ReferenceMode::kAll, 1, /*compat=*/false, v);
-    const double change = MaxRelativeDiff(net->Forward(resting, a), net->Forward(moving, a));
-    if (v == StaticVelocity::kRelative) {
-      EXPECT_GT(change, 1e-3) << "Q ignores the agent's own velocity";
-    } else {
+    const torch::Tensor q_moving = net->Forward(moving, a);
+    const double change = MaxRelativeDiff(net->Forward(resting, a), q_moving);
+    if (v == StaticVelocity::kZero) {
       EXPECT_EQ(change, 0.0) << "the zero input reads the agent's own velocity";
+    } else {
+      EXPECT_GT(change, 1e-3) << "Q ignores the agent's own velocity " << StaticVelocityName(v);
+    }
+    // Three times as fast in the same direction: only the relative input sees the speed.
+    ObsBatch faster = moving;
+    faster.own_vel = moving.own_vel * 3.0f;
+    const double speed_change = MaxRelativeDiff(q_moving, net->Forward(faster, a));
+    if (v == StaticVelocity::kRelative) {
+      EXPECT_GT(speed_change, 1e-3) << "the relative input ignores the agent's speed";
+    } else {
+      EXPECT_LT(speed_change, 1e-5) << StaticVelocityName(v) << " reads the agent's speed";
     }
   }
 }

@@ -95,6 +95,12 @@ TEST(RunConfigTest, OutOfRangeValuesNameTheRule) {
   EXPECT_EQ(ErrorOf("seed: -1\n"), "test.yaml: seed must be in [0, 9223372036854775807], got '-1'");
   EXPECT_EQ(ErrorOf("sim:\n  scenario: predator_prey\n  num_prey: 0\n"),
             "test.yaml: sim.num_prey must be >= 1 (or -1: the paper's table), got 0");
+  EXPECT_EQ(ErrorOf("policy:\n  static_velocity: relative\n  static_velocity_scale: 0\n"),
+            "test.yaml: policy.static_velocity_scale must be > 0, got 0");
+  EXPECT_EQ(ErrorOf("policy:\n  static_velocity_scale: 0.25\n"),
+            "test.yaml: policy.static_velocity_scale applies to static_velocity relative or "
+            "direction; must be 1 with zero, got 0.25");
+  EXPECT_EQ(ErrorOf("policy:\n  static_velocity: direction\n  static_velocity_scale: 0.25\n"), "");
 }
 
 TEST(RunConfigTest, EnumsListTheirChoices) {
@@ -104,6 +110,9 @@ TEST(RunConfigTest, EnumsListTheirChoices) {
             "test.yaml: sim.frame must be one of {world, body}, got 'north'");
   EXPECT_EQ(ErrorOf("sim:\n  reward: mine\n"),
             "test.yaml: sim.reward must be one of {authors, pairs}, got 'mine'");
+  EXPECT_EQ(ErrorOf("policy:\n  static_velocity: own\n"),
+            "test.yaml: policy.static_velocity must be one of {zero, relative, direction}, got "
+            "'own'");
 }
 
 TEST(RunConfigTest, BrokenYamlAndMissingFilesAreReported) {
