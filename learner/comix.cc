@@ -3,7 +3,9 @@
 #include <ATen/Parallel.h>
 #include <torch/torch.h>
 
+#include <exception>
 #include <stdexcept>
+#include <thread>
 
 #include "policy/check.h"
 
@@ -44,54 +46,71 @@ torch::Tensor Comix::Frame(const policy::ObsBatch& obs) const {
   return config_.nearest_frame ? policy::NearestEntityFrame(obs) : torch::Tensor();
 }
 
-torch::Tensor Comix::FusedTargetQ(policy::FastRdhNet& fast, const policy::ObsBatch& next) {
+policy::FastRdhNet* Comix::FastTarget(const policy::ObsBatch& next) {
+  // The MLP utility keeps LibTorch here: its fused path (policy/fast_mlp.h) was not measurably
+  // faster on the target batch with two threads (one large product per layer is what OpenBLAS
+  // does well) and it would move COMIX's recorded training runs at float rounding.
+  if (!config_.fused_targets || next.entity_pos.scalar_type() != torch::kFloat32 ||
+      !policy::FastRdhNet::Supports(*target_utility_, config_.cem)) {
+    return nullptr;
+  }
+  if (!fast_target_) {
+    fast_target_ =
+        std::make_unique<policy::FastRdhNet>(static_cast<policy::RdhNetImpl&>(*target_utility_));
+  }
+  return fast_target_.get();
+}
+
+std::unique_ptr<Comix::FusedTargets> Comix::BeginFusedTargets(policy::FastRdhNet& fast,
+                                                              const policy::ObsBatch& next) {
+  torch::NoGradGuard no_grad;
   if (!fast.Current()) fast.Pack();  // after every soft update
-  // Every block's draws first, in the LibTorch path's order; then the blocks on the intra-op
-  // threads (learner.threads), the fused computation touching no LibTorch state.
+  auto targets = std::make_unique<FusedTargets>();
   const int64_t rows = next.size();
-  std::vector<std::unique_ptr<policy::FastRdhNet::Call>> calls;
-  std::vector<int64_t> starts;
   for (int64_t r0 = 0; r0 < rows; r0 += kTargetBlockRows) {
     const policy::ObsBatch block = next.Rows(r0, std::min(kTargetBlockRows, rows - r0));
-    calls.push_back(fast.Begin(block, cem_, Frame(block)));
-    starts.push_back(r0);
+    targets->calls.push_back(fast.Begin(block, cem_, Frame(block)));
+    targets->starts.push_back(r0);
   }
-  torch::Tensor q_all = torch::empty({rows}, torch::kFloat32);
-  float* q = q_all.data_ptr<float>();
-  at::parallel_for(0, static_cast<int64_t>(calls.size()), 1, [&](int64_t c0, int64_t c1) {
-    for (int64_t c = c0; c < c1; ++c) {
-      const int64_t n_rows = std::min(kTargetBlockRows, rows - starts[c]);
-      fast.Finish(*calls[c], 0, n_rows, nullptr, q + starts[c]);
-    }
-  });
-  return q_all;
+  targets->q = torch::empty({rows}, torch::kFloat32);
+  return targets;
+}
+
+void Comix::FusedTargets::Run(const policy::FastRdhNet& fast) {
+  float* out = q.data_ptr<float>();
+  const int64_t rows = q.size(0);
+  for (size_t c = next_block++; c < calls.size(); c = next_block++) {
+    fast.Finish(*calls[c], 0, std::min(kTargetBlockRows, rows - starts[c]), nullptr,
+                out + starts[c]);
+  }
+}
+
+torch::Tensor Comix::TargetsFromQ(const EpisodeBatch& batch, const torch::Tensor& q_next) {
+  torch::NoGradGuard no_grad;
+  const int64_t b = batch.size(), t = batch.reward.size(1), n = num_agents_;
+  const torch::Tensor s_next = batch.state.narrow(1, 1, t).reshape({b * t, -1});
+  const torch::Tensor qtot_next = target_mixer_->Mix(q_next.view({b * t, n}), s_next).view({b, t});
+  return batch.reward + config_.gamma * (1.0 - batch.terminal) * qtot_next;
 }
 
 torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
   torch::NoGradGuard no_grad;
-  const int64_t b = batch.size(), t = batch.reward.size(1), n = num_agents_;
+  const int64_t t = batch.reward.size(1);
   // a*_{t+1} = CEM argmax of the target utility on the next observations, all rows at once.
   // Blocks of rows keep the [rows x samples x hidden] candidate tensors cache-sized: one huge
   // block was several times slower here (fresh multi-MB allocations page-fault on every call).
   const policy::ObsBatch next = batch.Observations(1, t);  // rows (b, t, agent)
   const int64_t rows = next.size();
-  std::vector<torch::Tensor> q_blocks;
-  // The MLP utility keeps LibTorch here: its fused path (policy/fast_mlp.h) was not measurably
-  // faster on the target batch with two threads (one large product per layer is what OpenBLAS
-  // does well) and it would move COMIX's recorded training runs at float rounding.
-  const bool fused = config_.fused_targets && next.entity_pos.scalar_type() == torch::kFloat32 &&
-                     policy::FastRdhNet::Supports(*target_utility_, config_.cem);
-  if (fused) {
-    if (!fast_target_) {
-      fast_target_ =
-          std::make_unique<policy::FastRdhNet>(static_cast<policy::RdhNetImpl&>(*target_utility_));
-    }
-    q_blocks.push_back(FusedTargetQ(*fast_target_, next));
+  if (policy::FastRdhNet* fast = FastTarget(next)) {
+    // Every block's draws first, then the blocks on the intra-op threads (learner.threads).
+    const std::unique_ptr<FusedTargets> targets = BeginFusedTargets(*fast, next);
+    at::parallel_for(0, at::get_num_threads(), 1, [&](int64_t, int64_t) { targets->Run(*fast); });
+    return TargetsFromQ(batch, targets->q);
   }
   // The LibTorch path, block c: encode, then CEM with `draws` (null: Maximize draws its own).
   std::vector<int64_t> block_starts;
-  for (int64_t r0 = 0; !fused && r0 < rows; r0 += kTargetBlockRows) block_starts.push_back(r0);
-  if (!fused) q_blocks.resize(block_starts.size());
+  for (int64_t r0 = 0; r0 < rows; r0 += kTargetBlockRows) block_starts.push_back(r0);
+  std::vector<torch::Tensor> q_blocks(block_starts.size());
   auto run = [&](size_t c, const std::vector<torch::Tensor>* draws) {
     const policy::ObsBatch block =
         next.Rows(block_starts[c], std::min(kTargetBlockRows, rows - block_starts[c]));
@@ -101,7 +120,7 @@ torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
                       block.size(), Frame(block), nullptr, enc.hidden.scalar_type(), draws)
             .q;
   };
-  if (!fused && !block_starts.empty() && target_utility_->random_generator() == nullptr) {
+  if (!block_starts.empty() && target_utility_->random_generator() == nullptr) {
     // No draws inside the network (the MLP, HPN): every block's CEM draws first, in the serial
     // order, then the blocks on the intra-op threads, each block's operations on one thread, so
     // a block's result does not depend on the thread count (with one, this is the serial loop).
@@ -118,25 +137,63 @@ torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
       torch::NoGradGuard no_grad_here;  // grad mode is per thread
       for (int64_t c = c0; c < c1; ++c) run(c, &draws[c]);
     });
-  } else if (!fused) {
+  } else {
     // RDHNet's references are drawn in Encode: the blocks in order.
     for (size_t c = 0; c < block_starts.size(); ++c) run(c, nullptr);
   }
-  const torch::Tensor q_next = torch::cat(q_blocks).view({b * t, n});
-  const torch::Tensor s_next = batch.state.narrow(1, 1, t).reshape({b * t, -1});
-  const torch::Tensor qtot_next = target_mixer_->Mix(q_next, s_next).view({b, t});
-  return batch.reward + config_.gamma * (1.0 - batch.terminal) * qtot_next;
+  return TargetsFromQ(batch, torch::cat(q_blocks));
 }
 
 TrainStats Comix::Train(const EpisodeBatch& batch) {
   const int64_t b = batch.size(), t = batch.reward.size(1), n = num_agents_;
-  const torch::Tensor y = Targets(batch);  // [B, T]
   // Qtot(s_t, a_t) of the actions taken, whole batch in one call per network.
   const policy::ObsBatch now = batch.Observations(0, t);
   const torch::Tensor actions = batch.actions.reshape({b * t * n, -1});
-  const torch::Tensor q = utility_->Forward(now, actions).view({b * t, n});
   const torch::Tensor s = batch.state.narrow(1, 0, t).reshape({b * t, -1});
-  const torch::Tensor qtot = mixer_->Mix(q, s).view({b, t});
+  auto online_qtot = [&] {
+    return mixer_->Mix(utility_->Forward(now, actions).view({b * t, n}), s).view({b, t});
+  };
+  torch::Tensor y, qtot;
+  policy::ObsBatch next;
+  policy::FastRdhNet* fast = nullptr;
+  if (at::get_num_threads() >= 2) {
+    next = batch.Observations(1, t);
+    fast = FastTarget(next);
+  }
+  if (fast == nullptr) {
+    y = Targets(batch);  // [B, T]
+    qtot = online_qtot();
+  } else {
+    // Two threads or more: the fused target CEM (no LibTorch) starts on a thread of its own while
+    // this one runs the online forward pass on one intra-op thread; then this thread takes the
+    // target blocks left. The backward pass gets every thread again. The targets are the same
+    // as Targets' (each block's draws are made here first, in order); the online pass is
+    // LibTorch's one-thread arithmetic.
+    const std::unique_ptr<FusedTargets> targets = BeginFusedTargets(*fast, next);
+    std::exception_ptr failed;
+    std::thread helper([&] {
+      try {
+        targets->Run(*fast);
+      } catch (...) {
+        failed = std::current_exception();
+      }
+    });
+    const int threads = at::get_num_threads();
+    at::set_num_threads(1);
+    try {
+      qtot = online_qtot();
+    } catch (...) {
+      at::set_num_threads(threads);
+      targets->next_block = targets->calls.size();  // the helper stops after its block
+      helper.join();
+      throw;
+    }
+    at::set_num_threads(threads);
+    targets->Run(*fast);
+    helper.join();
+    if (failed) std::rethrow_exception(failed);
+    y = TargetsFromQ(batch, targets->q);
+  }
   const torch::Tensor mask = batch.filled;
   const torch::Tensor count = mask.sum().clamp_min(1.0);
   const torch::Tensor td = (qtot - y) * mask;

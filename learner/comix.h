@@ -4,6 +4,7 @@
 // batch [episodes x time x agents] goes through each network call at once.
 #include <torch/optim/adam.h>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 
@@ -62,8 +63,22 @@ class Comix : public Algorithm {
  private:
   static constexpr int64_t kTargetBlockRows = 256;  // rows per CEM block of the targets
   torch::Tensor Frame(const policy::ObsBatch& obs) const;
-  // Q of the target CEM's best action for every row of `next`, on the fused path `fast`.
-  torch::Tensor FusedTargetQ(policy::FastRdhNet& fast, const policy::ObsBatch& next);
+  // The fused target CEM in two halves: Begin makes every block's random draws (in the LibTorch
+  // path's order); Run computes the blocks not yet taken from `next_block` into q, touching no
+  // LibTorch state, so several threads may run it on one FusedTargets.
+  struct FusedTargets {
+    std::vector<std::unique_ptr<policy::FastRdhNet::Call>> calls;
+    std::vector<int64_t> starts;
+    torch::Tensor q;  // [rows] float
+    std::atomic<size_t> next_block{0};
+    void Run(const policy::FastRdhNet& fast);
+  };
+  // The fused path for the target utility, or null when it does not apply to these rows.
+  policy::FastRdhNet* FastTarget(const policy::ObsBatch& next);
+  std::unique_ptr<FusedTargets> BeginFusedTargets(policy::FastRdhNet& fast,
+                                                  const policy::ObsBatch& next);
+  // y from the target utility's Q of every (b, t + 1, agent) row [B * T * n].
+  torch::Tensor TargetsFromQ(const EpisodeBatch& batch, const torch::Tensor& q_next);
   ComixConfig config_;
   int num_agents_;
   std::shared_ptr<policy::UtilityNet> utility_, target_utility_;

@@ -171,6 +171,40 @@ TEST(ComixTest, FusedTargetsEqualTheLibTorchTargets) {
   }
 }
 
+// With two threads a gradient step runs RDHNet's fused target CEM on a thread of its own beside
+// the online forward pass (one intra-op thread), then the backward pass on both: the same step as
+// on one thread (targets, then forward and backward), within float rounding.
+TEST(ComixTest, AGradientStepOnTwoThreadsEqualsTheStepOnOne) {
+  const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
+  const EpisodeBatch batch = RandomBatch(spec, 8, 13);  // 600 rows: three target CEM blocks
+  policy::RdhNetConfig rc;
+  rc.entity_classes = {0, 0, 1, 1, 1};
+  rc.references = policy::ReferenceMode::kRandom;
+  rc.num_references = 3;
+  TrainStats stats[2];
+  std::vector<torch::Tensor> params[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    torch::manual_seed(5);
+    Comix comix(
+        ComixConfig{}, [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }, 3, 12, 1);
+    const int before = at::get_num_threads();
+    at::set_num_threads(threads);
+    comix.Train(batch);
+    stats[threads - 1] = comix.Train(batch);  // after a soft update: the packed targets repacked
+    at::set_num_threads(before);
+    EXPECT_EQ(at::get_num_threads(), before);
+    for (const auto& p : comix.utility().parameters()) params[threads - 1].push_back(p.clone());
+  }
+  EXPECT_GT(stats[0].loss, 0.0);
+  EXPECT_NEAR(stats[1].loss, stats[0].loss, 1e-4 * stats[0].loss);
+  EXPECT_NEAR(stats[1].grad_norm, stats[0].grad_norm, 1e-4 * stats[0].grad_norm);
+  EXPECT_NEAR(stats[1].mean_q, stats[0].mean_q, 1e-4 * std::max(1.0, std::abs(stats[0].mean_q)));
+  ASSERT_EQ(params[0].size(), params[1].size());
+  for (size_t i = 0; i < params[0].size(); ++i) {
+    EXPECT_LT((params[0][i] - params[1][i]).abs().max().item<double>(), 1e-5) << "parameter " << i;
+  }
+}
+
 // The target blocks of the MLP and HPN run on the intra-op threads (each block on one). Equal
 // within float rounding, not bit for bit: LibTorch's own intra-op threading (the mixer's
 // products) already moves the targets by ~1e-6 between one and two threads with the blocks run
