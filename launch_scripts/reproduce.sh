@@ -84,13 +84,26 @@ fi
 
 [[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
 mkdir -p "$out"
-# Fail on a bad --set before any run starts.
+# Fail on a bad --set before any run starts: every algorithm (with its variant's --set) on the
+# first task, and the first algorithm on every task.
 # (A folder of this invocation's own: commands from --list may run side by side on one --out.)
-first=(${runs[0]})
 check="$out/.check.$$"
-rm -rf "$check"
-"$BIN/rdh_train" --config "$(preset "${first[0]}" "${first[1]}")" "${sets[@]}" --set learner.t_max=1 \
-  --out "$check" >/dev/null 2>"$check.log" || { cat "$check.log" >&2; rm -rf "$check" "$check.log"; exit 2; }
+read -r first_task _ <<<"$tasks"
+read -r first_alg _ <<<"$algs"
+checked=" "
+for r in "${runs[@]}"; do
+  read -r t a s <<<"$r"
+  [[ "$t" == "$first_task" || "$a" == "$first_alg" ]] || continue
+  [[ "$checked" == *" $t:$a "* ]] && continue
+  checked+="$t:$a "
+  v="$(variant "$a")"
+  extra=()
+  [[ -n "$v" ]] && extra=(--set "$v")
+  rm -rf "$check"
+  "$BIN/rdh_train" --config "$(preset "$t" "$a")" "${sets[@]}" "${extra[@]}" --set learner.t_max=1 \
+    --out "$check" >/dev/null 2>"$check.log" ||
+    { echo "reproduce.sh: $t $a:" >&2; cat "$check.log" >&2; rm -rf "$check" "$check.log"; exit 2; }
+done
 rm -rf "$check" "$check.log"
 
 export OMP_NUM_THREADS=1

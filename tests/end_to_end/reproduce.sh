@@ -58,6 +58,19 @@ check "naming the missing preset" grep -q "no preset .*cn3_bogus.yaml" "$WORK/ba
 check "a bad --set is refused (exit 2)" test $? = 2
 check "naming the key" grep -q "learner.gamma" "$WORK/bad2.out"
 check "before any run started" test ! -e "$WORK/bad2/cn3_comix"
+# The check sees each algorithm's own input variant: a --set that needs rdhnet_relative's input
+# is refused for the default row and accepted for the variant.
+"$R" --tasks cn3 --algs "rdhnet_relative rdhnet" --seeds 0 --set policy.static_velocity_scale=0.5 \
+  --out "$WORK/bad3" > "$WORK/bad3.out" 2>&1
+check "a --set the default input refuses (exit 2)" test $? = 2
+check "naming the run and the key" grep -q "cn3 rdhnet:" "$WORK/bad3.out"
+check "no run started" test ! -e "$WORK/bad3/cn3_rdhnet_relative"
+"$R" --tasks cn3 --algs rdhnet_relative --seeds 0 --steps 25 --eval-episodes 1 \
+  --set policy.static_velocity_scale=0.5 --set learner.eval_episodes=1 --no-report \
+  --out "$WORK/variant" > "$WORK/variant.out" 2>&1
+check "the same --set with the variant runs" test $? = 0
+check "with its input and scale" grep -q "static_velocity_scale: 0.5" \
+  "$WORK/variant/cn3_rdhnet_relative/seed0/config.yaml"
 
 # A signal stops every run with a checkpoint, and the script exits 130 once they have.
 set -m
