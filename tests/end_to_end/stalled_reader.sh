@@ -2,7 +2,8 @@
 # asleep) must not stall the run: reliable readers with ROS 2's default QoS and a 20 s
 # participant lease subscribe to the transitions, agent 0's observations and the weights, and are
 # stopped with SIGSTOP for 60 s during a run. No process exits or restarts, the run keeps >= 80%
-# of its env-steps/s, and the learner receives every transition.
+# of its env-steps/s (the mean of the rates before and after), and the learner receives every
+# transition.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train "${SMALL[@]}" --set learner.t_max=1000000 --set learner.eval_interval=1000000 --out "$WORK/run"
@@ -28,7 +29,12 @@ echo "during the 60 s stall: $during env steps/s"
 kill -CONT "$STALL"
 sleep 3
 tail -1 "$WORK/stall.out"
-check "the stall kept >= 80% of the rate ($during vs $before)" awk -v d="$during" -v b="$before" 'BEGIN { exit !(d >= 0.8 * b) }'
+# Against the rate before and after the stall: a run's rate drifts as it trains (and with the
+# machine's load), which a before-only comparison would count against the stall.
+after=$(rate_over 20)
+echo "after the stall: $after env steps/s"
+check "the stall kept >= 80% of the rate ($during vs $before before, $after after)" \
+  awk -v d="$during" -v b="$before" -v a="$after" 'BEGIN { exit !(d >= 0.8 * (b + a) / 2) }'
 check "no process exited or restarted" test "$(grep -c "exited\|restarting" "$WORK/train.out")" = 0
 check "the simulator skipped no write (write_failures $(status sim write_failures))" test "$(status sim write_failures)" = 0
 check "the learner skipped no write" test "$(status learner write_failures)" = 0
