@@ -51,11 +51,11 @@ preset() {  # task alg -> the preset file (rdhnet and its input variants: the ta
     *) echo "$ROOT/config/$1_$2.yaml" ;;
   esac
 }
-variant() {  # alg -> the --set that makes the variant (none for a preset of its own)
+variant() {  # alg -> the --set arguments that make the variant (none for a preset of its own)
   case "$1" in
-    rdhnet_zero) echo "policy.static_velocity=zero" ;;
-    rdhnet_relative) echo "policy.static_velocity=relative" ;;
-    rdhnet_direction) echo "policy.static_velocity=direction" ;;
+    rdhnet_zero) echo "--set policy.static_velocity=zero" ;;
+    rdhnet_relative) echo "--set policy.static_velocity=relative" ;;
+    rdhnet_direction) echo "--set policy.static_velocity=direction" ;;
   esac
 }
 # Every preset must exist before anything starts.
@@ -96,9 +96,7 @@ for r in "${runs[@]}"; do
   [[ "$t" == "$first_task" || "$a" == "$first_alg" ]] || continue
   [[ "$checked" == *" $t:$a "* ]] && continue
   checked+="$t:$a "
-  v="$(variant "$a")"
-  extra=()
-  [[ -n "$v" ]] && extra=(--set "$v")
+  read -ra extra <<<"$(variant "$a")"
   rm -rf "$check"
   "$BIN/rdh_train" --config "$(preset "$t" "$a")" "${sets[@]}" "${extra[@]}" --set learner.t_max=1 \
     --out "$check" >/dev/null 2>"$check.log" ||
@@ -128,9 +126,8 @@ run_one() {  # task alg seed
     "$BIN/rdh_train" --resume "$dir" --set learner.t_max="$steps" >>"$dir/train.log" 2>&1
   else
     rm -rf "$dir" && mkdir -p "$dir"
-    local extra=() v
-    v="$(variant "$a")"
-    [[ -n "$v" ]] && extra=(--set "$v")
+    local extra
+    read -ra extra <<<"$(variant "$a")"
     "$BIN/rdh_train" --config "$(preset "$t" "$a")" --seed "$s" --out "$dir" "${sets[@]}" \
       "${extra[@]}" --set learner.t_max="$steps" >"$dir/train.log" 2>&1
   fi
