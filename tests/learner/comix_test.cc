@@ -172,8 +172,10 @@ TEST(ComixTest, FusedTargetsEqualTheLibTorchTargets) {
 }
 
 // With two threads a gradient step runs RDHNet's fused target CEM on a thread of its own beside
-// the online forward pass (one intra-op thread), then the backward pass on both: the same step as
-// on one thread (targets, then forward and backward), within float rounding.
+// the online forward pass (one intra-op thread), then the backward pass on both; the MLP's and
+// HPN's target blocks share the intra-op threads and their forward and backward passes use both.
+// Each the same step as on one thread (targets, then forward and backward), within float
+// rounding.
 TEST(ComixTest, AGradientStepOnTwoThreadsEqualsTheStepOnOne) {
   const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
   const EpisodeBatch batch = RandomBatch(spec, 8, 13);  // 600 rows: three target CEM blocks
@@ -181,27 +183,41 @@ TEST(ComixTest, AGradientStepOnTwoThreadsEqualsTheStepOnOne) {
   rc.entity_classes = {0, 0, 1, 1, 1};
   rc.references = policy::ReferenceMode::kRandom;
   rc.num_references = 3;
-  TrainStats stats[2];
-  std::vector<torch::Tensor> params[2];
-  for (int threads = 1; threads <= 2; ++threads) {
-    torch::manual_seed(5);
-    Comix comix(
-        ComixConfig{}, [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }, 3, 12, 1);
-    const int before = at::get_num_threads();
-    at::set_num_threads(threads);
-    comix.Train(batch);
-    stats[threads - 1] = comix.Train(batch);  // after a soft update: the packed targets repacked
-    at::set_num_threads(before);
-    EXPECT_EQ(at::get_num_threads(), before);
-    for (const auto& p : comix.utility().parameters()) params[threads - 1].push_back(p.clone());
-  }
-  EXPECT_GT(stats[0].loss, 0.0);
-  EXPECT_NEAR(stats[1].loss, stats[0].loss, 1e-4 * stats[0].loss);
-  EXPECT_NEAR(stats[1].grad_norm, stats[0].grad_norm, 1e-4 * stats[0].grad_norm);
-  EXPECT_NEAR(stats[1].mean_q, stats[0].mean_q, 1e-4 * std::max(1.0, std::abs(stats[0].mean_q)));
-  ASSERT_EQ(params[0].size(), params[1].size());
-  for (size_t i = 0; i < params[0].size(); ++i) {
-    EXPECT_LT((params[0][i] - params[1][i]).abs().max().item<double>(), 1e-5) << "parameter " << i;
+  const std::pair<const char*, UtilityFactory> makers[] = {
+      {"rdhnet", [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }},
+      {"mlp",
+       [] {
+         return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
+       }},
+      {"hpn", [] {
+         return std::make_shared<policy::HpnUtilityImpl>(
+             policy::HpnConfig{.entity_classes = {0, 0, 1, 1, 1}, .class_dims = {4, 2}});
+       }}};
+  for (const auto& [name, make] : makers) {
+    SCOPED_TRACE(name);
+    TrainStats stats[2];
+    std::vector<torch::Tensor> params[2];
+    for (int threads = 1; threads <= 2; ++threads) {
+      torch::manual_seed(5);
+      Comix comix(ComixConfig{}, make, 3, 12, 1);
+      const int before = at::get_num_threads();
+      at::set_num_threads(threads);
+      comix.Train(batch);
+      stats[threads - 1] = comix.Train(batch);  // after a soft update: the packed targets repacked
+      at::set_num_threads(before);
+      EXPECT_EQ(at::get_num_threads(), before);
+      for (const auto& p : comix.utility().parameters()) params[threads - 1].push_back(p.clone());
+      for (const auto& p : comix.mixer().parameters()) params[threads - 1].push_back(p.clone());
+    }
+    EXPECT_GT(stats[0].loss, 0.0);
+    EXPECT_NEAR(stats[1].loss, stats[0].loss, 1e-4 * stats[0].loss);
+    EXPECT_NEAR(stats[1].grad_norm, stats[0].grad_norm, 1e-4 * stats[0].grad_norm);
+    EXPECT_NEAR(stats[1].mean_q, stats[0].mean_q, 1e-4 * std::max(1.0, std::abs(stats[0].mean_q)));
+    ASSERT_EQ(params[0].size(), params[1].size());
+    for (size_t i = 0; i < params[0].size(); ++i) {
+      EXPECT_LT((params[0][i] - params[1][i]).abs().max().item<double>(), 1e-5)
+          << "parameter " << i;
+    }
   }
 }
 
