@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "nodes/run/agent_factory.h"
 #include "tests/test_files.h"
 
 namespace rdh::nodes {
@@ -84,7 +86,11 @@ INSTANTIATE_TEST_SUITE_P(Algorithms, TrainerResumeTest,
 
 // A run checkpointed by a build of checkpoint format 1 (before the TrainingLoop: counters under
 // the trainer's own keys) resumes as if it had never stopped. data/format1_mlp was written by
-// such a build (rdh_train, 200 of these env steps); the uninterrupted run is this build's.
+// such a build (rdh_train, 200 of these env steps); the uninterrupted run is this build's. Its
+// first 200 steps ran on the machine that wrote the checkpoint, whose BLAS kernels may round
+// differently from this machine's: the logs agree at their printed precision and the weights to
+// float rounding, not bit for bit (a resume that lost the optimizer's or a generator's state
+// moves them by ~1e-2: 0.013 without the optimizer's).
 TEST(TrainerTest, ResumesACheckpointOfFormatOne) {
   torch::set_num_threads(1);
   const auto data = std::filesystem::path(RDH_SOURCE_DIR) / "tests/nodes/run/data/format1_mlp";
@@ -105,7 +111,17 @@ TEST(TrainerTest, ResumesACheckpointOfFormatOne) {
                                  b = Deterministic(split / "log.csv");
   ASSERT_EQ(a.size(), 5u);
   EXPECT_EQ(a, b);
-  EXPECT_EQ(tests::ReadFile(whole / "model.rdhw"), tests::ReadFile(split / "model.rdhw"));
+  const RunConfig config = LoadRunConfig((data / "config.yaml").string(), longer);
+  const auto pw = LoadRunPolicy(config, whole / "model.rdhw"),
+             ps = LoadRunPolicy(config, split / "model.rdhw");
+  const auto wp = pw->module().parameters(), sp = ps->module().parameters();
+  ASSERT_EQ(wp.size(), sp.size());
+  ASSERT_FALSE(wp.empty());
+  double worst = 0;
+  for (size_t i = 0; i < wp.size(); ++i) {
+    worst = std::max(worst, (wp[i] - sp[i]).abs().max().item<double>());
+  }
+  EXPECT_LT(worst, 1e-6);  // 3e-8 between an AMD and an Intel machine
 }
 
 // A run killed after its last checkpoint has logged rows the resumed run writes again: they are
