@@ -17,7 +17,9 @@ policy:
   references: random
   num_references: 3
   static_velocity: zero
+  static_velocity_scale: 1
   authors_compat: false
+  fold_head: true
   cem:
     samples: 64
     elites: 6
@@ -38,6 +40,7 @@ learner:
   tau: 0.001
   target_update_interval: 200
   mixer_embed: 64
+  fused_targets: true
   critic_lr: 0.01
   action_reg: 0.001
   t_max: 30000

@@ -17,6 +17,7 @@ policy:
   references: random
   num_references: 3
   static_velocity: zero
+  static_velocity_scale: 1
   authors_compat: false
   fold_head: true
   cem:
