@@ -108,6 +108,16 @@ EpisodeBatch RandomBatch(const EpisodeSpec& spec, int episodes, uint64_t seed) {
   return b;
 }
 
+// The MLP and HPN utilities of these tests' EpisodeSpec{3, ., 12, 5, 4, 2} (5 entities of two
+// classes, 4 flat values).
+std::shared_ptr<policy::UtilityNet> MakeMlp() {
+  return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
+}
+std::shared_ptr<policy::UtilityNet> MakeHpn() {
+  return std::make_shared<policy::HpnUtilityImpl>(
+      policy::HpnConfig{.entity_classes = {0, 0, 1, 1, 1}, .class_dims = {4, 2}});
+}
+
 TEST(ComixTest, RepeatedStepsOnAFixedBatchReduceTheLoss) {
   const EpisodeSpec spec{3, 5, 12, 5, 4, 2};
   const EpisodeBatch batch = RandomBatch(spec, 4, 3);
@@ -122,11 +132,7 @@ TEST(ComixTest, RepeatedStepsOnAFixedBatchReduceTheLoss) {
   rc.num_references = 2;
   const Case cases[] = {
       {"rdhnet+qmix", [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }, MixerKind::kQmix},
-      {"mlp+vdn",
-       [] {
-         return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
-       },
-       MixerKind::kVdn}};
+      {"mlp+vdn", MakeMlp, MixerKind::kVdn}};
   for (const Case& c : cases) {
     ComixConfig cfg;
     cfg.mixer = c.mixer;
@@ -185,14 +191,8 @@ TEST(ComixTest, AGradientStepOnTwoThreadsEqualsTheStepOnOne) {
   rc.num_references = 3;
   const std::pair<const char*, UtilityFactory> makers[] = {
       {"rdhnet", [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }},
-      {"mlp",
-       [] {
-         return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
-       }},
-      {"hpn", [] {
-         return std::make_shared<policy::HpnUtilityImpl>(
-             policy::HpnConfig{.entity_classes = {0, 0, 1, 1, 1}, .class_dims = {4, 2}});
-       }}};
+      {"mlp", MakeMlp},
+      {"hpn", MakeHpn}};
   for (const auto& [name, make] : makers) {
     SCOPED_TRACE(name);
     TrainStats stats[2];
@@ -228,14 +228,7 @@ TEST(ComixTest, AGradientStepOnTwoThreadsEqualsTheStepOnOne) {
 TEST(ComixTest, TargetsOfTheMlpAndHpnAreTheSameOnOneAndTwoThreads) {
   const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
   const EpisodeBatch batch = RandomBatch(spec, 8, 12);  // 600 rows: three CEM blocks
-  const UtilityFactory makers[] = {
-      [] {
-        return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
-      },
-      [] {
-        return std::make_shared<policy::HpnUtilityImpl>(
-            policy::HpnConfig{.entity_classes = {0, 0, 1, 1, 1}, .class_dims = {4, 2}});
-      }};
+  const UtilityFactory makers[] = {MakeMlp, MakeHpn};
   for (const UtilityFactory& make : makers) {
     torch::Tensor y[2];
     for (int threads = 1; threads <= 2; ++threads) {
