@@ -52,8 +52,8 @@ void BM_GradientStep(benchmark::State& state, const char* preset) {
 }
 
 // The same step on state.range(0) torch threads (learner.threads), in wall time.
-// Args: intra-op threads, RDHNet's fast learner arithmetic (learner.fused_targets and
-// policy.fold_head; no effect on the MLP).
+// Args: intra-op threads, the fast learner arithmetic (learner.fused_targets, and RDHNet's
+// policy.fold_head).
 void BM_GradientStepThreads(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);
   s.config.learner.comix.fused_targets = state.range(1) != 0;
@@ -127,7 +127,7 @@ BENCHMARK_CAPTURE(BM_GradientStepThreads, rdhnet_cn3_ref3, "cn3")
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStepThreads, comix_cn3, "cn3_comix")
-    ->ArgsProduct({{1, 2}, {1}})
+    ->ArgsProduct({{1, 2}, {0, 1}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ComixTargets, rdhnet_cn3_ref3, "cn3")
@@ -135,7 +135,7 @@ BENCHMARK_CAPTURE(BM_ComixTargets, rdhnet_cn3_ref3, "cn3")
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ComixTargets, comix_cn3, "cn3_comix")
-    ->ArgsProduct({{0}, {1, 2}})
+    ->ArgsProduct({{0, 1}, {1, 2}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActingStep, rdhnet_cn3_ref3, "cn3")

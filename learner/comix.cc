@@ -1,6 +1,7 @@
 #include "learner/comix.h"
 
 #include <ATen/Parallel.h>
+#include <omp.h>
 #include <torch/torch.h>
 
 #include <exception>
@@ -46,22 +47,30 @@ torch::Tensor Comix::Frame(const policy::ObsBatch& obs) const {
   return config_.nearest_frame ? policy::NearestEntityFrame(obs) : torch::Tensor();
 }
 
-policy::FastRdhNet* Comix::FastTarget(const policy::ObsBatch& next) {
-  // The MLP utility keeps LibTorch here: its fused path (policy/fast_mlp.h) was not measurably
-  // faster on the target batch with two threads (one large product per layer is what OpenBLAS
-  // does well) and it would move COMIX's recorded training runs at float rounding.
-  if (!config_.fused_targets || next.entity_pos.scalar_type() != torch::kFloat32 ||
-      !policy::FastRdhNet::Supports(*target_utility_, config_.cem)) {
+std::unique_ptr<Comix::FusedTargets> Comix::BeginFusedTargets(const policy::ObsBatch& next) {
+  if (!config_.fused_targets || next.flat.scalar_type() != torch::kFloat32 ||
+      (next.entity_pos.defined() && next.entity_pos.scalar_type() != torch::kFloat32)) {
     return nullptr;
   }
-  if (!fast_target_) {
-    fast_target_ =
-        std::make_unique<policy::FastRdhNet>(static_cast<policy::RdhNetImpl&>(*target_utility_));
+  if (policy::FastRdhNet::Supports(*target_utility_, config_.cem)) {
+    if (!fast_rdhnet_) {
+      fast_rdhnet_ =
+          std::make_unique<policy::FastRdhNet>(static_cast<policy::RdhNetImpl&>(*target_utility_));
+    }
+    return BeginFusedTargets(*fast_rdhnet_, next);
   }
-  return fast_target_.get();
+  if (policy::FastMlp::Supports(*target_utility_, config_.cem)) {
+    if (!fast_mlp_) {
+      fast_mlp_ =
+          std::make_unique<policy::FastMlp>(static_cast<policy::MlpUtilityImpl&>(*target_utility_));
+    }
+    return BeginFusedTargets(*fast_mlp_, next);
+  }
+  return nullptr;
 }
 
-std::unique_ptr<Comix::FusedTargets> Comix::BeginFusedTargets(policy::FastRdhNet& fast,
+template <class Fast>
+std::unique_ptr<Comix::FusedTargets> Comix::BeginFusedTargets(Fast& fast,
                                                               const policy::ObsBatch& next) {
   torch::NoGradGuard no_grad;
   if (!fast.Current()) fast.Pack();  // after every soft update
@@ -69,20 +78,18 @@ std::unique_ptr<Comix::FusedTargets> Comix::BeginFusedTargets(policy::FastRdhNet
   const int64_t rows = next.size();
   for (int64_t r0 = 0; r0 < rows; r0 += kTargetBlockRows) {
     const policy::ObsBatch block = next.Rows(r0, std::min(kTargetBlockRows, rows - r0));
-    targets->calls.push_back(fast.Begin(block, cem_, Frame(block)));
+    std::shared_ptr call = fast.Begin(block, cem_, Frame(block));
+    targets->blocks.push_back(
+        [&fast, call](float* q) { fast.Finish(*call, 0, call->rows(), nullptr, q); });
     targets->starts.push_back(r0);
   }
   targets->q = torch::empty({rows}, torch::kFloat32);
   return targets;
 }
 
-void Comix::FusedTargets::Run(const policy::FastRdhNet& fast) {
+void Comix::FusedTargets::Run() {
   float* out = q.data_ptr<float>();
-  const int64_t rows = q.size(0);
-  for (size_t c = next_block++; c < calls.size(); c = next_block++) {
-    fast.Finish(*calls[c], 0, std::min(kTargetBlockRows, rows - starts[c]), nullptr,
-                out + starts[c]);
-  }
+  for (size_t c = next_block++; c < blocks.size(); c = next_block++) blocks[c](out + starts[c]);
 }
 
 torch::Tensor Comix::TargetsFromQ(const EpisodeBatch& batch, const torch::Tensor& q_next) {
@@ -101,10 +108,9 @@ torch::Tensor Comix::Targets(const EpisodeBatch& batch) {
   // block was several times slower here (fresh multi-MB allocations page-fault on every call).
   const policy::ObsBatch next = batch.Observations(1, t);  // rows (b, t, agent)
   const int64_t rows = next.size();
-  if (policy::FastRdhNet* fast = FastTarget(next)) {
-    // Every block's draws first, then the blocks on the intra-op threads (learner.threads).
-    const std::unique_ptr<FusedTargets> targets = BeginFusedTargets(*fast, next);
-    at::parallel_for(0, at::get_num_threads(), 1, [&](int64_t, int64_t) { targets->Run(*fast); });
+  if (const std::unique_ptr<FusedTargets> targets = BeginFusedTargets(next)) {
+    // Every block's draws made, the blocks on the intra-op threads (learner.threads).
+    at::parallel_for(0, at::get_num_threads(), 1, [&](int64_t, int64_t) { targets->Run(); });
     return TargetsFromQ(batch, targets->q);
   }
   // The LibTorch path, block c: encode, then CEM with `draws` (null: Maximize draws its own).
@@ -154,13 +160,9 @@ TrainStats Comix::Train(const EpisodeBatch& batch) {
     return mixer_->Mix(utility_->Forward(now, actions).view({b * t, n}), s).view({b, t});
   };
   torch::Tensor y, qtot;
-  policy::ObsBatch next;
-  policy::FastRdhNet* fast = nullptr;
-  if (at::get_num_threads() >= 2) {
-    next = batch.Observations(1, t);
-    fast = FastTarget(next);
-  }
-  if (fast == nullptr) {
+  std::unique_ptr<FusedTargets> targets;
+  if (at::get_num_threads() >= 2) targets = BeginFusedTargets(batch.Observations(1, t));
+  if (targets == nullptr) {
     y = Targets(batch);  // [B, T]
     qtot = online_qtot();
   } else {
@@ -168,28 +170,30 @@ TrainStats Comix::Train(const EpisodeBatch& batch) {
     // this one runs the online forward pass on one intra-op thread; then this thread takes the
     // target blocks left. The backward pass gets every thread again. The targets are the same
     // as Targets' (each block's draws are made here first, in order); the online pass is
-    // LibTorch's one-thread arithmetic.
-    const std::unique_ptr<FusedTargets> targets = BeginFusedTargets(*fast, next);
+    // LibTorch's one-thread arithmetic. omp_set_num_threads, not at::set_num_threads: the latter
+    // also resizes LibTorch's pthreadpool (caffe2::pthreadpool, QNNPACK's) on every call, and
+    // its fresh workers spun on the helper's core (13% of a COMIX step's samples in perf; the
+    // two-thread step took 52 ms instead of 37, bench/RESULTS.md).
     std::exception_ptr failed;
     std::thread helper([&] {
       try {
-        targets->Run(*fast);
+        targets->Run();
       } catch (...) {
         failed = std::current_exception();
       }
     });
     const int threads = at::get_num_threads();
-    at::set_num_threads(1);
+    omp_set_num_threads(1);
     try {
       qtot = online_qtot();
     } catch (...) {
-      at::set_num_threads(threads);
-      targets->next_block = targets->calls.size();  // the helper stops after its block
+      omp_set_num_threads(threads);
+      targets->next_block = targets->blocks.size();  // the helper stops after its block
       helper.join();
       throw;
     }
-    at::set_num_threads(threads);
-    targets->Run(*fast);
+    omp_set_num_threads(threads);
+    targets->Run();
     helper.join();
     if (failed) std::rethrow_exception(failed);
     y = TargetsFromQ(batch, targets->q);

@@ -12,6 +12,7 @@
 #include "learner/mixer.h"
 #include "learner/replay_buffer.h"
 #include "policy/cem.h"
+#include "policy/fast_mlp.h"
 #include "policy/fast_rdhnet.h"
 #include "policy/utility.h"
 
@@ -29,8 +30,9 @@ struct ComixConfig {
   int mixer_embed = 64;
   policy::CemConfig cem;       // the target's maximisation (no exploration noise)
   bool nearest_frame = false;  // draw CEM candidates in the nearest entity's frame
-  // The targets' CEM on the fused RDHNet path (policy/fast_rdhnet.h) where it applies: the same
-  // draws, equal within float rounding. false: LibTorch, which replays runs recorded before it.
+  // The targets' CEM on the fused paths (policy/fast_rdhnet.h, policy/fast_mlp.h) where they
+  // apply: the same draws, equal within float rounding. false: LibTorch, which replays runs
+  // recorded before them.
   bool fused_targets = true;
   void Validate() const;  // throws std::invalid_argument
 };
@@ -63,20 +65,21 @@ class Comix : public Algorithm {
  private:
   static constexpr int64_t kTargetBlockRows = 256;  // rows per CEM block of the targets
   torch::Tensor Frame(const policy::ObsBatch& obs) const;
-  // The fused target CEM in two halves: Begin makes every block's random draws (in the LibTorch
-  // path's order); Run computes the blocks not yet taken from `next_block` into q, touching no
-  // LibTorch state, so several threads may run it on one FusedTargets.
+  // The fused target CEM in two halves: BeginFusedTargets makes every block's random draws (in
+  // the LibTorch path's order); Run computes the blocks not yet taken from `next_block` into q,
+  // touching no LibTorch state, so several threads may run it on one FusedTargets.
   struct FusedTargets {
-    std::vector<std::unique_ptr<policy::FastRdhNet::Call>> calls;
+    std::vector<std::function<void(float* q)>> blocks;  // block c's Q into q + starts[c]
     std::vector<int64_t> starts;
     torch::Tensor q;  // [rows] float
     std::atomic<size_t> next_block{0};
-    void Run(const policy::FastRdhNet& fast);
+    void Run();
   };
-  // The fused path for the target utility, or null when it does not apply to these rows.
-  policy::FastRdhNet* FastTarget(const policy::ObsBatch& next);
-  std::unique_ptr<FusedTargets> BeginFusedTargets(policy::FastRdhNet& fast,
-                                                  const policy::ObsBatch& next);
+  // The fused target CEM over these rows, or null where no fused path applies (fused_targets
+  // off, HPN, weights or rows not float32).
+  std::unique_ptr<FusedTargets> BeginFusedTargets(const policy::ObsBatch& next);
+  template <class Fast>
+  std::unique_ptr<FusedTargets> BeginFusedTargets(Fast& fast, const policy::ObsBatch& next);
   // y from the target utility's Q of every (b, t + 1, agent) row [B * T * n].
   torch::Tensor TargetsFromQ(const EpisodeBatch& batch, const torch::Tensor& q_next);
   ComixConfig config_;
@@ -87,7 +90,9 @@ class Comix : public Algorithm {
   std::unique_ptr<torch::optim::Adam> optimizer_;
   policy::Cem cem_;
   policy::AgentPolicy policy_;
-  std::unique_ptr<policy::FastRdhNet> fast_target_;  // packed target utility, if fused
+  // The packed target utility, if fused: RDHNet's or the MLP's.
+  std::unique_ptr<policy::FastRdhNet> fast_rdhnet_;
+  std::unique_ptr<policy::FastMlp> fast_mlp_;
   int64_t steps_ = 0;
 };
 

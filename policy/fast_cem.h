@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "policy/cem.h"
+#include "policy/fast_kernels.h"
 
 namespace rdh::policy {
 
@@ -46,7 +47,7 @@ CemResult FusedGreedy(Fused& fused, const ObsBatch& obs, Cem& cem, const torch::
 
 // Working arrays of CemRow, reused from row to row.
 struct CemRowScratch {
-  std::vector<float> pre, act, q;
+  std::vector<float> pre, act, len, tanh_len, q;
   std::vector<int> order;
 };
 
@@ -60,6 +61,8 @@ void CemRow(const CemConfig& cc, const std::vector<torch::Tensor>& z, int64_t b,
   const int n = cc.samples, elites = cc.elites;
   s.pre.resize(2 * n);
   s.act.resize(2 * n);
+  s.len.resize(n);
+  s.tanh_len.resize(n);
   s.q.resize(n);
   s.order.resize(n);
   float mean[2] = {0.0f, 0.0f};
@@ -67,27 +70,32 @@ void CemRow(const CemConfig& cc, const std::vector<torch::Tensor>& z, int64_t b,
   for (int it = 0; it < cc.iterations; ++it) {
     const float* zb = z[it].data_ptr<float>() + b * n * 2;
     for (int k = 0; k < n; ++k) {
-      float x = mean[0] + sd[0] * zb[2 * k];
-      float y = mean[1] + sd[1] * zb[2 * k + 1];
-      s.pre[2 * k] = x;
-      s.pre[2 * k + 1] = y;
-      if (cc.squash == CemSquash::kBox) {
-        x = std::tanh(x);
-        y = std::tanh(y);
-      } else {
-        const float len = std::sqrt(x * x + y * y);
-        const float scale = std::tanh(len) / std::max(len, 1e-12f);
-        x *= scale;
-        y *= scale;
+      s.pre[2 * k] = mean[0] + sd[0] * zb[2 * k];
+      s.pre[2 * k + 1] = mean[1] + sd[1] * zb[2 * k + 1];
+    }
+    // The squash: tanh of every component (box) or of every candidate's length (disk).
+    if (cc.squash == CemSquash::kBox) {
+      std::copy(s.pre.begin(), s.pre.end(), s.act.begin());
+      kernels::TanhInPlace(s.act.data(), 2 * n);
+    } else {
+      for (int k = 0; k < n; ++k) {
+        s.len[k] = std::sqrt(s.pre[2 * k] * s.pre[2 * k] + s.pre[2 * k + 1] * s.pre[2 * k + 1]);
       }
-      if (frame) {
-        const float c = frame[0], sn = frame[1];
-        const float rx = c * x - sn * y, ry = sn * x + c * y;
-        x = rx;
-        y = ry;
+      std::copy(s.len.begin(), s.len.end(), s.tanh_len.begin());
+      kernels::TanhInPlace(s.tanh_len.data(), n);
+      for (int k = 0; k < n; ++k) {
+        const float scale = s.tanh_len[k] / std::max(s.len[k], 1e-12f);
+        s.act[2 * k] = s.pre[2 * k] * scale;
+        s.act[2 * k + 1] = s.pre[2 * k + 1] * scale;
       }
-      s.act[2 * k] = x;
-      s.act[2 * k + 1] = y;
+    }
+    if (frame) {
+      const float c = frame[0], sn = frame[1];
+      for (int k = 0; k < n; ++k) {
+        const float x = s.act[2 * k], y = s.act[2 * k + 1];
+        s.act[2 * k] = c * x - sn * y;
+        s.act[2 * k + 1] = sn * x + c * y;
+      }
     }
     score(s.act.data(), s.q.data());
     if (it + 1 == cc.iterations) {

@@ -26,4 +26,20 @@ void AddHeadScores(const float* base, const float* w_norm, const float* w_sin, c
                    const float* w2, float b2, int hidden, const float* norm, const float* sin,
                    const float* cos, int samples, float weight, float* q);
 
+// The MLP's layers over S candidates stored feature-major (x[j][s]: unit j of candidate s, rows
+// of `cols` floats, cols a multiple of kLanes), so every loop runs along the candidates.
+// First layer: y[j][s] = relu(base[j] + w0[j] * a0[s] + w1[j] * a1[s]) for j < units.
+void ActionLayerRelu(const float* base, const float* w0, const float* w1, int units,
+                     const float* a0, const float* a1, int cols, float* y);
+// A hidden layer: y[o][s] = relu(b[o] + sum_i w[o][i] * x[i][s]); w is [out, in] row-major.
+void DenseLayerRelu(const float* w, const float* b, int out, int in, const float* x, int cols,
+                    float* y);
+// The output unit: q[s] = b + sum_i w[i] * x[i][s] over i < in.
+void OutputUnit(const float* w, float b, int in, const float* x, int cols, float* q);
+
+// x[i] = tanh(x[i]) for i < n, within 2 float ulps of std::tanh (a polynomial below |x| 0.625,
+// 1 - 2 / (exp(2|x|) + 1) above, the exponential by range reduction and a polynomial), in a
+// loop that vectorises where libm's scalar tanhf does not.
+void TanhInPlace(float* x, int n);
+
 }  // namespace rdh::policy::kernels

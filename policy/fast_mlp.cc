@@ -9,19 +9,9 @@
 #include "policy/fast_kernels.h"
 
 namespace rdh::policy {
-namespace {
-
-// The vector `t` zero padded to `padded` values.
-std::vector<float> PaddedVector(const torch::Tensor& t, int padded) {
-  std::vector<float> v = Floats(t);
-  v.resize(padded, 0.0f);
-  return v;
-}
-
-}  // namespace
 
 struct FastMlp::Scratch {
-  std::vector<float> a, b;  // one layer's input and output for every candidate [S, width]
+  std::vector<float> x, y, a, b, q;  // the candidates' actions; layers [width, cols]; Q [cols]
 };
 
 bool FastMlp::Supports(UtilityNet& net, const CemConfig& cem) {
@@ -43,11 +33,11 @@ void FastMlp::Pack() {
   packed_from_.Record(net_.parameters());
   obs_in_ = config_.obs_dim + config_.num_agents;
   const torch::Tensor w = param("first.weight");  // [h0, obs_in_ + 2]
-  first_ = kernels::PaddedColumns(static_cast<int>(w.size(0)));
-  w_obs_ = PaddedMatrix(w.narrow(1, 0, obs_in_), first_, obs_in_);
-  w_act0_ = PaddedVector(w.select(1, obs_in_), first_);
-  w_act1_ = PaddedVector(w.select(1, obs_in_ + 1), first_);
-  b0_ = PaddedVector(param("first.bias"), first_);
+  first_ = static_cast<int>(w.size(0));
+  w_obs_ = Floats(w.narrow(1, 0, obs_in_));
+  w_act0_ = Floats(w.select(1, obs_in_));
+  w_act1_ = Floats(w.select(1, obs_in_ + 1));
+  b0_ = Floats(param("first.bias"));
   hidden_.clear();
   const int layers = static_cast<int>(config_.hidden.size());  // rest: hidden[1:], then 1
   int in = first_;
@@ -56,14 +46,14 @@ void FastMlp::Pack() {
     const torch::Tensor wi = param(name + ".weight");  // [out, in]
     Layer l;
     l.in = in;
-    l.out = kernels::PaddedColumns(static_cast<int>(wi.size(0)));
-    l.w_t = PaddedMatrix(wi.t(), l.in, l.out);
-    l.b = PaddedVector(param(name + ".bias"), l.out);
+    l.out = static_cast<int>(wi.size(0));
+    l.w = Floats(wi);
+    l.b = Floats(param(name + ".bias"));
     in = l.out;
     hidden_.push_back(std::move(l));
   }
   const std::string last = "rest.layers." + std::to_string(layers - 1);
-  w_out_ = PaddedVector(param(last + ".weight").reshape({-1}), in);
+  w_out_ = Floats(param(last + ".weight").reshape({-1}));
   b_out_ = param(last + ".bias").item<float>();
 }
 
@@ -80,31 +70,26 @@ void FastMlp::EncodeRow(const float* flat, int64_t id, float* hidden) const {
 
 void FastMlp::Score(const float* hidden, const float* actions, int samples, float* q,
                     Scratch& scratch) const {
-  scratch.a.resize(static_cast<size_t>(samples) * first_);
+  const int cols = kernels::PaddedColumns(samples);  // the padding scores action (0, 0)
+  scratch.x.assign(cols, 0.0f);
+  scratch.y.assign(cols, 0.0f);
   for (int s = 0; s < samples; ++s) {
-    const float x = actions[2 * s], y = actions[2 * s + 1];
-    float* h = scratch.a.data() + static_cast<long>(s) * first_;
-    for (int j = 0; j < first_; ++j) {
-      h[j] = std::max(hidden[j] + w_act0_[j] * x + w_act1_[j] * y, 0.0f);
-    }
+    scratch.x[s] = actions[2 * s];
+    scratch.y[s] = actions[2 * s + 1];
   }
+  scratch.a.resize(static_cast<size_t>(first_) * cols);
+  kernels::ActionLayerRelu(hidden, w_act0_.data(), w_act1_.data(), first_, scratch.x.data(),
+                           scratch.y.data(), cols, scratch.a.data());
   for (const Layer& l : hidden_) {
-    scratch.b.resize(static_cast<size_t>(samples) * l.out);
-    for (int s = 0; s < samples; ++s) {
-      std::copy(l.b.begin(), l.b.end(), scratch.b.begin() + static_cast<long>(s) * l.out);
-    }
-    kernels::AccumulateProduct(scratch.a.data(), samples, l.in, l.w_t.data(), l.out,
-                               scratch.b.data());
-    for (float& v : scratch.b) v = std::max(v, 0.0f);
+    scratch.b.resize(static_cast<size_t>(l.out) * cols);
+    kernels::DenseLayerRelu(l.w.data(), l.b.data(), l.out, l.in, scratch.a.data(), cols,
+                            scratch.b.data());
     std::swap(scratch.a, scratch.b);
   }
-  const int width = static_cast<int>(w_out_.size());
-  for (int s = 0; s < samples; ++s) {
-    const float* h = scratch.a.data() + static_cast<long>(s) * width;
-    float v = b_out_;
-    for (int j = 0; j < width; ++j) v += w_out_[j] * h[j];
-    q[s] = v;
-  }
+  scratch.q.resize(cols);
+  kernels::OutputUnit(w_out_.data(), b_out_, static_cast<int>(w_out_.size()), scratch.a.data(),
+                      cols, scratch.q.data());
+  std::copy_n(scratch.q.begin(), samples, q);
 }
 
 torch::Tensor FastMlp::Q(const ObsBatch& obs, const torch::Tensor& actions) const {

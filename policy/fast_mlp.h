@@ -4,8 +4,8 @@
 // (tests/policy/fast_mlp_test.cc) with the same draws from the CEM's generator. The LibTorch
 // path evaluates every candidate of a block at once, a [rows x samples, 64] tensor per layer and
 // ReLU (tens of MB on the learner's target batch) streamed through memory six times per CEM
-// iteration; here one row's candidates ([64, 64] floats) stay in the first-level cache from the
-// first layer to Q.
+// iteration; here one row's candidates ([64, 64] floats, stored unit by unit so every loop runs
+// along the candidates) stay in the first-level cache from the first layer to Q.
 #include <torch/types.h>
 
 #include <memory>
@@ -55,14 +55,14 @@ class FastMlp {
   MlpUtilityConfig config_;
   PackedFrom packed_from_;
   struct Layer {
-    int in = 0, out = 0;        // padded widths
-    std::vector<float> w_t, b;  // [in, out] (W transposed, zero padded), [out]
+    int in = 0, out = 0;
+    std::vector<float> w, b;  // [out, in] as torch's Linear, [out]
   };
-  int obs_in_ = 0, first_ = 0;               // D (+ n); padded width of the first layer
+  int obs_in_ = 0, first_ = 0;               // D (+ n); width of the first layer
   std::vector<float> w_obs_;                 // [first_, obs_in_]: W's observation columns
   std::vector<float> w_act0_, w_act1_, b0_;  // [first_]: W's two action columns, the bias
   std::vector<Layer> hidden_;                // the hidden layers after the first
-  std::vector<float> w_out_;                 // [last padded width]: the output layer
+  std::vector<float> w_out_;                 // [last width]: the output layer
   float b_out_ = 0;
 };
 

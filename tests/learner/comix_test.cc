@@ -150,36 +150,48 @@ TEST(ComixTest, RepeatedStepsOnAFixedBatchReduceTheLoss) {
 
 TEST(ComixTest, FusedTargetsEqualTheLibTorchTargets) {
   // cn3's layout; 600 rows: three blocks of the target CEM, so the threads and the draw order
-  // across blocks are exercised.
+  // across blocks are exercised. RDHNet with random and with all references, and the MLP
+  // (COMIX, COVDN) drawing its candidates in the world frame and in the nearest entity's.
   const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
   const EpisodeBatch batch = RandomBatch(spec, 8, 11);
-  for (const auto refs : {policy::ReferenceMode::kRandom, policy::ReferenceMode::kAll}) {
+  auto rdhnet = [](policy::ReferenceMode refs) -> UtilityFactory {
     policy::RdhNetConfig rc;
     rc.entity_classes = {0, 0, 1, 1, 1};
     rc.references = refs;
     rc.num_references = 3;
+    return [rc] { return std::make_shared<policy::RdhNetImpl>(rc); };
+  };
+  const struct {
+    const char* name;
+    UtilityFactory make;
+    bool nearest_frame;
+  } cases[] = {{"rdhnet random", rdhnet(policy::ReferenceMode::kRandom), false},
+               {"rdhnet all", rdhnet(policy::ReferenceMode::kAll), false},
+               {"mlp", MakeMlp, false},
+               {"mlp nearest frame", MakeMlp, true}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
     torch::Tensor y[2];
     for (int fused = 0; fused < 2; ++fused) {
       ComixConfig cfg;
       cfg.fused_targets = fused == 1;
+      cfg.nearest_frame = c.nearest_frame;
       torch::manual_seed(5);
-      Comix comix(
-          cfg, [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }, 3, 12, 1);
+      Comix comix(cfg, c.make, 3, 12, 1);
       const int threads = at::get_num_threads();
       at::set_num_threads(2);
       y[fused] = comix.Targets(batch);
       at::set_num_threads(threads);
     }
     const double err = (y[1] - y[0]).abs().max().item<double>();
-    EXPECT_LT(err, 1e-4 * std::max(1.0, y[0].abs().max().item<double>()))
-        << policy::ReferenceModeName(refs);
+    EXPECT_LT(err, 1e-4 * std::max(1.0, y[0].abs().max().item<double>()));
     EXPECT_GT(y[0].abs().max().item<double>(), 0.0);
   }
 }
 
-// With two threads a gradient step runs RDHNet's fused target CEM on a thread of its own beside
-// the online forward pass (one intra-op thread), then the backward pass on both; the MLP's and
-// HPN's target blocks share the intra-op threads and their forward and backward passes use both.
+// With two threads a gradient step runs the fused target CEM (RDHNet's, the MLP's) on a thread of
+// its own beside the online forward pass (one intra-op thread), then the backward pass on both;
+// HPN's target blocks share the intra-op threads and its forward and backward passes use both.
 // Each the same step as on one thread (targets, then forward and backward), within float
 // rounding.
 TEST(ComixTest, AGradientStepOnTwoThreadsEqualsTheStepOnOne) {
@@ -221,19 +233,24 @@ TEST(ComixTest, AGradientStepOnTwoThreadsEqualsTheStepOnOne) {
   }
 }
 
-// The target blocks of the MLP and HPN run on the intra-op threads (each block on one). Equal
-// within float rounding, not bit for bit: LibTorch's own intra-op threading (the mixer's
-// products) already moves the targets by ~1e-6 between one and two threads with the blocks run
-// serially. HPN's hypernetworks keep inference caches the blocks share.
+// The target blocks of the MLP (fused and LibTorch) and HPN run on the intra-op threads (each
+// block on one). Equal within float rounding, not bit for bit: LibTorch's own intra-op threading
+// (the mixer's products) already moves the targets by ~1e-6 between one and two threads with the
+// blocks run serially. HPN's hypernetworks keep inference caches the blocks share.
 TEST(ComixTest, TargetsOfTheMlpAndHpnAreTheSameOnOneAndTwoThreads) {
   const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
   const EpisodeBatch batch = RandomBatch(spec, 8, 12);  // 600 rows: three CEM blocks
-  const UtilityFactory makers[] = {MakeMlp, MakeHpn};
-  for (const UtilityFactory& make : makers) {
+  const struct {
+    UtilityFactory make;
+    bool fused;
+  } cases[] = {{MakeMlp, true}, {MakeMlp, false}, {MakeHpn, true}};
+  for (const auto& [make, fused] : cases) {
     torch::Tensor y[2];
     for (int threads = 1; threads <= 2; ++threads) {
       torch::manual_seed(5);
-      Comix comix(ComixConfig{}, make, 3, 12, 1);
+      ComixConfig cfg;
+      cfg.fused_targets = fused;
+      Comix comix(cfg, make, 3, 12, 1);
       comix.Targets(batch);
       comix.UpdateTargets();  // a soft update: every cache is stale at the next call
       const int before = at::get_num_threads();

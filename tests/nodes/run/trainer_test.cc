@@ -88,16 +88,17 @@ INSTANTIATE_TEST_SUITE_P(Algorithms, TrainerResumeTest,
 // the trainer's own keys) resumes as if it had never stopped. data/format1_mlp was written by
 // such a build (rdh_train, 200 of these env steps); the uninterrupted run is this build's. Its
 // first 200 steps ran on the machine that wrote the checkpoint, whose BLAS kernels may round
-// differently from this machine's: the logs agree at their printed precision and the weights to
-// float rounding, not bit for bit (a resume that lost the optimizer's or a generator's state
-// moves them by ~1e-2: 0.013 without the optimizer's).
+// differently from this machine's: the logs agree (below) at their printed precision and the
+// weights to float rounding, not bit for bit (a resume that lost the optimizer's or a generator's
+// state moves them by ~1e-2: 0.013 without the optimizer's). Both runs take the LibTorch target
+// CEM, as that build did (its fused MLP path came later and rounds differently).
 TEST(TrainerTest, ResumesACheckpointOfFormatOne) {
   torch::set_num_threads(1);
   const auto data = std::filesystem::path(RDH_SOURCE_DIR) / "tests/nodes/run/data/format1_mlp";
   const auto whole = Fresh("format1_whole"), split = Fresh("format1_split");
   std::filesystem::copy(data, split);
   std::atomic<bool> stop{false};
-  const std::vector<std::string> longer = {"learner.t_max=400"};
+  const std::vector<std::string> longer = {"learner.t_max=400", "learner.fused_targets=false"};
   {
     Trainer t(LoadRunConfig((data / "config.yaml").string(), longer), whole, false);
     t.Run(stop);
@@ -107,10 +108,30 @@ TEST(TrainerTest, ResumesACheckpointOfFormatOne) {
     EXPECT_EQ(t.env_steps(), 200);
     t.Run(stop);
   }
+  // The training columns agree at their printed precision. The greedy test episodes may flip
+  // between two CEM candidates whose Q differs by less than the weights' rounding (3e-4 of one
+  // test return on this machine), so the test return mean and std agree within 0.01.
   const std::vector<std::string> a = Deterministic(whole / "log.csv"),
                                  b = Deterministic(split / "log.csv");
   ASSERT_EQ(a.size(), 5u);
-  EXPECT_EQ(a, b);
+  ASSERT_EQ(b.size(), 5u);
+  auto columns = [](const std::string& row) {
+    std::vector<std::string> cols;
+    std::stringstream ls(row);
+    for (std::string c; std::getline(ls, c, ',');) cols.push_back(c);
+    return cols;
+  };
+  for (size_t r = 0; r < a.size(); ++r) {
+    const std::vector<std::string> ca = columns(a[r]), cb = columns(b[r]);
+    ASSERT_EQ(ca.size(), cb.size()) << a[r];
+    for (size_t c = 0; c < ca.size(); ++c) {
+      if (c == 2 || c == 3) {  // test_return_mean, test_return_std
+        EXPECT_NEAR(std::stod(ca[c]), std::stod(cb[c]), 0.01) << "row " << r << " column " << c;
+      } else {
+        EXPECT_EQ(ca[c], cb[c]) << "row " << r << " column " << c;
+      }
+    }
+  }
   const RunConfig config = LoadRunConfig((data / "config.yaml").string(), longer);
   const auto pw = LoadRunPolicy(config, whole / "model.rdhw"),
              ps = LoadRunPolicy(config, split / "model.rdhw");
