@@ -108,8 +108,15 @@ EpisodeBatch RandomBatch(const EpisodeSpec& spec, int episodes, uint64_t seed) {
   return b;
 }
 
-// The MLP and HPN utilities of these tests' EpisodeSpec{3, ., 12, 5, 4, 2} (5 entities of two
-// classes, 4 flat values).
+// The RDHNet, MLP and HPN utilities of these tests' EpisodeSpec{3, ., 12, 5, 4, 2} (5 entities
+// of two classes, 4 flat values).
+UtilityFactory RdhNetWith(policy::ReferenceMode refs, int num_references) {
+  policy::RdhNetConfig rc;
+  rc.entity_classes = {0, 0, 1, 1, 1};
+  rc.references = refs;
+  rc.num_references = num_references;
+  return [rc] { return std::make_shared<policy::RdhNetImpl>(rc); };
+}
 std::shared_ptr<policy::UtilityNet> MakeMlp() {
   return std::make_shared<policy::MlpUtilityImpl>(policy::MlpUtilityConfig{4, 3});
 }
@@ -126,12 +133,8 @@ TEST(ComixTest, RepeatedStepsOnAFixedBatchReduceTheLoss) {
     UtilityFactory make;
     MixerKind mixer;
   };
-  policy::RdhNetConfig rc;
-  rc.entity_classes = {0, 0, 1, 1, 1};
-  rc.references = policy::ReferenceMode::kNearest;
-  rc.num_references = 2;
   const Case cases[] = {
-      {"rdhnet+qmix", [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }, MixerKind::kQmix},
+      {"rdhnet+qmix", RdhNetWith(policy::ReferenceMode::kNearest, 2), MixerKind::kQmix},
       {"mlp+vdn", MakeMlp, MixerKind::kVdn}};
   for (const Case& c : cases) {
     ComixConfig cfg;
@@ -154,19 +157,12 @@ TEST(ComixTest, FusedTargetsEqualTheLibTorchTargets) {
   // (COMIX, COVDN) drawing its candidates in the world frame and in the nearest entity's.
   const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
   const EpisodeBatch batch = RandomBatch(spec, 8, 11);
-  auto rdhnet = [](policy::ReferenceMode refs) -> UtilityFactory {
-    policy::RdhNetConfig rc;
-    rc.entity_classes = {0, 0, 1, 1, 1};
-    rc.references = refs;
-    rc.num_references = 3;
-    return [rc] { return std::make_shared<policy::RdhNetImpl>(rc); };
-  };
   const struct {
     const char* name;
     UtilityFactory make;
     bool nearest_frame;
-  } cases[] = {{"rdhnet random", rdhnet(policy::ReferenceMode::kRandom), false},
-               {"rdhnet all", rdhnet(policy::ReferenceMode::kAll), false},
+  } cases[] = {{"rdhnet random", RdhNetWith(policy::ReferenceMode::kRandom, 3), false},
+               {"rdhnet all", RdhNetWith(policy::ReferenceMode::kAll, 3), false},
                {"mlp", MakeMlp, false},
                {"mlp nearest frame", MakeMlp, true}};
   for (const auto& c : cases) {
@@ -197,12 +193,8 @@ TEST(ComixTest, FusedTargetsEqualTheLibTorchTargets) {
 TEST(ComixTest, AGradientStepOnTwoThreadsEqualsTheStepOnOne) {
   const EpisodeSpec spec{3, 25, 12, 5, 4, 2};
   const EpisodeBatch batch = RandomBatch(spec, 8, 13);  // 600 rows: three target CEM blocks
-  policy::RdhNetConfig rc;
-  rc.entity_classes = {0, 0, 1, 1, 1};
-  rc.references = policy::ReferenceMode::kRandom;
-  rc.num_references = 3;
   const std::pair<const char*, UtilityFactory> makers[] = {
-      {"rdhnet", [rc] { return std::make_shared<policy::RdhNetImpl>(rc); }},
+      {"rdhnet", RdhNetWith(policy::ReferenceMode::kRandom, 3)},
       {"mlp", MakeMlp},
       {"hpn", MakeHpn}};
   for (const auto& [name, make] : makers) {

@@ -14,18 +14,26 @@
 namespace rdh::nodes {
 namespace {
 
-// The columns of log.csv that must reproduce exactly (everything but the timings).
-std::vector<std::string> Deterministic(const std::filesystem::path& log) {
-  std::vector<std::string> rows;
+// The columns of log.csv that must reproduce exactly (everything but the timings), row by row.
+std::vector<std::vector<std::string>> DeterministicColumns(const std::filesystem::path& log) {
+  std::vector<std::vector<std::string>> rows;
   std::istringstream in(tests::ReadFile(log));
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     std::vector<std::string> cols;
     std::stringstream ls(line);
-    std::string c;
-    while (std::getline(ls, c, ',')) cols.push_back(c);
+    for (std::string c; std::getline(ls, c, ',');) cols.push_back(c);
     cols.resize(8);  // env_steps .. grad_norm
+    rows.push_back(std::move(cols));
+  }
+  return rows;
+}
+
+// The same, each row joined into one string.
+std::vector<std::string> Deterministic(const std::filesystem::path& log) {
+  std::vector<std::string> rows;
+  for (const auto& cols : DeterministicColumns(log)) {
     std::string joined;
     for (const auto& x : cols) joined += x + ",";
     rows.push_back(joined);
@@ -111,19 +119,12 @@ TEST(TrainerTest, ResumesACheckpointOfFormatOne) {
   // The training columns agree at their printed precision. The greedy test episodes may flip
   // between two CEM candidates whose Q differs by less than the weights' rounding (3e-4 of one
   // test return on this machine), so the test return mean and std agree within 0.01.
-  const std::vector<std::string> a = Deterministic(whole / "log.csv"),
-                                 b = Deterministic(split / "log.csv");
+  const auto a = DeterministicColumns(whole / "log.csv"),
+             b = DeterministicColumns(split / "log.csv");
   ASSERT_EQ(a.size(), 5u);
   ASSERT_EQ(b.size(), 5u);
-  auto columns = [](const std::string& row) {
-    std::vector<std::string> cols;
-    std::stringstream ls(row);
-    for (std::string c; std::getline(ls, c, ',');) cols.push_back(c);
-    return cols;
-  };
   for (size_t r = 0; r < a.size(); ++r) {
-    const std::vector<std::string> ca = columns(a[r]), cb = columns(b[r]);
-    ASSERT_EQ(ca.size(), cb.size()) << a[r];
+    const std::vector<std::string>&ca = a[r], &cb = b[r];
     for (size_t c = 0; c < ca.size(); ++c) {
       if (c == 2 || c == 3) {  // test_return_mean, test_return_std
         EXPECT_NEAR(std::stod(ca[c]), std::stod(cb[c]), 0.01) << "row " << r << " column " << c;
