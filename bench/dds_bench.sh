@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Closed-loop env steps per second over DDS (the simulator and one process per agent, greedy
 # RDHNet, no learner) next to the same policy and world in one process, for cn3 and cn7, with the
-# agents on the fused greedy path (the default) and through LibTorch (--libtorch-greedy), and the
-# DDS round trip floor from ddsperf; all in one run on this machine. Run it on an otherwise idle
+# agents on the fused greedy path (the default) and through LibTorch (--libtorch-greedy), and on
+# the fused path composed into one agent process per core (agent_node --agent 0,1,..., as
+# train.sh --agents-per-process), and the DDS round trip floor from ddsperf; all in one run on this
+# machine. Run it on an otherwise idle
 # machine: the CPU cost per step is read from the machine's busy time.
 #   bench/dds_bench.sh [EPISODES=400]  (25 steps each, >= 20 episodes: long enough that start-up
 #                                      does not count)
@@ -34,13 +36,15 @@ for task in cn3 cn7; do
     --out "$work/$task" > /dev/null || exit 1
   cfg="$work/$task/config.yaml" model="$work/$task/model.rdhw"
   n=$("$BIN/sim_node" --config "$cfg" --num-agents)
-  for path in fused libtorch; do
+  for path in fused libtorch composed; do
     flag=(); [[ $path == libtorch ]] && flag=(--libtorch-greedy)
-    inproc=$("$BIN/rdh_rollout" --config "$cfg" --model "$model" --episodes "$episodes" "${flag[@]}" | tail -1)
+    per=1; [[ $path == composed ]] && per=$(((n + $(nproc) - 1) / $(nproc)))
+    [[ $path == composed ]] || inproc=$("$BIN/rdh_rollout" --config "$cfg" --model "$model" --episodes "$episodes" "${flag[@]}" | tail -1)
     pids=()
-    for ((i = 0; i < n; i++)); do
-      "$BIN/agent_node" --config "$cfg" "${ns[@]}" --agent "$i" --model "$model" "${flag[@]}" \
-        2> "$work/agent_${task}_$i.log" &
+    rm -f "$work"/agent_"$task"_*.log
+    for role in $(agent_groups "$n" "$per"); do
+      "$BIN/agent_node" --config "$cfg" "${ns[@]}" --agent "$(agent_list "$role")" --model "$model" "${flag[@]}" \
+        2> "$work/agent_${task}_$role.log" &
       pids+=($!)
     done
     # Two simulator runs against the same agents, a tenth and the whole of the episodes: the
@@ -53,8 +57,8 @@ for task in cn3 cn7; do
     cpu=$(awk -v a="$short" -v b="$dds" -v hz="$(getconf CLK_TCK)" -v cores="$(nproc)" 'BEGIN {
       split(a, x, " "); split(b, y, " "); ms = 1000 * (y[1] - x[1]) / hz / (y[2] - x[2]);
       printf "%.3f ms of CPU per env step (all processes), a ceiling of %.0f env steps/s on %d cores", ms, 1000 * cores / ms, cores }')
-    echo "$task $path in-process: $inproc"
-    echo "$task $path over DDS ($n agent processes): ${dds#* * }; slowest agent's inference $act ms per action"
+    [[ $path == composed ]] || echo "$task $path in-process: $inproc"
+    echo "$task $path over DDS ($n agents in ${#pids[@]} processes): ${dds#* * }; slowest agent's inference $act ms per action"
     echo "$task $path over DDS: $cpu"
   done
 done

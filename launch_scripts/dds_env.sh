@@ -27,6 +27,25 @@ for arg in "$@"; do
 done
 ((secure_next == 0)) || { echo "$(basename "$0"): --secure needs a KEYSTORE" >&2; exit 2; }
 unset secure_next arg
+# agent_groups N PER: the agent process roles for N agents, PER to a process: agent_<i> for one
+# each, else agents_<first>-<last> (agent_node composes those agents in one process).
+agent_groups() {
+  local n="$1" per="$2" i last
+  for ((i = 0; i < n; i += per)); do
+    last=$((i + per - 1 < n - 1 ? i + per - 1 : n - 1))
+    if ((per == 1)); then echo "agent_$i"; else echo "agents_$i-$last"; fi
+  done
+}
+# agent_list ROLE: the --agent value of an agent role from agent_groups (3, or 0,1,2 for agents_0-2).
+agent_list() {
+  local r="$1"
+  if [[ "$r" == agent_* ]]; then echo "${r#agent_}"; else r="${r#agents_}"; seq -s, "${r%-*}" "${r#*-}"; fi
+}
+# check_per_process SCRIPT VALUE: --agents-per-process takes an integer >= 1.
+check_per_process() {
+  [[ "$2" =~ ^[0-9]+$ ]] && (($2 >= 1)) ||
+    { echo "$1: --agents-per-process must be an integer >= 1, got '$2'" >&2; exit 2; }
+}
 # check_enclaves ROLE...: with security on, checks each role's enclave (/rdh/ROLE) before any
 # process starts; a bad or missing file stops the script with a message naming it.
 check_enclaves() {

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Loads a trained model and runs greedy episodes over DDS (the simulator and one agent process
 # per agent, no learner), printing the mean return.
-#   ./launch_scripts/evaluate.sh RUN_DIR [--episodes N] [--set key=value ...] [--secure KEYSTORE]
+#   ./launch_scripts/evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]
+#                                [--agents-per-process K] [--secure KEYSTORE]
+# --agents-per-process K composes K agents in each agent process (as in train.sh): the returns
+# are the same as with one process per agent.
 # --set changes the evaluation world, e.g. --set sim.frame=body (no compass); --secure runs with
 # DDS Security (README "Security").
 set -uo pipefail
@@ -9,11 +12,12 @@ source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 run="${1:-}"
 [[ -n "$run" && "$run" != -* ]] || { echo "usage: evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]" >&2; exit 2; }
 shift
-episodes=10 sets=()
+episodes=10 sets=() per_process=1
 while (($#)); do
   case "$1" in
     --episodes) episodes="$2"; shift 2 ;;
     --set) sets+=(--set "$2"); shift 2 ;;
+    --agents-per-process) check_per_process evaluate.sh "${2:-}"; per_process="$2"; shift 2 ;;
     *) echo "evaluate.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -24,14 +28,12 @@ done
 config="$run/config.yaml"
 mkdir -p "$run/logs"
 agents="$("$BIN/sim_node" --config "$config" "${sets[@]}" --num-agents)" || exit 2
-roles=(sim)
-for ((i = 0; i < agents; i++)); do roles+=("agent_$i"); done
-check_enclaves "${roles[@]}"
+check_enclaves sim $(agent_groups "$agents" 1)
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done; wait "${pids[@]}" 2>/dev/null; }
 trap 'cleanup; exit 130' INT TERM
-for ((i = 0; i < agents; i++)); do
-  "$BIN/agent_node" --config "$config" "${sets[@]}" --agent "$i" --model "$run/model.rdhw" 2>>"$run/logs/evaluate_agent_$i.log" &
+for role in $(agent_groups "$agents" "$per_process"); do
+  "$BIN/agent_node" --config "$config" "${sets[@]}" --agent "$(agent_list "$role")" --model "$run/model.rdhw" 2>>"$run/logs/evaluate_$role.log" &
   pids+=($!)
 done
 "$BIN/sim_node" --config "$config" "${sets[@]}" --evaluate "$episodes" 2>>"$run/logs/evaluate_sim.log"

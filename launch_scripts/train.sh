@@ -4,7 +4,9 @@
 # display. With no arguments it trains RDHNet on cooperative navigation with 3 agents.
 #   ./launch_scripts/train.sh [--config config/<preset>.yaml] [--seed N] [--out DIR]
 #                             [--set key=value ...] [--resume RUN_DIR] [--no-respawn]
-#                             [--secure KEYSTORE]
+#                             [--agents-per-process K] [--secure KEYSTORE]
+# --agents-per-process K composes K agents in each agent process (each still its own DDS
+# participant and topics; fewer processes and wake-ups on a small machine; README "DDS runtime").
 # The run folder (default runs/<preset>-<time>) gets config.yaml, log.csv, checkpoint.pt,
 # model.rdhw and logs/ (one log per process). A process that dies is restarted (the learner with
 # --resume from its checkpoint) unless --no-respawn. Ctrl-C stops every process within a few
@@ -16,7 +18,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 [[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
 cd "$ROOT"
 
-config="" out="" resume="" respawn=1
+config="" out="" resume="" respawn=1 per_process=1
 common=()   # options every process takes (--seed, --set)
 while (($#)); do
   case "$1" in
@@ -25,7 +27,8 @@ while (($#)); do
     --resume) resume="$2"; shift 2 ;;
     --seed|--set) common+=("$1" "$2"); shift 2 ;;
     --no-respawn) respawn=0; shift ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    --agents-per-process) check_per_process train.sh "${2:-}"; per_process="$2"; shift 2 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "train.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -49,10 +52,9 @@ for ((i = 0; i < ${#common[@]}; i += 2)); do
 done
 # A bad config fails here, before any process starts.
 agents="$("$BIN/sim_node" --config "$config" "${common[@]}" --num-agents)" || exit 2
-roles=(learner)
-for ((i = 0; i < agents; i++)); do roles+=("agent_$i"); done
-roles+=(sim)
-check_enclaves "${roles[@]}"
+mapfile -t groups < <(agent_groups "$agents" "$per_process")
+roles=(learner "${groups[@]}" sim)
+check_enclaves learner $(agent_groups "$agents" 1) sim
 mkdir -p "$out/logs"
 logs="$out/logs"
 echo "train.sh: $agents agents, simulator and learner over DDS (domain ${ROS_DOMAIN_ID:-0}); run folder $out"
@@ -68,7 +70,7 @@ start() {  # start ROLE: launches one process in the background
         "$BIN/learner_node" "${learner_args[@]}" 2>>"$logs/learner.log" &
       fi ;;
     sim) "$BIN/sim_node" --config "$config" "${common[@]}" >>"$logs/sim.log" 2>&1 & ;;
-    agent_*) "$BIN/agent_node" --config "$config" "${common[@]}" --agent "${role#agent_}" \
+    agent_*|agents_*) "$BIN/agent_node" --config "$config" "${common[@]}" --agent "$(agent_list "$role")" \
                >>"$logs/$role.log" 2>&1 & ;;
   esac
   pid[$role]=$!

@@ -135,6 +135,10 @@ dds_entity_t Participant::Topic(const dds_topic_descriptor_t* type, const std::s
 WaitSet::WaitSet(Participant& p)
     : handle_(Check(dds_create_waitset(p.handle()), "create waitset")) {}
 
+WaitSet::WaitSet() : handle_(Check(dds_create_waitset(DDS_CYCLONEDDS_HANDLE), "create waitset")) {}
+
+WaitSet::~WaitSet() { dds_delete(handle_); }  // (already gone if its participant went first)
+
 void WaitSet::Attach(dds_entity_t reader) {
   const dds_entity_t cond =
       Check(dds_create_readcondition(reader, DDS_ANY_STATE), "read condition");

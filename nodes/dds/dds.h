@@ -182,6 +182,10 @@ class Reader {
 class WaitSet {
  public:
   explicit WaitSet(Participant& p);
+  WaitSet();  // for entities of any participant of this process
+  ~WaitSet();
+  WaitSet(const WaitSet&) = delete;
+  WaitSet& operator=(const WaitSet&) = delete;
   void Attach(dds_entity_t reader);
   // True when something became available before `timeout`.
   bool Wait(std::chrono::milliseconds timeout);

@@ -29,7 +29,6 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
       participant_(Topics::Agent(options.agent), dds::DomainFromEnvironment()),
       observations_(participant_, topics_.Observation(options.agent), dds::Profile::kLockstep),
       weights_(participant_, topics_.Weights(), dds::Profile::kWeights),
-      waitset_(participant_),
       status_(participant_, topics_, Topics::Agent(options.agent)),
       assembler_("") {
   if (options.agent < 0 || options.agent >= layout_.num_agents) {
@@ -48,8 +47,6 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
     seeds::SeedReferences(*n, seeds::References(config.seed, options.agent));
   }
   flat_.assign(layout_.flat_dim, 0.0f);
-  waitset_.Attach(observations_.handle());
-  waitset_.Attach(weights_.handle());
   status_.SetState("waiting_for_weights");
   if (!options.model.empty()) {
     version_ = 0;
@@ -180,32 +177,53 @@ void AgentNode::UpdateStatus() {
   status_.Publish();
 }
 
-void AgentNode::Run() {
+void AgentNode::Attach(dds::WaitSet& waitset) {
+  waitset.Attach(observations_.handle());
+  waitset.Attach(weights_.handle());
+}
+
+void AgentNode::Start() {
   NodeLog(Topics::Agent(options_.agent), "%s on %s; %s; greedy actions %s", architecture_.c_str(),
           topics_.Observation(options_.agent).c_str(),
           version_ ? "model file loaded" : "waiting for weights",
           net_->fused(cem_) ? "fused (policy/fast_rdhnet.h, fast_mlp.h)" : "through LibTorch");
-  double last_log = MonotonicSeconds();
-  while (!StopRequested()) {
-    waitset_.Wait(std::chrono::milliseconds(100));
-    TakeWeights();
-    TakeObservations();
-    status_.Tick();
-    if (!version_ && MonotonicSeconds() - last_log > 10.0) {  // say what is missing
-      const std::string pending = assembler_.Pending();
-      NodeLog(Topics::Agent(options_.agent),
-              "still waiting for weights on %s (%llu chunks received%s%s)",
-              topics_.Weights().c_str(), static_cast<unsigned long long>(chunks_received_),
-              pending.empty() ? "" : "; incomplete ", pending.c_str());
-      last_log = MonotonicSeconds();
-    }
+  last_waiting_log_ = MonotonicSeconds();
+}
+
+void AgentNode::Poll() {
+  TakeWeights();
+  TakeObservations();
+  status_.Tick();
+  if (!version_ && MonotonicSeconds() - last_waiting_log_ > 10.0) {  // say what is missing
+    const std::string pending = assembler_.Pending();
+    NodeLog(Topics::Agent(options_.agent),
+            "still waiting for weights on %s (%llu chunks received%s%s)", topics_.Weights().c_str(),
+            static_cast<unsigned long long>(chunks_received_),
+            pending.empty() ? "" : "; incomplete ", pending.c_str());
+    last_waiting_log_ = MonotonicSeconds();
   }
+}
+
+void AgentNode::Finish() {
   status_.SetState("stopping");
   NodeLog(Topics::Agent(options_.agent),
           "stopped: %llu actions, weights v%llu, %llu messages rejected, %.3f ms per action",
           static_cast<unsigned long long>(acted_),
           static_cast<unsigned long long>(version_.value_or(0)),
           static_cast<unsigned long long>(rejected()), acted_ ? 1e3 * act_seconds_ / acted_ : 0.0);
+}
+
+void RunAgents(std::span<AgentNode* const> agents) {
+  dds::WaitSet waitset;
+  for (AgentNode* a : agents) {
+    a->Attach(waitset);
+    a->Start();
+  }
+  while (!StopRequested()) {
+    waitset.Wait(std::chrono::milliseconds(100));
+    for (AgentNode* a : agents) a->Poll();
+  }
+  for (AgentNode* a : agents) a->Finish();
 }
 
 }  // namespace rdh::nodes

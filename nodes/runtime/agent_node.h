@@ -5,9 +5,15 @@
 // an older one) are reassembled, validated and loaded into a spare network, then swapped in
 // between two steps; anything malformed is rejected and counted, and the agent keeps acting with
 // its last good weights (also when the learner is gone).
+//
+// Several agents can share one process, as ROS 2 composes nodes in one container: each hosted
+// agent keeps its own participant, topics, enclave, status and CEM stream, and one thread waits
+// for all of them (RunAgents). Their samples then arrive on one receive thread and wake one
+// waiting thread, instead of two wake-ups per sample in every agent's own process.
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include "nodes/base/process.h"
 #include "nodes/dds/topics.h"
@@ -29,7 +35,13 @@ struct AgentNodeOptions {
 class AgentNode {
  public:
   AgentNode(const RunConfig& config, const AgentNodeOptions& options);
-  void Run();  // until a stop signal
+  AgentNode(const AgentNode&) = delete;
+  AgentNode& operator=(const AgentNode&) = delete;
+
+  void Attach(dds::WaitSet& waitset);  // this agent's readers wake `waitset`
+  void Start();                        // logs what the agent runs
+  void Poll();                         // takes what arrived: weights, then the newest observation
+  void Finish();                       // publishes "stopping" and logs the agent's totals
 
   std::optional<uint64_t> version() const { return version_; }
   uint64_t rejected() const { return rejected_ + assembler_.rejected(); }
@@ -53,7 +65,6 @@ class AgentNode {
   dds::Reader<msg::Observation> observations_;
   dds::Reader<msg::PolicyWeights> weights_;
   std::optional<dds::Writer<msg::Action>> actions_;  // created once the agent holds weights
-  dds::WaitSet waitset_;
   StatusPublisher status_;
   WeightsAssembler assembler_;
   std::optional<uint64_t> version_;
@@ -62,6 +73,10 @@ class AgentNode {
   uint64_t received_ = 0, rejected_ = 0, acted_ = 0;
   uint64_t chunks_received_ = 0;  // weights samples, for the log while waiting
   double act_seconds_ = 0;        // observation in -> action out, summed
+  double last_waiting_log_ = 0;
 };
+
+// Runs the agents until a stop signal, one thread waiting for all of them.
+void RunAgents(std::span<AgentNode* const> agents);
 
 }  // namespace rdh::nodes

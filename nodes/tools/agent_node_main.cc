@@ -1,18 +1,27 @@
-// agent_node: one agent's policy process of the DDS runtime (see nodes/runtime/agent_node.h).
+// agent_node: the policy process of one agent, or of several composed in one process, in the DDS
+// runtime (see nodes/runtime/agent_node.h).
+#include <memory>
+#include <set>
+#include <vector>
+
 #include "nodes/run/cli.h"
 #include "nodes/runtime/agent_node.h"
 
 int main(int argc, char** argv) {
   namespace nodes = rdh::nodes;
-  nodes::AgentNodeOptions options;
+  std::vector<int> agents;
   std::string model;
   bool libtorch = false;
   return nodes::RunProgram(
-      argc, argv, "One agent's policy over DDS: reads its own observation, publishes its force.",
+      argc, argv, "Agents' policies over DDS: each reads its own observation, publishes its force.",
       /*run_folder=*/false,
       [&](CLI::App& app) {
-        app.add_option("--agent", options.agent, "agent index (0-based)")
+        app.add_option("--agent", agents,
+                       "agent index (0-based); several (--agent 0,1,2 or repeated) run those "
+                       "agents composed in this one process, each with its own participant, "
+                       "topics and status")
             ->required()
+            ->delimiter(',')
             ->check(CLI::NonNegativeNumber);
         app.add_option("--model", model,
                        "act with this model file (model.rdhw) instead of the learner's weights");
@@ -20,10 +29,20 @@ int main(int argc, char** argv) {
                      "act through LibTorch even where the fused RDHNet path applies");
       },
       [&](const nodes::RunConfig& config, const nodes::RunArgs&) {
-        options.model = model;
-        options.fused = !libtorch;
-        nodes::AgentNode node(config, options);
-        node.Run();
+        std::set<int> seen;
+        for (int a : agents) {
+          if (!seen.insert(a).second) {
+            throw nodes::ConfigError("--agent " + std::to_string(a) + " is given twice");
+          }
+        }
+        std::vector<std::unique_ptr<nodes::AgentNode>> hosted;
+        std::vector<nodes::AgentNode*> run;
+        for (int a : agents) {
+          hosted.push_back(std::make_unique<nodes::AgentNode>(
+              config, nodes::AgentNodeOptions{.agent = a, .model = model, .fused = !libtorch}));
+          run.push_back(hosted.back().get());
+        }
+        nodes::RunAgents(run);
         return 0;
       });
 }
