@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Closed-loop env steps per second over DDS (the simulator and one process per agent, greedy
-# RDHNet, no learner) next to the same policy and world in one process, for cn3 and cn7, with the
-# agents on the fused greedy path (the default) and through LibTorch (--libtorch-greedy), and on
-# the fused path composed into one agent process per core (agent_node --agent 0,1,..., as
-# train.sh --agents-per-process), and the DDS round trip floor from ddsperf; all in one run on this
-# machine. Run it on an otherwise idle
-# machine: the CPU cost per step is read from the machine's busy time.
+# Closed-loop env steps per second over DDS (the simulator and the agents' processes, greedy
+# RDHNet, no learner) next to the same policy and world in one process, for cn3 and cn7, in three
+# layouts: one process per agent on the fused greedy path (the default) and through LibTorch
+# (--libtorch-greedy), and the fused agents composed into one process per core (agent_node
+# --agent 0,1,..., as train.sh --agents-per-process); and the DDS round trip floor from ddsperf;
+# all in one run on this machine. Run it on an otherwise idle machine: the CPU cost per step is
+# read from the machine's busy time.
 #   bench/dds_bench.sh [EPISODES=400]  (25 steps each, >= 20 episodes: long enough that start-up
 #                                      does not count)
 set -uo pipefail

@@ -8,8 +8,8 @@
 //
 // Several agents can share one process, as ROS 2 composes nodes in one container: each hosted
 // agent keeps its own participant, topics, enclave, status and CEM stream, and one thread waits
-// for all of them (RunAgents). Their samples then arrive on one receive thread and wake one
-// waiting thread, instead of two wake-ups per sample in every agent's own process.
+// for all of them (RunAgents): their samples arrive on the process's one receive thread and wake
+// one waiting thread, so a step wakes fewer processes (bench/dds_bench.sh measures both layouts).
 #include <filesystem>
 #include <memory>
 #include <optional>
