@@ -14,6 +14,7 @@
 //       default QoS (transient-local for the weights) on the transitions, agent 0's observations
 //       and the weights; it takes samples until stopped and prints the counts each second. Sent
 //       SIGSTOP, it stops acknowledging while its participant stays known for its lease.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -167,11 +168,14 @@ int main(int argc, char** argv) {
       const auto period = std::chrono::duration<double>(1.0 / rate);
       auto next = std::chrono::steady_clock::now();
       const auto end = next + std::chrono::duration<double>(duration);
+      const auto step = std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
       for (uint32_t k = 0; std::chrono::steady_clock::now() < end; ++k) {
         msg::WorldState m{};
         m.step = k;
         writer.Write(m);
-        next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+        // On a fixed schedule (the rate), but never sooner than half a period after this write:
+        // a write delayed by the machine's load is not followed by one a few ms later.
+        next = std::max(next + step, std::chrono::steady_clock::now() + step / 2);
         std::this_thread::sleep_until(next);
       }
     }

@@ -49,8 +49,10 @@ cat "$WORK/hz.out"
 rate=$(sed -n 's/^average rate: //p' "$WORK/hz.out" | tail -1)
 check "hz measures the 50 Hz publisher within 10% (got $rate)" awk -v r="$rate" 'BEGIN { exit !(r > 45 && r < 55) }'
 # From the writer's timestamps: samples taken in one batch keep their spacing (reception times
-# would give ~0). A late write followed by an on-time one is ~10 ms apart under load (seen on a
-# fresh clone: 9.9 ms), so the bound is a quarter of the 20 ms period.
+# would give ~0). The probe keeps a fixed schedule but writes no sooner than half a period after
+# its last write, however late that one was under load (an on-time write after a late one was
+# seen 3.4 ms after it), so the spacing is at least 10 ms and the bound is a quarter of the
+# 20 ms period.
 mn=$(sed -n 's/^\tmin: \([0-9.]*\)s.*/\1/p' "$WORK/hz.out" | sort -n | head -1)
 check "hz: no interval under 5 ms at 50 Hz (smallest $mn s)" awk -v m="$mn" 'BEGIN { exit !(m > 0.005) }'
 check "hz: no stale rate once the publisher stopped" test "$(tail -1 "$WORK/hz.out")" = "no new messages"
