@@ -10,7 +10,7 @@
 set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 run="${1:-}"
-[[ -n "$run" && "$run" != -* ]] || { echo "usage: evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]" >&2; exit 2; }
+[[ -n "$run" && "$run" != -* ]] || { echo "usage: evaluate.sh RUN_DIR [--episodes N] [--set key=value ...] [--agents-per-process K] [--secure KEYSTORE]" >&2; exit 2; }
 shift
 episodes=10 sets=() per_process=1
 while (($#)); do

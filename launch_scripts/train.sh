@@ -6,7 +6,8 @@
 #                             [--set key=value ...] [--resume RUN_DIR] [--no-respawn]
 #                             [--agents-per-process K] [--secure KEYSTORE]
 # --agents-per-process K composes K agents in each agent process (each still its own DDS
-# participant and topics; fewer processes and wake-ups on a small machine; README "DDS runtime").
+# participant and topics; fewer processes and wake-ups on a small machine; README "Several
+# terminals or machines").
 # The run folder (default runs/<preset>-<time>) gets config.yaml, log.csv, checkpoint.pt,
 # model.rdhw and logs/ (one log per process). A process that dies is restarted (the learner with
 # --resume from its checkpoint) unless --no-respawn. Ctrl-C stops every process within a few
@@ -28,7 +29,7 @@ while (($#)); do
     --seed|--set) common+=("$1" "$2"); shift 2 ;;
     --no-respawn) respawn=0; shift ;;
     --agents-per-process) check_per_process train.sh "${2:-}"; per_process="$2"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "train.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
