@@ -13,6 +13,8 @@ check "all 3 agents join and the simulator runs" wait_for 120 grep -q "running: 
 check "the learner has trained" wait_for 120 test -s "$WORK/run/checkpoint.pt"
 check "agent_1 publishes its own status from the composed process" \
   test "$(status agent_1 state)" = ready
+trained() { test "$(status agent_0 policy_version)" -gt 0 && test "$(status agent_1 policy_version)" -gt 0; }
+wait_for 60 trained
 v0=$(status agent_0 policy_version) v1=$(status agent_1 policy_version)
 check "agent_0 and agent_1 act with trained weights (v$v0, v$v1)" test "${v0:-0}" -gt 0 -a "${v1:-0}" -gt 0
 
