@@ -27,13 +27,14 @@ for arg in "$@"; do
 done
 ((secure_next == 0)) || { echo "$(basename "$0"): --secure needs a KEYSTORE" >&2; exit 2; }
 unset secure_next arg
-# agent_groups N PER: the agent process roles for N agents, PER to a process: agent_<i> for one
-# each, else agents_<first>-<last> (agent_node composes those agents in one process).
+# agent_groups N PER: the agent process roles for N agents, PER to a process: agents_<first>-<last>
+# for several (agent_node composes those agents in one process), agent_<i> for one. A role is
+# also the process's enclave, /rdh/ROLE (see keystore.sh --agents-per-process).
 agent_groups() {
   local n="$1" per="$2" i last
   for ((i = 0; i < n; i += per)); do
     last=$((i + per - 1 < n - 1 ? i + per - 1 : n - 1))
-    if ((per == 1)); then echo "agent_$i"; else echo "agents_$i-$last"; fi
+    if ((last == i)); then echo "agent_$i"; else echo "agents_$i-$last"; fi
   done
 }
 # agent_list ROLE: the --agent value of an agent role from agent_groups (3, or 0,1,2 for agents_0-2).
@@ -53,6 +54,10 @@ check_enclaves() {
   unset ROS_SECURITY_ENCLAVE_OVERRIDE  # each process started here is its own role
   local names=() r
   for r in "$@"; do names+=("/rdh/$r"); done
-  "$BIN/rdh_security" check "${names[@]}" > /dev/null || exit 2
+  if ! "$BIN/rdh_security" check "${names[@]}" > /dev/null; then
+    [[ " $* " != *" agents_"* ]] ||
+      echo "$(basename "$0"): composed agents authenticate as one enclave per process (/rdh/agents_<first>-<last>): make the keystore with launch_scripts/keystore.sh --agents N --agents-per-process K" >&2
+    exit 2
+  fi
   echo "$(basename "$0"): DDS Security on: ${#names[@]} enclaves of ${ROS_SECURITY_KEYSTORE:-?} checked"
 }

@@ -28,7 +28,7 @@ done
 config="$run/config.yaml"
 mkdir -p "$run/logs"
 agents="$("$BIN/sim_node" --config "$config" "${sets[@]}" --num-agents)" || exit 2
-check_enclaves sim $(agent_groups "$agents" 1)
+check_enclaves sim $(agent_groups "$agents" "$per_process")
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done; wait "${pids[@]}" 2>/dev/null; }
 trap 'cleanup; exit 130' INT TERM

@@ -4,12 +4,16 @@
 # per identity, each signed by the permissions CA. The layout is SROS2's, so ROS 2 nodes can be
 # enrolled with the same CAs (`ros2 security create_enclave KEYSTORE /my_node`).
 #   ./launch_scripts/keystore.sh KEYSTORE [--config config/<preset>.yaml | --agents N]
-#                                [--protection sign|encrypt] [--days N]
-# Identities (enclaves): /rdh/sim, /rdh/learner, /rdh/agent_0 .. /rdh/agent_<N-1>, /rdh/viewer.
+#                                [--agents-per-process K] [--protection sign|encrypt] [--days N]
+# Identities (enclaves): /rdh/sim, /rdh/learner, /rdh/agent_0 .. /rdh/agent_<N-1>, /rdh/viewer;
+# with --agents-per-process K also /rdh/agents_<first>-<last>, one per process of train.sh
+# --agents-per-process K for any number of agents up to N (Cyclone's access control keeps one
+# set of permissions per process and domain, so composed agents share their process's).
 #   sim       publishes every agent's observation, the world state, episode summaries,
 #             evaluations and transitions; reads the actions and the learner's status
 #   learner   publishes the weights; reads transitions, evaluations and the simulator's status
 #   agent_i   publishes agent i's action and status only; reads agent i's observation and the weights
+#   agents_i-j  what agent_i .. agent_j may, together
 #   viewer    reads every topic, publishes nothing (rdh_topic, dashboards)
 # --protection sign (default) signs every sample and the discovery and liveliness traffic;
 # encrypt also encrypts them (for networks you do not trust). No unauthenticated participant is
@@ -18,12 +22,13 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-usage() { sed -n '2,19p' "$0"; }
-keystore="" config="" agents="" protection=sign days=365
+usage() { sed -n '2,21p' "$0"; }
+keystore="" config="" agents="" per_process=1 protection=sign days=365
 while (($#)); do
   case "$1" in
     --config) config="$2"; shift 2 ;;
     --agents) agents="$2"; shift 2 ;;
+    --agents-per-process) per_process="${2:-}"; shift 2 ;;
     --protection) protection="$2"; shift 2 ;;
     --days) days="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
@@ -39,6 +44,7 @@ case "$protection" in
   encrypt) kind=ENCRYPT ;;
   *) echo "keystore.sh: --protection must be sign or encrypt, not '$protection'" >&2; exit 2 ;;
 esac
+[[ "$per_process" =~ ^[1-9][0-9]*$ ]] || { echo "keystore.sh: --agents-per-process must be an integer >= 1, not '$per_process'" >&2; exit 2; }
 [[ "$days" =~ ^[1-9][0-9]*$ ]] || { echo "keystore.sh: --days must be a positive whole number, not '$days'" >&2; exit 2; }
 if [[ -z "$agents" ]]; then
   config="${config:-$ROOT/config/cn3.yaml}"
@@ -201,10 +207,24 @@ enclave learner "learner/policy_weights learner/status" "learner/transitions sim
 for ((i = 0; i < agents; i++)); do
   enclave "agent_$i" "agent_$i/action agent_$i/status" "agent_$i/observation learner/policy_weights"
 done
+# The processes of K composed agents for every agent count up to N start at 0, K, 2K, ... and
+# end anywhere in their K (the last one of a run can be shorter): each gets the union of its
+# agents' grants.
+groups=0
+for ((first = 0; first < agents; first += per_process)); do
+  for ((last = first + 1; last < first + per_process && last < agents; last++)); do
+    pub="" sub="learner/policy_weights"
+    for ((i = first; i <= last; i++)); do pub+=" agent_$i/action agent_$i/status"; sub+=" agent_$i/observation"; done
+    enclave "agents_$first-$last" "${pub# }" "$sub"
+    groups=$((groups + 1))
+  done
+done
 enclave viewer "" '*'
 
 rm -rf "$log" "$tmp/ca"
 trap - EXIT
 mv "$tmp" "$keystore"
-echo "keystore.sh: $keystore: identity and permissions CAs, $((agents + 3)) enclaves under enclaves/rdh/ (sim, learner, agent_0..agent_$((agents - 1)), viewer), $protection"
+composed=""
+((groups == 0)) || composed=", $groups for composed agents (agents_<first>-<last>, up to $per_process per process)"
+echo "keystore.sh: $keystore: identity and permissions CAs, $((agents + 3 + groups)) enclaves under enclaves/rdh/ (sim, learner, agent_0..agent_$((agents - 1))$composed, viewer), $protection"
 echo "keystore.sh: keep $keystore/private/ off the robots; copy public/ and the enclaves a host runs"

@@ -55,7 +55,7 @@ done
 agents="$("$BIN/sim_node" --config "$config" "${common[@]}" --num-agents)" || exit 2
 mapfile -t groups < <(agent_groups "$agents" "$per_process")
 roles=(learner "${groups[@]}" sim)
-check_enclaves learner $(agent_groups "$agents" 1) sim
+check_enclaves "${roles[@]}"
 mkdir -p "$out/logs"
 logs="$out/logs"
 echo "train.sh: $agents agents, simulator and learner over DDS (domain ${ROS_DOMAIN_ID:-0}); run folder $out"

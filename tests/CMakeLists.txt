@@ -50,6 +50,7 @@ rdh_test_binary(base_tests
   LIBS rdh_base)
 rdh_test_binary(dds_tests
   SOURCES
+    nodes/dds/security_test.cc
     nodes/dds/topics_test.cc
   LIBS rdh_dds)
 rdh_test_binary(run_tests TORCH

@@ -3,7 +3,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <mutex>
 #include <optional>
+#include <utility>
 
 #include "nodes/base/process.h"
 #include "nodes/dds/security.h"
@@ -86,12 +89,43 @@ Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qo
 
 Qos::~Qos() { dds_delete_qos(qos_); }
 
+namespace {
+
+// The enclave of this process's secure participants on each domain, and how many there are.
+// Cyclone's access control plugin keeps one set of local permissions per domain and process:
+// a second participant with another enclave would act under the first one's permissions.
+std::mutex enclaves_mutex;
+std::map<uint32_t, std::pair<std::string, int>> enclaves_in_use;
+
+void ClaimEnclave(uint32_t domain, const std::string& enclave, const std::string& participant) {
+  const std::lock_guard lock(enclaves_mutex);
+  auto [it, first] = enclaves_in_use.try_emplace(domain, enclave, 0);
+  if (!first && it->second.first != enclave) {
+    throw DdsError("DDS Security: participant '" + participant + "' would authenticate as " +
+                   enclave + ", but this process already has a participant on domain " +
+                   std::to_string(domain) + " authenticated as " + it->second.first +
+                   ": Cyclone's access control holds one set of permissions per process and "
+                   "domain, so every participant of a process uses one enclave (composed "
+                   "agents: /rdh/agents_<first>-<last>, from keystore.sh --agents-per-process)");
+  }
+  ++it->second.second;
+}
+
+void ReleaseEnclave(uint32_t domain) {
+  const std::lock_guard lock(enclaves_mutex);
+  const auto it = enclaves_in_use.find(domain);
+  if (it != enclaves_in_use.end() && --it->second.second == 0) enclaves_in_use.erase(it);
+}
+
+}  // namespace
+
 Participant::Participant(const std::string& name, uint32_t domain, const std::string& enclave)
     : name_(name) {
   const std::optional<Enclave> secure =
       EnclaveFromEnvironment(enclave.empty() ? "/rdh/" + name : enclave);
   if (secure) {
     CheckEnclave(*secure);
+    ClaimEnclave(domain, secure->name, name);
     enclave_ = secure->name;
   }
   dds_qos_t* qos = dds_create_qos();
@@ -99,7 +133,9 @@ Participant::Participant(const std::string& name, uint32_t domain, const std::st
   if (secure) SetSecurityProperties(*secure, qos);
   handle_ = dds_create_participant(domain, qos, nullptr);
   dds_delete_qos(qos);
+  if (handle_ >= 0 && secure) secure_domain_ = domain;
   if (handle_ < 0 && secure) {
+    ReleaseEnclave(domain);
     throw DdsError(
         "DDS: create participant '" + name + "' with DDS Security (enclave " + secure->name + ", " +
         secure->dir + "): " + dds_strretcode(handle_) +
@@ -109,7 +145,10 @@ Participant::Participant(const std::string& name, uint32_t domain, const std::st
                      " (is CYCLONEDDS_URI a valid config file?)");
 }
 
-Participant::~Participant() { dds_delete(handle_); }
+Participant::~Participant() {
+  dds_delete(handle_);
+  if (secure_domain_) ReleaseEnclave(*secure_domain_);
+}
 
 void Participant::WriteFailed(const std::string& topic, dds_return_t rc) {
   ++write_failures_;

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -69,7 +70,9 @@ class Participant {
  public:
   // `name` appears in the discovery data (`rdh_topic info`). With DDS Security on
   // (nodes/dds/security.h) the participant authenticates as `enclave`, by default /rdh/<name>,
-  // after its files are checked.
+  // after its files are checked. Every secure participant of a process on one domain must use
+  // the same enclave (Cyclone's access control keeps one set of local permissions there): another
+  // one throws DdsError before anything is created.
   Participant(const std::string& name, uint32_t domain, const std::string& enclave = "");
   ~Participant();
   Participant(const Participant&) = delete;
@@ -86,7 +89,8 @@ class Participant {
  private:
   dds_entity_t handle_;
   std::string name_;
-  std::string enclave_;  // the DDS Security enclave, empty when security is off
+  std::string enclave_;                    // the DDS Security enclave, empty when security is off
+  std::optional<uint32_t> secure_domain_;  // set while this participant holds its enclave claim
   uint64_t write_failures_ = 0;
   double last_log_ = -1e9;
 };

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -19,6 +20,20 @@ PolicyLayout LayoutOf(const RunConfig& c) { return MakePolicyLayout(sim::Env(c.e
 
 }  // namespace
 
+std::string ProcessEnclave(std::span<const int> agents) {
+  std::vector<int> sorted(agents.begin(), agents.end());
+  std::sort(sorted.begin(), sorted.end());
+  if (sorted.size() == 1) return "/rdh/" + Topics::Agent(sorted[0]);
+  std::string name = "/rdh/agents";
+  if (sorted.back() - sorted.front() + 1 == static_cast<int>(sorted.size())) {
+    name.append("_").append(std::to_string(sorted.front()));
+    name.append("-").append(std::to_string(sorted.back()));
+    return name;
+  }
+  for (int a : sorted) name.append("_").append(std::to_string(a));
+  return name;
+}
+
 AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
     : config_(config),
       options_(options),
@@ -26,7 +41,7 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
       layout_(LayoutOf(config)),
       builder_(layout_, 1),
       cem_(config.policy.cem, seeds::AgentActing(config.seed, options.agent)),
-      participant_(Topics::Agent(options.agent), dds::DomainFromEnvironment()),
+      participant_(Topics::Agent(options.agent), dds::DomainFromEnvironment(), options.enclave),
       observations_(participant_, topics_.Observation(options.agent), dds::Profile::kLockstep),
       weights_(participant_, topics_.Weights(), dds::Profile::kWeights),
       status_(participant_, topics_, Topics::Agent(options.agent)),

@@ -7,13 +7,16 @@
 // its last good weights (also when the learner is gone).
 //
 // Several agents can share one process, as ROS 2 composes nodes in one container: each hosted
-// agent keeps its own participant, topics, enclave, status and CEM stream, and one thread waits
-// for all of them (RunAgents): their samples arrive on the process's one receive thread and wake
-// one waiting thread, so a step wakes fewer processes (bench/dds_bench.sh measures both layouts).
+// agent keeps its own participant, topics, status and CEM stream, all under one enclave (see
+// ProcessEnclave), and one thread waits for all of them (RunAgents): their samples arrive on the
+// process's one receive thread and wake one waiting thread, so a step wakes fewer processes
+// (bench/dds_bench.sh measures both layouts).
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "nodes/base/process.h"
 #include "nodes/dds/topics.h"
@@ -30,7 +33,14 @@ struct AgentNodeOptions {
   int agent = 0;
   std::filesystem::path model;  // load these weights instead of waiting for the learner's
   bool fused = true;            // RDHNet acts on the fused path (false: through LibTorch)
+  std::string enclave;          // DDS Security identity; empty: /rdh/agent_<agent>
 };
+
+// The enclave of a process hosting `agents` (at least one): /rdh/agent_<i> for one agent, else
+// one for the whole process (Cyclone's access control keeps one set of permissions per process
+// and domain), /rdh/agents_<lowest>-<highest> for consecutive indices and /rdh/agents_<i>_<j>...
+// otherwise. launch_scripts/keystore.sh --agents-per-process makes the consecutive ones.
+std::string ProcessEnclave(std::span<const int> agents);
 
 class AgentNode {
  public:

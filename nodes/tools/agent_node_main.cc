@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   namespace nodes = rdh::nodes;
   std::vector<int> agents;
   std::string model;
+  std::string enclave;
   bool libtorch = false;
   return nodes::RunProgram(
       argc, argv, "Agents' policies over DDS: each reads its own observation, publishes its force.",
@@ -25,6 +26,10 @@ int main(int argc, char** argv) {
             ->check(CLI::NonNegativeNumber);
         app.add_option("--model", model,
                        "act with this model file (model.rdhw) instead of the learner's weights");
+        app.add_option("--enclave", enclave,
+                       "DDS Security enclave of this process (default /rdh/agent_<i>; for "
+                       "several agents one for all, /rdh/agents_<lowest>-<highest>; "
+                       "ROS_SECURITY_ENCLAVE_OVERRIDE overrides both)");
         app.add_flag("--libtorch-greedy", libtorch,
                      "act through LibTorch even where the fused RDHNet path applies");
       },
@@ -35,11 +40,13 @@ int main(int argc, char** argv) {
             throw nodes::ConfigError("--agent " + std::to_string(a) + " is given twice");
           }
         }
+        if (enclave.empty()) enclave = nodes::ProcessEnclave(agents);
         std::vector<std::unique_ptr<nodes::AgentNode>> hosted;
         std::vector<nodes::AgentNode*> run;
         for (int a : agents) {
           hosted.push_back(std::make_unique<nodes::AgentNode>(
-              config, nodes::AgentNodeOptions{.agent = a, .model = model, .fused = !libtorch}));
+              config, nodes::AgentNodeOptions{
+                          .agent = a, .model = model, .fused = !libtorch, .enclave = enclave}));
           run.push_back(hosted.back().get());
         }
         nodes::RunAgents(run);

@@ -1,14 +1,15 @@
 # Agents composed in one process (agent_node --agent 0,1; train.sh and evaluate.sh
 # --agents-per-process): a run trains with every hosted agent on its own topics and status, a
 # killed composed process is noticed and restarted, the greedy returns are those of one process
-# per agent, and a repeated index is refused before anything starts.
+# per agent, with DDS Security a composed process authenticates as one enclave for its agents,
+# and a repeated index or a keystore without that enclave is refused before anything starts.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train "${SMALL[@]}" --agents-per-process 2 --set learner.t_max=1000000 \
   --set learner.eval_interval=250 --set learner.checkpoint_interval=250 --out "$WORK/run"
 L="$WORK/run/logs"
-check "two agent processes for three agents (agents_0-1, agents_2-2)" \
-  wait_for 60 test -f "$L/agents_0-1.log" -a -f "$L/agents_2-2.log"
+check "two agent processes for three agents (agents_0-1, agent_2)" \
+  wait_for 60 test -f "$L/agents_0-1.log" -a -f "$L/agent_2.log"
 check "all 3 agents join and the simulator runs" wait_for 120 grep -q "running: 3 agents" "$L/sim.log"
 check "the learner has trained" wait_for 120 test -s "$WORK/run/checkpoint.pt"
 check "agent_1 publishes its own status from the composed process" \
@@ -39,6 +40,28 @@ check "evaluate.sh prints a mean return ($one)" grep -Eq "^mean return over 3 gr
 check "the same return with the 3 agents in one process ($all)" test "$one" = "$all"
 check "the composed evaluation logged each agent" \
   test "$(grep -c "stopped: " "$L/evaluate_agents_0-2.log")" = 3
+
+# DDS Security: Cyclone's access control keeps one set of local permissions per process and
+# domain, so the composed process authenticates as /rdh/agents_0-1 (keystore.sh
+# --agents-per-process) and each of its agents still only uses its own topics.
+KS="$WORK/keystore"
+"$SRC/launch_scripts/keystore.sh" "$KS" --agents 3 --agents-per-process 2 > "$WORK/keystore.out" 2>&1
+check "keystore.sh --agents-per-process 2 makes the enclave agents_0-1" \
+  grep -q "rt/agent_1/observation" "$KS/enclaves/rdh/agents_0-1/permissions.xml"
+train_within 150 --secure "$KS" "${SMALL[@]}" --agents-per-process 2 --set learner.t_max=500 \
+  --set learner.eval_interval=250 --out "$WORK/secure" > "$WORK/secure.out" 2>&1
+rc=$?
+check "a secure composed train.sh run finishes (exit $rc)" test "$rc" = 0
+check "it checked the process's enclave" grep -q "DDS Security on: 4 enclaves" "$WORK/secure.out"
+for i in 0 1; do
+  v=$(sed -n "s/.*\[agent_$i\] stopped: .* weights v\([0-9]*\),.*/\1/p" "$WORK/secure/logs/agents_0-1.log")
+  check "secure and composed, agent_$i acted with trained weights (v$v)" test "${v:-0}" -gt 0
+done
+out=$("$SRC/launch_scripts/train.sh" --secure "$KS" "${SMALL[@]}" --agents-per-process 3 --out "$WORK/refused" 2>&1); rc=$?
+check "three agents per process with this keystore are refused with status 2 (got $rc)" test "$rc" = 2
+check "naming the missing enclave and how to make it ($out)" \
+  bash -c 'grep -q "enclave /rdh/agents_0-2 not found" <<<"$1" && grep -q "keystore.sh --agents N --agents-per-process K" <<<"$1"' _ "$out"
+check "and nothing started" test ! -e "$WORK/refused/logs"
 
 out=$("$NODES/agent_node" --config "$WORK/run/config.yaml" --agent 1,1 2>&1); rc=$?
 check "--agent 1,1 is refused with status 2 (got $rc)" test "$rc" = 2
