@@ -5,7 +5,8 @@
 # episode per task).
 #   ./launch_scripts/reproduce.sh [--tasks "cn3 pp3"] [--algs "rdhnet comix ..."] [--seeds "0 1 2"]
 #                                 [--steps N | --paper] [--jobs 1|2] [--out DIR]
-#                                 [--eval-episodes N] [--set key=value ...] [--list] [--no-report]
+#                                 [--eval-episodes N] [--set key=value ...] [--list] [--status]
+#                                 [--no-report]
 # Defaults: cn3 and pp3, all seven algorithms (rdhnet comix covdn facmac maddpg iddpg hpn), seeds
 # 0 1 2, 10000 env steps per run, two runs at a time, results/reproduce. --paper trains 500000 env
 # steps per run (the authors' usual budget). rdhnet_zero, rdhnet_relative and rdhnet_direction
@@ -13,14 +14,16 @@
 # stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C stops every run with
 # a checkpoint. --list prints one self-contained command per run (to spread them over machines;
 # run them from the repository root, then rerun without --list, or rdh_report, on the collected
-# folders) and exits; --no-report skips the report at the end.
+# folders) and exits; --status prints where each run of the plan stands (done, at N env steps,
+# running, not started), the training time so far and an estimate of the time left, and exits;
+# --no-report skips the report at the end.
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
 tasks="cn3 pp3" algs="rdhnet comix covdn facmac maddpg iddpg hpn" seeds="0 1 2"
-steps=10000 jobs=2 out="$ROOT/results/reproduce" eval_episodes=50 sets=() list=0 report=1
+steps=10000 jobs=2 out="$ROOT/results/reproduce" eval_episodes=50 sets=() list=0 status=0 report=1
 out_given=""
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while (($#)); do
   case "$1" in
     --tasks) tasks="$2"; shift 2 ;;
@@ -33,6 +36,7 @@ while (($#)); do
     --eval-episodes) eval_episodes="$2"; shift 2 ;;
     --set) sets+=(--set "$2"); shift 2 ;;
     --list) list=1; shift ;;
+    --status) status=1; shift ;;
     --no-report) report=0; shift ;;
     -h|--help) usage ;;
     *) echo "reproduce.sh: unknown argument '$1'" >&2; usage ;;
@@ -79,6 +83,49 @@ if ((list)); then
     printf '%q ' "${cmd[@]}" | sed 's/ $//'
     echo
   done
+  exit 0
+fi
+
+if ((status)); then
+  # One line per run of the plan, from its folder: log.csv's last row (env steps, wall time) and
+  # the done marker. The time left is each unfinished run's remaining steps at the speed of the
+  # runs of its task and algorithm so far (else of its algorithm, else of all): per run the
+  # median of log.csv's env_steps_per_s, which a paused or resumed interval does not move.
+  for r in "${runs[@]}"; do
+    read -r t a s <<<"$r"
+    dir="$out/${t}_$a/seed$s" at=0 wall=0 speed=0 state="not started"
+    if [[ -f "$dir/log.csv" ]]; then
+      read -r at wall < <(tail -n 1 "$dir/log.csv" | awk -F, '$1 ~ /^[0-9]+$/ {print $1, $NF; next} {print 0, 0}')
+      speed="$(awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "env_steps_per_s") c = i; next}
+                        c && $c > 0 {print $c}' "$dir/log.csv" | sort -g |
+               awk '{v[NR] = $1} END {print NR ? v[int((NR + 1) / 2)] : 0}')"
+      state="at $at"
+    fi
+    [[ -f "$dir/done" && "$(cat "$dir/done")" -ge "$steps" ]] && state="done"
+    [[ "$state" != done ]] && pgrep -f -- "rdh_train .*$dir( |$)" > /dev/null && state="$state, running"
+    echo "$t $a $s $at $wall $speed $state"
+  done | awk -v steps="$steps" -v jobs="$jobs" '
+    { task[NR] = $1; alg[NR] = $2; seed[NR] = $3; at[NR] = $4; wall[NR] = $5
+      state[NR] = $7; for (i = 8; i <= NF; i++) state[NR] = state[NR] " " $i
+      total += $5
+      if ($6 > 0) {
+        sum[$1 " " $2] += 1 / $6; n[$1 " " $2]++; asum[$2] += 1 / $6; an[$2]++; all += 1 / $6; alln++
+      }
+      if (state[NR] == "done") done++; else if ($4 > 0) started++ }
+    END {
+      for (r = 1; r <= NR; r++) {
+        printf "%-4s %-16s seed %-3s %-22s %7d/%d env steps  %6.1f min\n", task[r], alg[r], seed[r],
+               state[r], at[r], steps, wall[r] / 60
+        if (state[r] == "done") continue
+        k = task[r] " " alg[r]
+        rate = n[k] ? sum[k] / n[k] : an[alg[r]] ? asum[alg[r]] / an[alg[r]] : alln ? all / alln : 0
+        left += (steps - at[r]) * rate
+      }
+      printf "reproduce: %d of %d runs done, %d started, %d not started; %.1f h of training so far", done, NR, started, NR - done - started, total / 3600
+      if (done == NR) printf "\n"
+      else if (alln == 0) printf "; no run has started to estimate the time left from\n"
+      else printf "; about %.1f h left at %d at a time\n", left / 3600 / jobs, jobs
+    }'
   exit 0
 fi
 

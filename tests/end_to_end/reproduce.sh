@@ -37,6 +37,18 @@ check "larger budget exits 0" test $? = 0
 check "the runs resume from their checkpoints" grep -q "^resuming" "$WORK/out/cn3_iddpg/seed1/train.log"
 check "and reach the new budget" test "$(tail -n 1 "$WORK/out/cn3_iddpg/seed1/log.csv" | cut -d, -f1)" = 150
 
+# --status: where each run of a plan stands, from the run folders alone.
+"$R" "${SMALL[@]}" --steps 150 --status > "$WORK/status.out" 2>&1
+check "--status exits 0" test $? = 0
+check "all four runs done" grep -q "^reproduce: 4 of 4 runs done" "$WORK/status.out"
+"$R" "${SMALL[@]}" --seeds "0 1 2" --steps 300 --status > "$WORK/status2.out" 2>&1
+check "a larger budget: the runs stand at 150" \
+  test "$(grep -c "^cn3  [a-z]* *seed [01] *at 150  *150/300 env steps" "$WORK/status2.out")" = 4
+check "seed 2 not started" test "$(grep -c "seed 2 *not started" "$WORK/status2.out")" = 2
+check "an estimate of the time left" \
+  grep -q "^reproduce: 0 of 6 runs done, 4 started, 2 not started; .* h left at 2 at a time$" "$WORK/status2.out"
+check "and nothing was run" test ! -e "$WORK/out/cn3_comix/seed2"
+
 # --list: one command per run; the listed commands, run one by one from the repository root,
 # leave the same run folders as one invocation (the comix seed-0 log above, row for row).
 "$R" "${SMALL[@]}" --algs "comix rdhnet_relative" --steps 100 --list > "$WORK/list.out" 2>&1
