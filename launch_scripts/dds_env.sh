@@ -54,10 +54,6 @@ check_enclaves() {
   unset ROS_SECURITY_ENCLAVE_OVERRIDE  # each process started here is its own role
   local names=() r
   for r in "$@"; do names+=("/rdh/$r"); done
-  if ! "$BIN/rdh_security" check "${names[@]}" > /dev/null; then
-    [[ " $* " != *" agents_"* ]] ||
-      echo "$(basename "$0"): composed agents authenticate as one enclave per process (/rdh/agents_<first>-<last>): make the keystore with launch_scripts/keystore.sh --agents N --agents-per-process K" >&2
-    exit 2
-  fi
+  "$BIN/rdh_security" check "${names[@]}" > /dev/null || exit 2
   echo "$(basename "$0"): DDS Security on: ${#names[@]} enclaves of ${ROS_SECURITY_KEYSTORE:-?} checked"
 }

@@ -175,9 +175,14 @@ std::optional<Enclave> EnclaveFromEnvironment(const std::string& default_enclave
                    e.name.c_str(), keystore);
       return std::nullopt;
     }
-    throw InputError("DDS Security: enclave " + e.name + " not found: " + e.dir +
-                     " is not a folder (is ROS_SECURITY_KEYSTORE=" + keystore +
-                     " a keystore from launch_scripts/keystore.sh for this many agents?)");
+    const bool composed = e.name.rfind("/rdh/agents_", 0) == 0;
+    throw InputError(
+        "DDS Security: enclave " + e.name + " not found: " + e.dir +
+        " is not a folder (is ROS_SECURITY_KEYSTORE=" + keystore +
+        " a keystore from launch_scripts/keystore.sh for this many agents?" +
+        (composed ? " Composed agents authenticate as one enclave per process: make the keystore "
+                    "with launch_scripts/keystore.sh --agents N --agents-per-process K)"
+                  : ")"));
   }
   return e;
 }
