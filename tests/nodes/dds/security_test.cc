@@ -24,7 +24,7 @@ class SecureProcess : public ::testing::Test {
     const std::string keystore = (dir_ / "keystore").string();
     fs::create_directories(dir_);
     const std::string make = "bash " RDH_SOURCE_DIR "/launch_scripts/keystore.sh " + keystore +
-                             " --agents 2 --agents-per-process 2 > " +
+                             " --agents 3 --agents-per-process 2 > " +
                              (dir_ / "keystore.log").string();
     ASSERT_EQ(std::system(make.c_str()), 0) << make;
     setenv("CYCLONEDDS_URI", "file://" RDH_SOURCE_DIR "/config/cyclonedds.xml", 0);
@@ -50,10 +50,9 @@ TEST_F(SecureProcess, ComposedAgentsShareTheirProcessEnclave) {
   EXPECT_GT(ObservationTopic(b, 1), 0);
 }
 
-TEST_F(SecureProcess, PermissionsStillLimitTheSharedEnclave) {
-  Participant a("agent_0", 0, "/rdh/agent_0");
-  EXPECT_GT(ObservationTopic(a, 0), 0);
-  EXPECT_THROW(ObservationTopic(a, 1), DdsError);  // agent_0 may not read agent_1's observation
+TEST_F(SecureProcess, TheSharedEnclaveGrantsOnlyItsAgentsTopics) {
+  Participant a("agent_0", 0, "/rdh/agents_0-1");
+  EXPECT_THROW(ObservationTopic(a, 2), DdsError);  // agent_2 runs in another process
 }
 
 TEST_F(SecureProcess, AnotherEnclaveInTheSameProcessIsRefused) {
