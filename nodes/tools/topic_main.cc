@@ -4,6 +4,8 @@
 //   echo TOPIC      print samples of the project's types readably
 //   hz TOPIC        the publishing rate (from the samples' source timestamps)
 //   bw TOPIC        the bandwidth (serialized bytes per second)
+//   node list       every participant (a node of the project is one), like `ros2 node list`
+//   node info NAME  a participant's host, process, publishers and subscribers
 // TOPIC is a DDS name (rt/agent_0/observation) or a ROS 2 one (/agent_0/observation); --ros2
 // prints ROS 2 names and types (rdhnet_msgs/msg/Observation).
 #include <dds/ddsi/ddsi_serdata.h>
@@ -19,6 +21,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "nodes/base/main_guard.h"
@@ -34,6 +37,7 @@ namespace {
 struct Endpoint {
   bool writer = false;
   std::string topic, type, participant;
+  std::string participant_key;  // GuidKey of its participant
   std::string reliability, durability, history, liveliness, deadline;
   bool transient_local = false, reliable = false;
 };
@@ -64,6 +68,25 @@ std::string Ros2TypeName(const std::string& dds) {
 std::string GuidKey(const dds_guid_t& g) {
   return std::string(reinterpret_cast<const char*>(g.v), 16);
 }
+
+// A participant as discovery shows it: its entity name and what Cyclone adds to its QoS
+// properties about where it runs (other vendors may leave them out: "?").
+struct Node {
+  std::string key, name, host = "?", process = "?", pid = "?";
+};
+
+std::string PropertyOr(const dds_qos_t* q, const char* name, const std::string& fallback) {
+  char* value = nullptr;
+  std::string out = fallback;
+  if (q && dds_qget_prop(q, name, &value) && value) out = value;
+  dds_free(value);
+  return out;
+}
+
+struct Discovery {
+  std::vector<Node> nodes;  // in discovery order
+  std::vector<Endpoint> endpoints;
+};
 
 std::string QosText(const dds_qos_t* q, Endpoint& e) {
   dds_reliability_kind_t rel;
@@ -98,12 +121,13 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   return e.reliability + ", " + e.durability + ", " + e.history;
 }
 
-// What the built-in topic readers hold now.
-std::vector<Endpoint> DiscoveredEndpoints(const dds_guid_t& self, dds_entity_t parts,
-                                          dds_entity_t pubs, dds_entity_t subs) {
+// What the built-in topic readers hold now (other than this tool's own participant).
+Discovery Discovered(const dds_guid_t& self, dds_entity_t parts, dds_entity_t pubs,
+                     dds_entity_t subs) {
   constexpr int kMax = 4096;
   std::vector<void*> buf(kMax, nullptr);
   std::vector<dds_sample_info_t> info(kMax);
+  Discovery out;
   std::map<std::string, std::string> names;    // participant guid -> name
   std::fill(buf.begin(), buf.end(), nullptr);  // loaned buffers
   dds_return_t n =
@@ -112,11 +136,17 @@ std::vector<Endpoint> DiscoveredEndpoints(const dds_guid_t& self, dds_entity_t p
     if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE) continue;
     const auto* s = static_cast<const dds_builtintopic_participant_t*>(buf[i]);
     char* name = nullptr;
-    names[GuidKey(s->key)] = s->qos && dds_qget_entity_name(s->qos, &name) && name ? name : "?";
+    Node node;
+    node.key = GuidKey(s->key);
+    node.name = s->qos && dds_qget_entity_name(s->qos, &name) && name ? name : "?";
     dds_free(name);
+    node.host = PropertyOr(s->qos, "__Hostname", node.host);
+    node.process = PropertyOr(s->qos, "__ProcessName", node.process);
+    node.pid = PropertyOr(s->qos, "__Pid", node.pid);
+    names[node.key] = node.name;
+    if (node.key != GuidKey(self)) out.nodes.push_back(node);
   }
   dds_return_loan(parts, buf.data(), n);
-  std::vector<Endpoint> out;
   for (const auto& [reader, writer] : {std::pair{pubs, true}, std::pair{subs, false}}) {
     std::fill(buf.begin(), buf.end(), nullptr);
     n = dds::Check(dds_read(reader, buf.data(), info.data(), kMax, kMax), "read endpoints");
@@ -128,10 +158,11 @@ std::vector<Endpoint> DiscoveredEndpoints(const dds_guid_t& self, dds_entity_t p
       e.writer = writer;
       e.topic = s->topic_name ? s->topic_name : "";
       e.type = s->type_name ? s->type_name : "";
-      const auto it = names.find(GuidKey(s->participant_key));
+      e.participant_key = GuidKey(s->participant_key);
+      const auto it = names.find(e.participant_key);
       e.participant = it != names.end() ? it->second : "?";
       if (s->qos) QosText(s->qos, e);
-      out.push_back(e);
+      out.endpoints.push_back(e);
     }
     dds_return_loan(reader, buf.data(), n);
   }
@@ -139,10 +170,9 @@ std::vector<Endpoint> DiscoveredEndpoints(const dds_guid_t& self, dds_entity_t p
 }
 
 // Everything discovered within `wait` seconds (other than this tool's own participant); with
-// `enough`, as soon as what is discovered satisfies it.
-std::vector<Endpoint> Discover(
-    dds::Participant& p, double wait,
-    const std::function<bool(const std::vector<Endpoint>&)>& enough = {}) {
+// `enough`, as soon as the endpoints discovered satisfy it.
+Discovery Discover(dds::Participant& p, double wait,
+                   const std::function<bool(const std::vector<Endpoint>&)>& enough = {}) {
   dds_guid_t self;
   dds::Check(dds_get_guid(p.handle(), &self), "own guid");
   const dds_entity_t parts =
@@ -155,13 +185,16 @@ std::vector<Endpoint> Discover(
       dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
       "subscription reader");
   const double start = MonotonicSeconds();
-  std::vector<Endpoint> out;
+  Discovery out;
   while (true) {
     const double left = wait - (MonotonicSeconds() - start);
     std::this_thread::sleep_for(
         std::chrono::duration<double>(std::clamp(enough ? std::min(left, 0.1) : left, 0.0, wait)));
-    out = DiscoveredEndpoints(self, parts, pubs, subs);
-    if ((enough && enough(out)) || MonotonicSeconds() - start >= wait || StopRequested()) break;
+    out = Discovered(self, parts, pubs, subs);
+    if ((enough && enough(out.endpoints)) || MonotonicSeconds() - start >= wait ||
+        StopRequested()) {
+      break;
+    }
   }
   dds_delete(parts);
   dds_delete(pubs);
@@ -318,12 +351,13 @@ const std::map<std::string, KnownType>& KnownTypes() {
 
 struct Options {
   std::string topic;
+  std::string node;         // node info: the participant's name (/agent_0 or agent_0)
   double wait = 1.5;        // [s] discovery time
   double duration = 0;      // [s] hz/bw/echo: stop after this long (0 = until Ctrl-C)
   int count = 0;            // echo: stop after this many samples (0 = unlimited)
   int window = 10000;       // hz: samples in the rate window
   bool full = false;        // echo: every value of long sequences
-  bool verbose = false;     // list: endpoint counts; info: every QoS policy
+  bool verbose = false;     // list, node list: endpoint counts; info: every QoS policy
   bool types = false;       // list: each topic's type
   bool ros2 = false;        // print ROS 2 names and types
   std::string field;        // echo: only this top-level field
@@ -334,7 +368,7 @@ struct Options {
 
 int List(dds::Participant& p, const Options& o) {
   std::map<std::string, std::pair<std::set<std::string>, std::pair<int, int>>> topics;
-  for (const Endpoint& e : Discover(p, o.wait)) {
+  for (const Endpoint& e : Discover(p, o.wait).endpoints) {
     auto& t = topics[e.topic];
     t.first.insert(e.type);
     (e.writer ? t.second.first : t.second.second)++;
@@ -357,7 +391,7 @@ int List(dds::Participant& p, const Options& o) {
 
 int Info(dds::Participant& p, const Options& o) {
   std::vector<Endpoint> found;
-  for (const Endpoint& e : Discover(p, o.wait)) {
+  for (const Endpoint& e : Discover(p, o.wait).endpoints) {
     if (e.topic == o.topic) found.push_back(e);
   }
   if (found.empty()) {
@@ -389,6 +423,60 @@ int Info(dds::Participant& p, const Options& o) {
   return 0;
 }
 
+// `ros2 node list`: every participant by name (/sim, /agent_0), sorted; -v adds where it runs
+// and its endpoint counts.
+int NodeList(dds::Participant& p, const Options& o) {
+  const Discovery d = Discover(p, o.wait);
+  std::vector<const Node*> nodes;
+  for (const Node& n : d.nodes) nodes.push_back(&n);
+  std::sort(nodes.begin(), nodes.end(), [](const Node* a, const Node* b) {
+    return std::tie(a->name, a->host, a->pid) < std::tie(b->name, b->host, b->pid);
+  });
+  for (const Node* n : nodes) {
+    std::string line = "/" + n->name;
+    if (o.verbose) {
+      int pubs = 0, subs = 0;
+      for (const Endpoint& e : d.endpoints) {
+        if (e.participant_key == n->key) ++(e.writer ? pubs : subs);
+      }
+      line += "  host " + n->host + ", " + n->process + " (pid " + n->pid + "), " +
+              std::to_string(pubs) + " publisher(s), " + std::to_string(subs) + " subscriber(s)";
+    }
+    std::printf("%s\n", line.c_str());
+  }
+  return 0;
+}
+
+// `ros2 node info`: for each participant of that name, where it runs and its publishers and
+// subscribers (topic: type), sorted.
+int NodeInfo(dds::Participant& p, const Options& o) {
+  const std::string name = o.node.rfind('/', 0) == 0 ? o.node.substr(1) : o.node;
+  const Discovery d = Discover(p, o.wait);
+  int shown = 0;
+  for (const Node& n : d.nodes) {
+    if (n.name != name) continue;
+    std::printf("%s/%s\n  Host: %s\n  Process: %s (pid %s)\n", shown++ ? "\n" : "", n.name.c_str(),
+                n.host.c_str(), n.process.c_str(), n.pid.c_str());
+    for (bool writer : {false, true}) {
+      std::set<std::string> lines;
+      for (const Endpoint& e : d.endpoints) {
+        if (e.participant_key == n.key && e.writer == writer) {
+          lines.insert(o.TopicName(e.topic) + ": " + o.TypeName(e.type));
+        }
+      }
+      std::printf("  %s:\n", writer ? "Publishers" : "Subscribers");
+      for (const std::string& l : lines) std::printf("    %s\n", l.c_str());
+    }
+  }
+  if (shown == 0) {
+    std::fprintf(stderr,
+                 "node '/%s' not found in the domain (after %.1f s); see `rdh_topic node list`\n",
+                 name.c_str(), o.wait);
+    return 1;
+  }
+  return 0;
+}
+
 // A reader on `topic` whose QoS matches what its writers offer (transient-local when they all
 // are, so `echo` of a latched topic shows its last sample).
 dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType** known) {
@@ -397,7 +485,7 @@ dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType*
     return std::any_of(all.begin(), all.end(),
                        [&o](const Endpoint& e) { return e.topic == o.topic && e.writer; });
   };
-  for (const Endpoint& e : Discover(p, o.wait, has_writer)) {
+  for (const Endpoint& e : Discover(p, o.wait, has_writer).endpoints) {
     if (e.topic == o.topic && e.writer) writers.push_back(e);
   }
   if (writers.empty()) {
@@ -567,7 +655,16 @@ int main(int argc, char** argv) {
                   "the reader's reliability (default: the writers')")
         ->check(CLI::IsMember({"reliable", "best_effort"}));
   }
-  for (auto* c : {list, info, echo, hz, bw}) {
+  auto* node = app.add_subcommand(
+      "node", "the domain's participants, like `ros2 node` (each process's, named by its role)");
+  node->require_subcommand(1);
+  auto* node_list = node->add_subcommand("list", "every participant by name (/sim, /agent_0)");
+  node_list->add_flag("-v,--verbose", o.verbose,
+                      "each one's host, process, pid and endpoint counts");
+  auto* node_info =
+      node->add_subcommand("info", "a participant's host, process, publishers and subscribers");
+  node_info->add_option("name", o.node, "/agent_0 (or agent_0)")->required();
+  for (auto* c : {list, info, echo, hz, bw, node_list, node_info}) {
     c->add_option("--wait", o.wait,
                   "discovery time [s] (echo, hz, bw: the longest wait for a publisher)");
     c->add_flag("--ros2", o.ros2,
@@ -580,6 +677,8 @@ int main(int argc, char** argv) {
     InstallStopHandlers();
     dds::Participant p("rdh_topic", dds::DomainFromEnvironment(), "/rdh/viewer");
     if (*list) return List(p, o);
+    if (*node_list) return NodeList(p, o);
+    if (*node_info) return NodeInfo(p, o);
     if (*info) return Info(p, o);
     if (*echo) return Echo(p, o);
     if (*hz) return Rate(p, o, false);

@@ -22,6 +22,10 @@ LEARNER=$!
 for i in 1 2; do "$NODES/agent_node" "${run[@]}" --agent "$i" > "$L/agent_$i.log" 2>&1 & done
 "$NODES/sim_node" "${run[@]}" > "$L/sim.log" 2>&1 &
 check "the simulator accepts the Fast DDS peer as agent_0" wait_for 60 grep -q "agent_0 joined" "$L/sim.log"
+"$TOPIC" node info /fastdds_peer > "$WORK/peer_node.out" 2>&1
+cat "$WORK/peer_node.out"
+check "rdh_topic node info shows the Fast DDS participant writing agent 0's action" \
+  grep -qx "    rt/$NS/agent_0/action: rdhnet_msgs::msg::dds_::Action_" "$WORK/peer_node.out"
 check "the run finishes" wait_for 150 grep -q "done at" "$L/sim.log"
 wait "$LEARNER"
 check "the learner finishes (exit $?)" grep -q "\[learner\] done at 500 env steps" "$L/learner.log"

@@ -1,5 +1,6 @@
-# rdh_topic on a running system: list shows every topic with its type (DDS or ROS 2 names); info
-# shows the endpoints and QoS (-v: every policy); echo prints a sample or one field; hz measures a
+# rdh_topic on a running system: list shows every topic with its type (DDS or ROS 2 names); node
+# list and node info show the processes and what each reads and writes; info shows the endpoints
+# and QoS (-v: every policy); echo prints a sample or one field; hz measures a
 # known 50 Hz publisher from source timestamps and stops reporting a rate when it stops.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
@@ -13,6 +14,29 @@ for t in "agent_0/observation Observation_" "agent_2/action Action_" "world/stat
   set -- $t
   check "list shows rt/$NS/$1 with its type" grep -qx "rt/$NS/$1 \[rdhnet_msgs::msg::dds_::$2\]" "$WORK/list.out"
 done
+"$TOPIC" node list > "$WORK/nodes.out"
+check "node list names the five processes ($(tr '\n' ' ' < "$WORK/nodes.out"))" \
+  test "$(tr '\n' ' ' < "$WORK/nodes.out")" = "/agent_0 /agent_1 /agent_2 /learner /sim "
+"$TOPIC" node list -v > "$WORK/nodes_v.out"
+pid=$(pgrep -f "agent_node .*runtime.namespace=$NS.* --agent 0$")
+check "node list -v: agent_0's process, pid $pid and endpoint counts" \
+  grep -qx "/agent_0  host .*, agent_node (pid $pid), 2 publisher(s), 2 subscriber(s)" "$WORK/nodes_v.out"
+"$TOPIC" node info /agent_0 > "$WORK/node_info.out"
+cat "$WORK/node_info.out"
+check "node info: agent_0 reads its observation and the weights, writes its action and status" \
+  cmp -s <(sed 1,3d "$WORK/node_info.out") - <<EOF2
+  Subscribers:
+    rt/$NS/agent_0/observation: rdhnet_msgs::msg::dds_::Observation_
+    rt/$NS/learner/policy_weights: rdhnet_msgs::msg::dds_::PolicyWeights_
+  Publishers:
+    rt/$NS/agent_0/action: rdhnet_msgs::msg::dds_::Action_
+    rt/$NS/agent_0/status: rdhnet_msgs::msg::dds_::NodeStatus_
+EOF2
+check "node info --ros2: ROS 2 names and types" \
+  bash -c "'$TOPIC' node info learner --ros2 | grep -qx '    /$NS/learner/policy_weights: rdhnet_msgs/msg/PolicyWeights'"
+out=$("$TOPIC" node info /nobody --wait 0.5 2>&1); rc=$?
+check "node info of an unknown node exits 1 (got $rc)" test "$rc" = 1
+check "saying so ($out)" grep -q "node '/nobody' not found in the domain" <<<"$out"
 "$TOPIC" list -t --ros2 > "$WORK/list2.out"
 check "list --ros2 shows ROS 2 names and types" grep -qx "/$NS/agent_0/observation \[rdhnet_msgs/msg/Observation\]" "$WORK/list2.out"
 "$TOPIC" info -v "/$NS/learner/policy_weights" > "$WORK/info2.out"
