@@ -42,10 +42,20 @@ agent_list() {
   local r="$1"
   if [[ "$r" == agent_* ]]; then echo "${r#agent_}"; else r="${r#agents_}"; seq -s, "${r%-*}" "${r#*-}"; fi
 }
-# check_per_process SCRIPT VALUE: --agents-per-process takes an integer >= 1.
+# check_per_process SCRIPT VALUE: --agents-per-process takes an integer >= 1 or auto.
 check_per_process() {
-  [[ "$2" =~ ^[0-9]+$ ]] && (($2 >= 1)) ||
-    { echo "$1: --agents-per-process must be an integer >= 1, got '$2'" >&2; exit 2; }
+  [[ "$2" == auto ]] || { [[ "$2" =~ ^[0-9]+$ ]] && (($2 >= 1)); } ||
+    { echo "$1: --agents-per-process must be an integer >= 1 or auto, got '$2'" >&2; exit 2; }
+}
+# per_process_for SCRIPT VALUE N: the agents per process for N agents; auto spreads them over one
+# process per core (the layout bench/dds_bench.sh measures fastest on a small machine) and says so.
+per_process_for() {
+  [[ "$2" == auto ]] || { echo "$2"; return; }
+  local cores per
+  cores="$(nproc)"
+  per=$((($3 + cores - 1) / cores))
+  echo "$1: --agents-per-process auto: $per per process ($3 agents, $cores cores)" >&2
+  echo "$per"
 }
 # check_enclaves ROLE...: with security on, checks each role's enclave (/rdh/ROLE) before any
 # process starts; a bad or missing file stops the script with a message naming it.

@@ -3,8 +3,8 @@
 # per agent, no learner), printing the mean return.
 #   ./launch_scripts/evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]
 #                                [--agents-per-process K] [--secure KEYSTORE]
-# --agents-per-process K composes K agents in each agent process (as in train.sh): the returns
-# are the same as with one process per agent.
+# --agents-per-process K composes K agents in each agent process (as in train.sh; auto: one
+# process per core): the returns are the same as with one process per agent.
 # --set changes the evaluation world, e.g. --set sim.frame=body (no compass); --secure runs with
 # DDS Security (README "Security").
 set -uo pipefail
@@ -28,6 +28,7 @@ done
 config="$run/config.yaml"
 mkdir -p "$run/logs"
 agents="$("$BIN/sim_node" --config "$config" "${sets[@]}" --num-agents)" || exit 2
+per_process="$(per_process_for evaluate.sh "$per_process" "$agents")"
 check_enclaves sim $(agent_groups "$agents" "$per_process")
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done; wait "${pids[@]}" 2>/dev/null; }

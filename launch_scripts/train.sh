@@ -7,7 +7,7 @@
 #                             [--agents-per-process K] [--secure KEYSTORE]
 # --agents-per-process K composes K agents in each agent process (each still its own DDS
 # participant and topics; fewer processes and wake-ups on a small machine; README "Several
-# terminals or machines").
+# terminals or machines"); auto: one agent process per core.
 # The run folder (default runs/<preset>-<time>) gets config.yaml, log.csv, checkpoint.pt,
 # model.rdhw and logs/ (one log per process). A process that dies is restarted (the learner with
 # --resume from its checkpoint) unless --no-respawn. Ctrl-C stops every process within a few
@@ -53,6 +53,7 @@ for ((i = 0; i < ${#common[@]}; i += 2)); do
 done
 # A bad config fails here, before any process starts.
 agents="$("$BIN/sim_node" --config "$config" "${common[@]}" --num-agents)" || exit 2
+per_process="$(per_process_for train.sh "$per_process" "$agents")"
 mapfile -t groups < <(agent_groups "$agents" "$per_process")
 roles=(learner "${groups[@]}" sim)
 check_enclaves "${roles[@]}"

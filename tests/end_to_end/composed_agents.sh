@@ -40,6 +40,15 @@ check "evaluate.sh prints a mean return ($one)" grep -Eq "^mean return over 3 gr
 check "the same return with the 3 agents in one process ($all)" test "$one" = "$all"
 check "the composed evaluation logged each agent" \
   test "$(grep -c "stopped: " "$L/evaluate_agents_0-2.log")" = 3
+# auto: one agent process per core, ceil(3 / cores) agents each.
+per=$(((3 + $(nproc) - 1) / $(nproc)))
+rm -f "$L"/evaluate_*.log
+auto=$("$SRC/launch_scripts/evaluate.sh" "$WORK/run" --episodes 3 --set "runtime.namespace=$NS" --agents-per-process auto 2>&1)
+check "auto says what it chose ($per per process on $(nproc) cores)" \
+  grep -q "agents-per-process auto: $per per process (3 agents, $(nproc) cores)" <<<"$auto"
+check "and gives the same return ($(tail -1 <<<"$auto"))" test "$(tail -1 <<<"$auto")" = "$one"
+if ((per == 1)); then first="evaluate_agent_0.log"; else first="evaluate_agents_0-$((per < 3 ? per - 1 : 2)).log"; fi
+check "its first agent process hosts agents 0..$((per < 3 ? per - 1 : 2)) ($first)" test -s "$L/$first"
 
 # DDS Security: Cyclone's access control keeps one set of local permissions per process and
 # domain, so the composed process authenticates as /rdh/agents_0-1 (keystore.sh
@@ -68,5 +77,5 @@ check "--agent 1,1 is refused with status 2 (got $rc)" test "$rc" = 2
 check "naming the repeated index ($out)" grep -q "agent 1 is given twice" <<<"$out"
 out=$("$SRC/launch_scripts/train.sh" --agents-per-process 0 2>&1); rc=$?
 check "train.sh --agents-per-process 0 is refused with status 2 (got $rc)" test "$rc" = 2
-check "naming the option ($out)" grep -q "agents-per-process must be an integer >= 1" <<<"$out"
+check "naming the option ($out)" grep -q "agents-per-process must be an integer >= 1 or auto" <<<"$out"
 check "no process left" test -z "$(leftovers)"
