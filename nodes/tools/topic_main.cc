@@ -73,6 +73,8 @@ std::string GuidKey(const dds_guid_t& g) {
 // properties about where it runs (other vendors may leave them out: "?").
 struct Node {
   std::string key, name, host = "?", process = "?", pid = "?";
+  std::string ns;  // "/lab" when it publishes rt/lab/<name>/status (every node of the project)
+  std::string FullName() const { return ns + "/" + name; }
 };
 
 std::string PropertyOr(const dds_qos_t* q, const char* name, const std::string& fallback) {
@@ -87,6 +89,22 @@ struct Discovery {
   std::vector<Node> nodes;  // in discovery order
   std::vector<Endpoint> endpoints;
 };
+
+// The namespace a node's own status topic is under: rt/<ns>/<name>/status -> "/<ns>".
+void SetNamespaces(Discovery& d) {
+  for (Node& n : d.nodes) {
+    const std::string tail = "/" + n.name + "/status";
+    for (const Endpoint& e : d.endpoints) {
+      if (e.participant_key != n.key || !e.writer || e.topic.rfind("rt/", 0) != 0 ||
+          e.topic.size() < tail.size() + 2 ||
+          e.topic.compare(e.topic.size() - tail.size(), tail.size(), tail) != 0) {
+        continue;
+      }
+      n.ns = e.topic.substr(2, e.topic.size() - tail.size() - 2);  // "/lab", or "" for rt/<name>
+      break;
+    }
+  }
+}
 
 std::string QosText(const dds_qos_t* q, Endpoint& e) {
   dds_reliability_kind_t rel;
@@ -166,6 +184,7 @@ Discovery Discovered(const dds_guid_t& self, dds_entity_t parts, dds_entity_t pu
     }
     dds_return_loan(reader, buf.data(), n);
   }
+  SetNamespaces(out);
   return out;
 }
 
@@ -423,17 +442,17 @@ int Info(dds::Participant& p, const Options& o) {
   return 0;
 }
 
-// `ros2 node list`: every participant by name (/sim, /agent_0), sorted; -v adds where it runs
-// and its endpoint counts.
+// `ros2 node list`: every participant by name with its run's namespace (/sim, /lab/agent_0),
+// sorted; -v adds where it runs and its endpoint counts.
 int NodeList(dds::Participant& p, const Options& o) {
   const Discovery d = Discover(p, o.wait);
   std::vector<const Node*> nodes;
   for (const Node& n : d.nodes) nodes.push_back(&n);
   std::sort(nodes.begin(), nodes.end(), [](const Node* a, const Node* b) {
-    return std::tie(a->name, a->host, a->pid) < std::tie(b->name, b->host, b->pid);
+    return std::tuple(a->FullName(), a->host, a->pid) < std::tuple(b->FullName(), b->host, b->pid);
   });
   for (const Node* n : nodes) {
-    std::string line = "/" + n->name;
+    std::string line = n->FullName();
     if (o.verbose) {
       int pubs = 0, subs = 0;
       for (const Endpoint& e : d.endpoints) {
@@ -450,13 +469,15 @@ int NodeList(dds::Participant& p, const Options& o) {
 // `ros2 node info`: for each participant of that name, where it runs and its publishers and
 // subscribers (topic: type), sorted.
 int NodeInfo(dds::Participant& p, const Options& o) {
-  const std::string name = o.node.rfind('/', 0) == 0 ? o.node.substr(1) : o.node;
+  // "/lab/agent_0" names one node; a bare "agent_0" (or "/agent_0") also matches it in any
+  // namespace.
+  const std::string name = o.node.rfind('/', 0) == 0 ? o.node : "/" + o.node;
   const Discovery d = Discover(p, o.wait);
   int shown = 0;
   for (const Node& n : d.nodes) {
-    if (n.name != name) continue;
-    std::printf("%s/%s\n  Host: %s\n  Process: %s (pid %s)\n", shown++ ? "\n" : "", n.name.c_str(),
-                n.host.c_str(), n.process.c_str(), n.pid.c_str());
+    if (n.FullName() != name && "/" + n.name != name) continue;
+    std::printf("%s%s\n  Host: %s\n  Process: %s (pid %s)\n", shown++ ? "\n" : "",
+                n.FullName().c_str(), n.host.c_str(), n.process.c_str(), n.pid.c_str());
     for (bool writer : {false, true}) {
       std::set<std::string> lines;
       for (const Endpoint& e : d.endpoints) {
@@ -470,7 +491,7 @@ int NodeInfo(dds::Participant& p, const Options& o) {
   }
   if (shown == 0) {
     std::fprintf(stderr,
-                 "node '/%s' not found in the domain (after %.1f s); see `rdh_topic node list`\n",
+                 "node '%s' not found in the domain (after %.1f s); see `rdh_topic node list`\n",
                  name.c_str(), o.wait);
     return 1;
   }

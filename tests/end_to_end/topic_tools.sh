@@ -15,13 +15,13 @@ for t in "agent_0/observation Observation_" "agent_2/action Action_" "world/stat
   check "list shows rt/$NS/$1 with its type" grep -qx "rt/$NS/$1 \[rdhnet_msgs::msg::dds_::$2\]" "$WORK/list.out"
 done
 "$TOPIC" node list > "$WORK/nodes.out"
-check "node list names the five processes ($(tr '\n' ' ' < "$WORK/nodes.out"))" \
-  test "$(tr '\n' ' ' < "$WORK/nodes.out")" = "/agent_0 /agent_1 /agent_2 /learner /sim "
+check "node list names the five processes in the run's namespace ($(tr '\n' ' ' < "$WORK/nodes.out"))" \
+  test "$(tr '\n' ' ' < "$WORK/nodes.out")" = "/$NS/agent_0 /$NS/agent_1 /$NS/agent_2 /$NS/learner /$NS/sim "
 "$TOPIC" node list -v > "$WORK/nodes_v.out"
 pid=$(pgrep -f "agent_node .*runtime.namespace=$NS.* --agent 0$")
 check "node list -v: agent_0's process, pid $pid and endpoint counts" \
-  grep -qx "/agent_0  host .*, agent_node (pid $pid), 2 publisher(s), 2 subscriber(s)" "$WORK/nodes_v.out"
-"$TOPIC" node info /agent_0 > "$WORK/node_info.out"
+  grep -qx "/$NS/agent_0  host .*, agent_node (pid $pid), 2 publisher(s), 2 subscriber(s)" "$WORK/nodes_v.out"
+"$TOPIC" node info "/$NS/agent_0" > "$WORK/node_info.out"
 cat "$WORK/node_info.out"
 check "node info: agent_0 reads its observation and the weights, writes its action and status" \
   cmp -s <(sed 1,3d "$WORK/node_info.out") - <<EOF2
@@ -32,7 +32,8 @@ check "node info: agent_0 reads its observation and the weights, writes its acti
     rt/$NS/agent_0/action: rdhnet_msgs::msg::dds_::Action_
     rt/$NS/agent_0/status: rdhnet_msgs::msg::dds_::NodeStatus_
 EOF2
-check "node info --ros2: ROS 2 names and types" \
+check "node info: its full name first" test "$(head -1 "$WORK/node_info.out")" = "/$NS/agent_0"
+check "node info --ros2: a bare name, ROS 2 names and types" \
   bash -c "'$TOPIC' node info learner --ros2 | grep -qx '    /$NS/learner/policy_weights: rdhnet_msgs/msg/PolicyWeights'"
 out=$("$TOPIC" node info /nobody --wait 0.5 2>&1); rc=$?
 check "node info of an unknown node exits 1 (got $rc)" test "$rc" = 1
