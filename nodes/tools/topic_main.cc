@@ -4,11 +4,13 @@
 //   echo TOPIC      print samples of the project's types readably
 //   hz TOPIC        the publishing rate (from the samples' source timestamps)
 //   bw TOPIC        the bandwidth (serialized bytes per second)
+//   pub TOPIC VALUES  publish an observation or an action written as YAML, like `ros2 topic pub`
 //   node list       every participant (a node of the project is one), like `ros2 node list`
 //   node info NAME  a participant's host, process, publishers and subscribers
 // TOPIC is a DDS name (rt/agent_0/observation) or a ROS 2 one (/agent_0/observation); --ros2
 // prints ROS 2 names and types (rdhnet_msgs/msg/Observation).
 #include <dds/ddsi/ddsi_serdata.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cinttypes>
@@ -17,6 +19,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -24,6 +27,7 @@
 #include <tuple>
 #include <vector>
 
+#include "nodes/base/input_error.h"
 #include "nodes/base/main_guard.h"
 #include "nodes/base/process.h"
 #include "nodes/base/stats.h"
@@ -370,6 +374,8 @@ const std::map<std::string, KnownType>& KnownTypes() {
 
 struct Options {
   std::string topic;
+  std::string values;       // pub: the sample as YAML
+  double rate = 1.0;        // [Hz] pub: how often (0 with --once: one sample)
   std::string node;         // node info: the participant's name (/agent_0 or agent_0)
   double wait = 1.5;        // [s] discovery time
   double duration = 0;      // [s] hz/bw/echo: stop after this long (0 = until Ctrl-C)
@@ -496,6 +502,175 @@ int NodeInfo(dds::Participant& p, const Options& o) {
     return 1;
   }
   return 0;
+}
+
+// ---- publishing (pub) --------------------------------------------------------------------------
+
+// The fields of one YAML mapping, read by name; Done() refuses any it did not read.
+class Fields {
+ public:
+  Fields(const YAML::Node& node, std::string what) : node_(node), what_(std::move(what)) {
+    if (!node.IsMap()) throw InputError(what_ + ": expected a mapping such as {step: 3, ...}");
+  }
+  template <typename T>
+  T Get(const std::string& key, T fallback) {
+    used_.insert(key);
+    const YAML::Node v = node_[key];
+    if (!v) return fallback;
+    try {
+      return v.as<T>();
+    } catch (const YAML::Exception&) {
+      throw InputError(what_ + "." + key + ": cannot read '" + YAML::Dump(v) + "' as " + Kind<T>());
+    }
+  }
+  std::vector<float> Floats(const std::string& key, int exact = -1) {
+    const auto out = Get<std::vector<float>>(key, {});
+    if (exact >= 0 && node_[key] && static_cast<int>(out.size()) != exact) {
+      throw InputError(what_ + "." + key + ": expected " + std::to_string(exact) +
+                       " numbers, got " + std::to_string(out.size()));
+    }
+    return out;
+  }
+  YAML::Node Node(const std::string& key) {
+    used_.insert(key);
+    return node_[key];
+  }
+  void Done() const {
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!used_.count(key)) {
+        std::string known;
+        for (const std::string& k : used_) known += (known.empty() ? "" : ", ") + k;
+        throw InputError(what_ + ": unknown field '" + key + "' (fields: " + known + ")");
+      }
+    }
+  }
+
+ private:
+  template <typename T>
+  static std::string Kind() {
+    if constexpr (std::is_same_v<T, bool>) return "true or false";
+    if constexpr (std::is_floating_point_v<T>) return "a number";
+    if constexpr (std::is_integral_v<T>) return "a non-negative integer";
+    return "a list of numbers";
+  }
+  YAML::Node node_;
+  std::string what_;
+  std::set<std::string> used_;
+};
+
+// An observation from YAML, with the storage its sequences borrow once bound.
+struct ObservationSample {
+  msg::Observation m{};
+  std::vector<float> position, flat;
+  std::vector<msg::ObservedEntity> others;
+  const msg::Observation& Bind() {
+    dds::Borrow(m.own_position, position);
+    dds::Borrow(m.flat, flat);
+    dds::Borrow(m.others, others);
+    return m;
+  }
+};
+ObservationSample ParseObservation(const YAML::Node& node) {
+  Fields f(node, "Observation");
+  ObservationSample s;
+  s.m.episode = f.Get<uint32_t>("episode", 0);
+  s.m.step = f.Get<uint32_t>("step", 0);
+  s.m.test = f.Get<bool>("test", false);
+  s.m.agent = f.Get<uint32_t>("agent", 0);
+  const std::vector<float> vel = f.Floats("own_velocity", 2);
+  if (!vel.empty()) std::copy(vel.begin(), vel.end(), s.m.own_velocity);
+  s.position = f.Floats("own_position");
+  s.flat = f.Floats("flat");
+  const YAML::Node others = f.Node("others");
+  if (others && !others.IsSequence()) {
+    throw InputError("Observation.others: expected a list of {kind, x, y, vx, vy}");
+  }
+  for (size_t i = 0; others && i < others.size(); ++i) {
+    Fields e(others[i], "Observation.others[" + std::to_string(i) + "]");
+    msg::ObservedEntity x{};
+    x.kind = static_cast<uint8_t>(e.Get<unsigned>("kind", 0));
+    x.x = e.Get<float>("x", 0), x.y = e.Get<float>("y", 0);
+    x.vx = e.Get<float>("vx", 0), x.vy = e.Get<float>("vy", 0);
+    e.Done();
+    s.others.push_back(x);
+  }
+  f.Done();
+  return s;
+}
+msg::Action ParseAction(const YAML::Node& node) {
+  Fields f(node, "Action");
+  msg::Action m{};
+  m.agent = f.Get<uint32_t>("agent", 0);
+  m.episode = f.Get<uint32_t>("episode", 0);
+  m.step = f.Get<uint32_t>("step", 0);
+  m.policy_version = f.Get<uint64_t>("policy_version", 0);
+  const std::vector<float> force = f.Floats("force", 2);
+  if (!force.empty()) std::copy(force.begin(), force.end(), m.force);
+  f.Done();
+  return m;
+}
+
+// Writes `sample` on `topic` with the project's QoS for it, once (after a reader matched, and
+// until it acknowledged) or at `rate` until stopped.
+template <typename T>
+int Publish(dds::Participant& p, const Options& o, const T& sample) {
+  const dds::Writer<T> writer(p, o.topic, dds::Profile::kLockstep);
+  const double start = MonotonicSeconds();
+  while (writer.Matched() == 0 && MonotonicSeconds() - start < o.wait && !StopRequested()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (writer.Matched() == 0) {
+    std::fprintf(stderr, "pub: no subscriber of %s matched in %.1f s; publishing anyway\n",
+                 o.topic.c_str(), o.wait);
+  }
+  for (int sent = 0; !StopRequested();) {
+    writer.Write(sample);
+    std::printf("publishing #%d: %s\n", ++sent, o.values.c_str());
+    std::fflush(stdout);
+    if (o.count > 0 && sent >= o.count) break;
+    const double next = start + sent / o.rate;
+    while (MonotonicSeconds() < next && !StopRequested()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  dds_wait_for_acks(writer.handle(), DDS_SECS(2));  // a reliable reader has it before we leave
+  return 0;
+}
+
+// What `pub` writes, parsed (and refused) before any DDS entity exists.
+struct PubSample {
+  std::optional<ObservationSample> observation;
+  std::optional<msg::Action> action;
+};
+
+PubSample ParsePub(const Options& o) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(o.values);
+  } catch (const YAML::Exception& e) {
+    throw InputError("pub: VALUES is not YAML ('" + o.values + "'): " + e.msg);
+  }
+  const auto ends = [&](const std::string& tail) {
+    return o.topic.size() > tail.size() &&
+           o.topic.compare(o.topic.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  PubSample out;
+  if (ends("/observation")) {
+    out.observation = ParseObservation(node);
+  } else if (ends("/action")) {
+    out.action = ParseAction(node);
+  } else {
+    throw InputError("pub: " + o.topic +
+                     ": pub writes agents' observations (rt/agent_<i>/observation) and actions "
+                     "(rt/agent_<i>/action)");
+  }
+  return out;
+}
+
+int Pub(dds::Participant& p, const Options& o, PubSample& sample) {
+  if (sample.observation) return Publish(p, o, sample.observation->Bind());
+  return Publish(p, o, *sample.action);
 }
 
 // A reader on `topic` whose QoS matches what its writers offer (transient-local when they all
@@ -667,9 +842,19 @@ int main(int argc, char** argv) {
   hz->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
   auto* bw = app.add_subcommand("bw", "measure a topic's bandwidth");
   bw->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
-  for (auto* c : {info, echo, hz, bw}) {
+  auto* pub = app.add_subcommand(
+      "pub", "publish an agent's observation or action given as YAML, like `ros2 topic pub`");
+  pub->add_option("-r,--rate", o.rate, "samples per second")->check(CLI::PositiveNumber);
+  pub->add_option("-t,--times", o.count, "stop after this many samples");
+  bool pub_once = false;
+  pub->add_flag("-1,--once", pub_once, "publish one sample, wait for a subscriber's ack, exit");
+  for (auto* c : {info, echo, hz, bw, pub}) {
     c->add_option("topic", o.topic, "rt/world/state (DDS) or /world/state (ROS 2)")->required();
   }
+  pub->add_option("values", o.values,
+                  "the sample, e.g. '{agent: 0, test: true, others: [{kind: 1, x: 0.5}]}' "
+                  "(missing fields are 0)")
+      ->required();
   for (auto* c : {echo, hz, bw}) {
     c->add_option("--duration", o.duration, "stop after this many seconds");
     c->add_option("--qos-reliability", o.reliability,
@@ -685,19 +870,22 @@ int main(int argc, char** argv) {
   auto* node_info =
       node->add_subcommand("info", "a participant's host, process, publishers and subscribers");
   node_info->add_option("name", o.node, "/agent_0 (or agent_0)")->required();
-  for (auto* c : {list, info, echo, hz, bw, node_list, node_info}) {
+  for (auto* c : {list, info, echo, hz, bw, pub, node_list, node_info}) {
     c->add_option("--wait", o.wait,
                   "discovery time [s] (echo, hz, bw: the longest wait for a publisher)");
     c->add_flag("--ros2", o.ros2,
                 "print ROS 2 names and types (/world/state, rdhnet_msgs/msg/WorldState)");
   }
   RDH_PARSE(app, argc, argv);
-  if (once) o.count = 1;
+  if (once || pub_once) o.count = 1;
   if (!o.topic.empty()) o.topic = DdsTopicName(o.topic);
   return RunMain([&] {
     InstallStopHandlers();
+    PubSample sample;
+    if (*pub) sample = ParsePub(o);
     dds::Participant p("rdh_topic", dds::DomainFromEnvironment(), "/rdh/viewer");
     if (*list) return List(p, o);
+    if (*pub) return Pub(p, o, sample);
     if (*node_list) return NodeList(p, o);
     if (*node_info) return NodeInfo(p, o);
     if (*info) return Info(p, o);

@@ -1,7 +1,8 @@
 # rdh_topic on a running system: list shows every topic with its type (DDS or ROS 2 names); node
 # list and node info show the processes and what each reads and writes; info shows the endpoints
 # and QoS (-v: every policy); echo prints a sample or one field; hz measures a
-# known 50 Hz publisher from source timestamps and stops reporting a rate when it stops.
+# known 50 Hz publisher from source timestamps and stops reporting a rate when it stops; pub
+# feeds a hand-written observation to a lone agent on the trained model, which answers it.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train "${SMALL[@]}" --set learner.t_max=1000000 --out "$WORK/run"
@@ -84,3 +85,32 @@ check "hz: no stale rate once the publisher stopped" test "$(tail -1 "$WORK/hz.o
 "$TOPIC" hz "rt/$NS/world/state" --duration 3 > "$WORK/hz2.out"
 check "hz measures the world state" grep -q "average rate" "$WORK/hz2.out"
 kill -INT "$TRAIN"; wait "$TRAIN"
+
+# pub: a hand-written observation to an agent acting alone on the trained model (no simulator,
+# no learner), as on a robot: it answers with a force for that very step.
+P="${NS}_pub"
+"$NODES/agent_node" --config "$WORK/run/config.yaml" --agent 0 --model "$WORK/run/model.rdhw" \
+  --set "runtime.namespace=$P" > "$WORK/pub_agent.out" 2>&1 &
+AGENT=$!
+"$TOPIC" echo "rt/$P/agent_0/action" -n 1 --wait 30 --duration 40 > "$WORK/pub_action.out" 2>&1 &
+ECHO=$!
+obs='{agent: 0, episode: 7, step: 3, test: true, own_velocity: [0.1, 0], others: [{kind: 0, x: 0.5, y: 0.2},
+  {kind: 0, x: -0.4, y: 0.3}, {kind: 2, x: 0.3, y: -0.6}, {kind: 2, x: -0.7}, {kind: 2, x: 0.8, y: 0.5}]}'
+check "the echo subscribes to the agent's action" wait_for 30 \
+  bash -c "'$TOPIC' info 'rt/$P/agent_0/action' --wait 1 2>/dev/null | grep -qx 'Subscription count: 1'"
+"$TOPIC" pub "rt/$P/agent_0/observation" "$obs" --rate 10 --times 3 --wait 30 > "$WORK/pub.out" 2>&1
+check "pub exits 0 after a subscriber matched" test $? = 0 -a ! -s <(grep "no subscriber" "$WORK/pub.out")
+check "pub says what it published (3 samples)" test "$(grep -c "^publishing #" "$WORK/pub.out")" = 3
+wait "$ECHO"
+cat "$WORK/pub_action.out"
+check "the agent answers that step (episode 7, step 3)" \
+  bash -c "grep -qx 'episode: 7' '$WORK/pub_action.out' && grep -qx 'step: 3' '$WORK/pub_action.out'"
+check "with a force in [-1, 1]" awk -F'[][, ]+' '/^force:/ {ok = $2 >= -1 && $2 <= 1 && $3 >= -1 && $3 <= 1}
+  END {exit !ok}' "$WORK/pub_action.out"
+"$TOPIC" pub "rt/$P/agent_0/observation" '{agent: 0, others: [{kind: 0}]}' --once --wait 10 > /dev/null 2>&1
+check "an observation with the wrong entity count is rejected and counted" wait_for 10 \
+  bash -c "'$TOPIC' echo 'rt/$P/agent_0/status' -n 1 --duration 3 | grep -qx 'rejected: 1'"
+out=$("$TOPIC" pub "rt/$P/agent_0/observation" '{agent: 0, speed: 2}' --once 2>&1); rc=$?
+check "pub refuses an unknown field with exit 2 (got $rc), naming it ($out)" \
+  bash -c "test $rc = 2 && grep -q \"unknown field 'speed'\" <<<\"\$1\"" _ "$out"
+kill -INT "$AGENT"; wait "$AGENT"
