@@ -42,10 +42,12 @@ endif()
 #     rdh_train rdh_rollout ---------------------------------> rdh_run
 #     rdh_evaluate rdh_report rdh_render ----> rdh_analysis -> rdh_run
 #     sim_node agent_node learner_node ------> rdh_runtime --> rdh_run, rdh_dds
-#     rdh_topic rdh_security --------------------------------> rdh_dds
+#     rdh_topic ---------------------------> rdh_inspect ----> rdh_dds, yaml-cpp
+#     rdh_security ------------------------------------------> rdh_dds
 #
 #   rdh_runtime  nodes/runtime/   the three DDS processes: conversion, reassembly, weights stream
 #   rdh_analysis nodes/analysis/  report, rendered episodes, latent compactness
+#   rdh_inspect  nodes/inspect/   discovery, ROS 2 names, the project's types as text and YAML
 #   rdh_run      nodes/run/       config (YAML), run folders, checkpoints, TrainingLoop, trainer,
 #                                 evaluation -> rdh_sim, rdh_learner, rdh_base, yaml-cpp   (no DDS)
 #   rdh_dds      nodes/dds/       participant, QoS, typed readers/writers, topics, security

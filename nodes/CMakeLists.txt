@@ -64,6 +64,14 @@ add_library(rdh_runtime STATIC
 target_link_libraries(rdh_runtime PUBLIC rdh_run rdh_dds)
 target_precompile_headers(rdh_runtime REUSE_FROM rdh_policy)
 
+# inspect: what rdh_topic reads and writes: discovery of any vendor's participants and endpoints,
+# ROS 2 names, the project's types as text and from YAML. No LibTorch.
+add_library(rdh_inspect STATIC
+  inspect/discovery.cc
+  inspect/samples.cc
+)
+target_link_libraries(rdh_inspect PUBLIC rdh_dds yaml-cpp)
+
 # tools: one thin main per program, all in build/nodes/ where the launch scripts find them.
 function(rdh_tool name source)
   add_executable(${name} tools/${source})
@@ -78,5 +86,5 @@ rdh_tool(rdh_render render_main.cc rdh_analysis)
 rdh_tool(sim_node sim_node_main.cc rdh_runtime)
 rdh_tool(agent_node agent_node_main.cc rdh_runtime)
 rdh_tool(learner_node learner_node_main.cc rdh_runtime)
-rdh_tool(rdh_topic topic_main.cc rdh_dds yaml-cpp)
+rdh_tool(rdh_topic topic_main.cc rdh_inspect)
 rdh_tool(rdh_security security_main.cc rdh_dds)

@@ -53,6 +53,10 @@ rdh_test_binary(dds_tests
     nodes/dds/security_test.cc
     nodes/dds/topics_test.cc
   LIBS rdh_dds)
+rdh_test_binary(inspect_tests
+  SOURCES
+    nodes/inspect/inspect_test.cc
+  LIBS rdh_inspect)
 rdh_test_binary(run_tests TORCH
   SOURCES
     nodes/run/checkpoint_test.cc

@@ -1,0 +1,178 @@
+#include "nodes/inspect/discovery.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <thread>
+
+#include "nodes/base/process.h"
+
+namespace rdh::nodes::inspect {
+namespace {
+
+std::string DurationText(dds_duration_t d) {
+  if (d == DDS_INFINITY) return "infinite";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f s", static_cast<double>(d) / 1e9);
+  return buf;
+}
+
+std::string GuidKey(const dds_guid_t& g) {
+  return std::string(reinterpret_cast<const char*>(g.v), 16);
+}
+
+std::string PropertyOr(const dds_qos_t* q, const char* name, const std::string& fallback) {
+  char* value = nullptr;
+  std::string out = fallback;
+  if (q && dds_qget_prop(q, name, &value) && value) out = value;
+  dds_free(value);
+  return out;
+}
+
+std::string QosText(const dds_qos_t* q, Endpoint& e) {
+  dds_reliability_kind_t rel;
+  dds_duration_t blocking;
+  if (dds_qget_reliability(q, &rel, &blocking)) {
+    e.reliable = rel == DDS_RELIABILITY_RELIABLE;
+    e.reliability = e.reliable ? "reliable" : "best_effort";
+  }
+  dds_durability_kind_t dur;
+  if (dds_qget_durability(q, &dur)) {
+    e.transient_local = dur == DDS_DURABILITY_TRANSIENT_LOCAL;
+    e.durability = dur == DDS_DURABILITY_VOLATILE ? "volatile"
+                   : e.transient_local            ? "transient_local"
+                                                  : "transient/persistent";
+  }
+  dds_history_kind_t hist;
+  int32_t depth;
+  if (dds_qget_history(q, &hist, &depth)) {
+    e.history = hist == DDS_HISTORY_KEEP_ALL ? "keep_all" : "keep_last " + std::to_string(depth);
+  }
+  dds_liveliness_kind_t live = DDS_LIVELINESS_AUTOMATIC;
+  dds_duration_t lease = DDS_INFINITY;
+  dds_qget_liveliness(q, &live, &lease);  // absent: the defaults, automatic and infinite
+  e.liveliness =
+      std::string(live == DDS_LIVELINESS_AUTOMATIC               ? "automatic"
+                  : live == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? "manual_by_participant"
+                                                                 : "manual_by_topic") +
+      ", lease " + DurationText(lease);
+  dds_duration_t deadline = DDS_INFINITY;
+  dds_qget_deadline(q, &deadline);
+  e.deadline = DurationText(deadline);
+  return e.reliability + ", " + e.durability + ", " + e.history;
+}
+
+// What the built-in topic readers hold now (other than this tool's own participant).
+Discovery Discovered(const dds_guid_t& self, dds_entity_t parts, dds_entity_t pubs,
+                     dds_entity_t subs) {
+  constexpr int kMax = 4096;
+  std::vector<void*> buf(kMax, nullptr);
+  std::vector<dds_sample_info_t> info(kMax);
+  Discovery out;
+  std::map<std::string, std::string> names;    // participant guid -> name
+  std::fill(buf.begin(), buf.end(), nullptr);  // loaned buffers
+  dds_return_t n =
+      dds::Check(dds_read(parts, buf.data(), info.data(), kMax, kMax), "read participants");
+  for (int i = 0; i < n; ++i) {
+    if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE) continue;
+    const auto* s = static_cast<const dds_builtintopic_participant_t*>(buf[i]);
+    char* name = nullptr;
+    Node node;
+    node.key = GuidKey(s->key);
+    node.name = s->qos && dds_qget_entity_name(s->qos, &name) && name ? name : "?";
+    dds_free(name);
+    node.host = PropertyOr(s->qos, "__Hostname", node.host);
+    node.process = PropertyOr(s->qos, "__ProcessName", node.process);
+    node.pid = PropertyOr(s->qos, "__Pid", node.pid);
+    names[node.key] = node.name;
+    if (node.key != GuidKey(self)) out.nodes.push_back(node);
+  }
+  dds_return_loan(parts, buf.data(), n);
+  for (const auto& [reader, writer] : {std::pair{pubs, true}, std::pair{subs, false}}) {
+    std::fill(buf.begin(), buf.end(), nullptr);
+    n = dds::Check(dds_read(reader, buf.data(), info.data(), kMax, kMax), "read endpoints");
+    for (int i = 0; i < n; ++i) {
+      if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE) continue;
+      const auto* s = static_cast<const dds_builtintopic_endpoint_t*>(buf[i]);
+      if (GuidKey(s->participant_key) == GuidKey(self)) continue;
+      Endpoint e;
+      e.writer = writer;
+      e.topic = s->topic_name ? s->topic_name : "";
+      e.type = s->type_name ? s->type_name : "";
+      e.participant_key = GuidKey(s->participant_key);
+      const auto it = names.find(e.participant_key);
+      e.participant = it != names.end() ? it->second : "?";
+      if (s->qos) QosText(s->qos, e);
+      out.endpoints.push_back(e);
+    }
+    dds_return_loan(reader, buf.data(), n);
+  }
+  SetNamespaces(out);
+  return out;
+}
+
+}  // namespace
+
+std::string Ros2TopicName(const std::string& dds) {
+  return dds.rfind("rt/", 0) == 0 ? dds.substr(2) : dds;
+}
+std::string DdsTopicName(const std::string& name) {
+  if (name.rfind("rt/", 0) == 0) return name;
+  return "rt/" + (name.rfind('/', 0) == 0 ? name.substr(1) : name);
+}
+std::string Ros2TypeName(const std::string& dds) {
+  const std::string mid = "::msg::dds_::";
+  const size_t at = dds.find(mid);
+  if (at == std::string::npos || dds.empty() || dds.back() != '_') return dds;
+  return dds.substr(0, at) + "/msg/" +
+         dds.substr(at + mid.size(), dds.size() - at - mid.size() - 1);
+}
+
+void SetNamespaces(Discovery& d) {
+  for (Node& n : d.nodes) {
+    const std::string tail = "/" + n.name + "/status";
+    for (const Endpoint& e : d.endpoints) {
+      if (e.participant_key != n.key || !e.writer || e.topic.rfind("rt/", 0) != 0 ||
+          e.topic.size() < tail.size() + 2 ||
+          e.topic.compare(e.topic.size() - tail.size(), tail.size(), tail) != 0) {
+        continue;
+      }
+      n.ns = e.topic.substr(2, e.topic.size() - tail.size() - 2);  // "/lab", or "" for rt/<name>
+      break;
+    }
+  }
+}
+
+Discovery Discover(dds::Participant& p, double wait,
+                   const std::function<bool(const std::vector<Endpoint>&)>& enough) {
+  dds_guid_t self;
+  dds::Check(dds_get_guid(p.handle(), &self), "own guid");
+  const dds_entity_t parts =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
+                 "participant reader");
+  const dds_entity_t pubs =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+                 "publication reader");
+  const dds_entity_t subs = dds::Check(
+      dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
+      "subscription reader");
+  const double start = MonotonicSeconds();
+  Discovery out;
+  while (true) {
+    const double left = wait - (MonotonicSeconds() - start);
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(std::clamp(enough ? std::min(left, 0.1) : left, 0.0, wait)));
+    out = Discovered(self, parts, pubs, subs);
+    if ((enough && enough(out.endpoints)) || MonotonicSeconds() - start >= wait ||
+        StopRequested()) {
+      break;
+    }
+  }
+  dds_delete(parts);
+  dds_delete(pubs);
+  dds_delete(subs);
+  return out;
+}
+
+}  // namespace rdh::nodes::inspect

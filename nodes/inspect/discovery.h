@@ -1,0 +1,51 @@
+#pragma once
+// What DDS discovery shows of a domain: every participant and endpoint, of any vendor, with its
+// QoS, and the mapping between DDS and ROS 2 names (rdh_topic's list, info and node commands).
+#include <dds/dds.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "nodes/dds/dds.h"
+
+namespace rdh::nodes::inspect {
+
+// One writer (publisher) or reader (subscriber) as discovery shows it, with its QoS as text.
+struct Endpoint {
+  bool writer = false;
+  std::string topic, type;
+  std::string participant;      // its participant's name ("?" if not announced)
+  std::string participant_key;  // its participant's GUID, as the bytes of Node::key
+  std::string reliability, durability, history, liveliness, deadline;
+  bool transient_local = false, reliable = false;
+};
+
+// A participant as discovery shows it: its entity name and what Cyclone adds to its QoS
+// properties about where it runs (other vendors may leave them out: "?").
+struct Node {
+  std::string key;  // the participant's GUID (16 bytes)
+  std::string name, host = "?", process = "?", pid = "?";
+  std::string ns;  // "/lab" when it publishes rt/lab/<name>/status (every node of the project)
+  std::string FullName() const { return ns + "/" + name; }
+};
+
+struct Discovery {
+  std::vector<Node> nodes;  // in discovery order
+  std::vector<Endpoint> endpoints;
+};
+
+// DDS names to ROS 2's and back: rt/a/b <-> /a/b, rdhnet_msgs::msg::dds_::T_ <-> rdhnet_msgs/msg/T.
+std::string Ros2TopicName(const std::string& dds);
+std::string DdsTopicName(const std::string& name);
+std::string Ros2TypeName(const std::string& dds);
+
+// Sets each node's namespace from its own status topic: rt/<ns>/<name>/status -> "/<ns>".
+void SetNamespaces(Discovery& d);
+
+// Everything discovered within `wait` seconds (other than `p` itself); with `enough`, as soon as
+// the endpoints discovered satisfy it.
+Discovery Discover(dds::Participant& p, double wait,
+                   const std::function<bool(const std::vector<Endpoint>&)>& enough = {});
+
+}  // namespace rdh::nodes::inspect
