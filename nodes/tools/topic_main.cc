@@ -178,7 +178,17 @@ int NodeInfo(dds::Participant& p, const Options& o) {
 // until it acknowledged) or at `rate` until stopped.
 template <typename T>
 int Publish(dds::Participant& p, const Options& o, const T& sample) {
-  const dds::Writer<T> writer(p, o.topic, dds::Profile::kLockstep);
+  const dds::Writer<T> writer = [&] {
+    try {
+      return dds::Writer<T>(p, o.topic, dds::Profile::kLockstep);
+    } catch (const dds::DdsError& e) {
+      if (std::string(e.what()).find("Not Allowed By Security") == std::string::npos) throw;
+      throw dds::DdsError(std::string(e.what()) +
+                          " (with DDS Security rdh_topic is the viewer, /rdh/viewer, which writes "
+                          "nothing; ROS_SECURITY_ENCLAVE_OVERRIDE=/rdh/sim lets it write "
+                          "observations, /rdh/agent_<i> agent i's action)");
+    }
+  }();
   const double start = MonotonicSeconds();
   while (writer.Matched() == 0 && MonotonicSeconds() - start < o.wait && !StopRequested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
