@@ -38,7 +38,9 @@ r0=$(status agent_0 rejected)
 "$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000000 --architecture "$arch" --readers 3
 "$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000001 --architecture "$arch" --bad-size --readers 3
 "$FAULT" weights "rt/$NS/learner/policy_weights" --version 1000000002 --architecture "bogus/1" --readers 3
-check "agent_0 rejected the three (from $r0)" wait_for 10 bash -c "test \$(\"$TOPIC\" echo rt/$NS/agent_0/status -n 1 | sed -n 's/^rejected: //p') -ge $((r0 + 3))"
+# Each poll is a whole rdh_topic run (discovery included): on a loaded machine 10 s allowed only a
+# few, and the check once failed while the test suite ran beside two training runs.
+check "agent_0 rejected the three (from $r0)" wait_for 30 bash -c "test \$(\"$TOPIC\" echo rt/$NS/agent_0/status -n 1 | sed -n 's/^rejected: //p') -ge $((r0 + 3))"
 v=$(status agent_0 policy_version)
 check "agent_0 still acts with the learner's weights (v$v)" test "$v" -lt 1000000000
 check "the rejections are logged" grep -q "rejected weights" "$L/agent_0.log"
