@@ -124,12 +124,23 @@ void AgentNode::Act(const msg::Observation& o) {
     const msg::ObservedEntity& x = o.others._buffer[j];
     finite = std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.vx) && std::isfinite(x.vy);
   }
+  // The network reads entity j as the class the task puts there (sim/env.h's order): an
+  // observation with another kind in that place would be acted on as if it were that class.
+  std::string misplaced;
+  for (uint32_t j = 0; j < o.others._length && j < e && misplaced.empty(); ++j) {
+    const int expected = static_cast<int>(layout_.class_kinds[layout_.entity_classes[j]]);
+    if (o.others._buffer[j].kind != expected) {
+      misplaced = ", entity " + std::to_string(j) + " of kind " +
+                  std::to_string(o.others._buffer[j].kind) + " where the task has kind " +
+                  std::to_string(expected);
+    }
+  }
   if (o.agent != static_cast<uint32_t>(options_.agent) || o.others._length != e || !flat_ok ||
-      !pos_ok || !finite) {
+      !pos_ok || !finite || !misplaced.empty()) {
     ++rejected_;
     NodeLog(Topics::Agent(options_.agent),
-            "rejected an observation (agent %u, %u entities, %u flat values)", o.agent,
-            o.others._length, o.flat._length);
+            "rejected an observation (agent %u, %u entities, %u flat values%s)", o.agent,
+            o.others._length, o.flat._length, misplaced.c_str());
     UpdateStatus();
     return;
   }

@@ -110,6 +110,13 @@ check "with a force in [-1, 1]" awk -F'[][, ]+' '/^force:/ {ok = $2 >= -1 && $2 
 "$TOPIC" pub "rt/$P/agent_0/observation" '{agent: 0, others: [{kind: 0}]}' --once --wait 10 > /dev/null 2>&1
 check "an observation with the wrong entity count is rejected and counted" wait_for 10 \
   bash -c "'$TOPIC' echo 'rt/$P/agent_0/status' -n 1 --duration 3 | grep -qx 'rejected: 1'"
+# The right count, but a landmark where the task has the other agents: acted on, it would be read
+# as an agent.
+swapped=$(sed 's/{kind: 0, x: 0.5, y: 0.2}/{kind: 2, x: 0.5, y: 0.2}/' <<<"$obs")
+"$TOPIC" pub "rt/$P/agent_0/observation" "$swapped" --once --wait 10 > /dev/null 2>&1
+check "an observation with an entity of the wrong kind in its place is rejected too" wait_for 10 \
+  bash -c "'$TOPIC' echo 'rt/$P/agent_0/status' -n 1 --duration 3 | grep -qx 'rejected: 2'"
+check "the agent says which entity" grep -q "entity 0 of kind 2 where the task has kind 0" "$WORK/pub_agent.out"
 out=$("$TOPIC" pub "rt/$P/agent_0/observation" '{agent: 0, speed: 2}' --once 2>&1); rc=$?
 check "pub refuses an unknown field with exit 2 (got $rc), naming it ($out)" \
   bash -c "test $rc = 2 && grep -q \"unknown field 'speed'\" <<<\"\$1\"" _ "$out"
