@@ -23,7 +23,7 @@ BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
 tasks="cn3 pp3" algs="rdhnet comix covdn facmac maddpg iddpg hpn" seeds="0 1 2"
 steps=10000 jobs=2 out="$ROOT/results/reproduce" eval_episodes=50 sets=() list=0 status=0 report=1
 out_given=""
-usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while (($#)); do
   case "$1" in
     --tasks) tasks="$2"; shift 2 ;;
