@@ -120,7 +120,7 @@ void ReleaseEnclave(uint32_t domain) {
 }  // namespace
 
 Participant::Participant(const std::string& name, uint32_t domain, const std::string& enclave)
-    : name_(name) {
+    : name_(name), domain_(domain) {
   const std::optional<Enclave> secure =
       EnclaveFromEnvironment(enclave.empty() ? "/rdh/" + name : enclave);
   if (secure) {
@@ -133,7 +133,6 @@ Participant::Participant(const std::string& name, uint32_t domain, const std::st
   if (secure) SetSecurityProperties(*secure, qos);
   handle_ = dds_create_participant(domain, qos, nullptr);
   dds_delete_qos(qos);
-  if (handle_ >= 0 && secure) secure_domain_ = domain;
   if (handle_ < 0 && secure) {
     ReleaseEnclave(domain);
     throw DdsError(
@@ -147,7 +146,7 @@ Participant::Participant(const std::string& name, uint32_t domain, const std::st
 
 Participant::~Participant() {
   dds_delete(handle_);
-  if (secure_domain_) ReleaseEnclave(*secure_domain_);
+  if (!enclave_.empty()) ReleaseEnclave(domain_);  // a secure participant holds its claim
 }
 
 void Participant::WriteFailed(const std::string& topic, dds_return_t rc) {

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -89,8 +88,9 @@ class Participant {
  private:
   dds_entity_t handle_;
   std::string name_;
-  std::string enclave_;                    // the DDS Security enclave, empty when security is off
-  std::optional<uint32_t> secure_domain_;  // set while this participant holds its enclave claim
+  uint32_t domain_;
+  std::string
+      enclave_;  // the DDS Security enclave (claimed on domain_), empty when security is off
   uint64_t write_failures_ = 0;
   double last_log_ = -1e9;
 };

@@ -13,11 +13,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cinttypes>
-#include <cmath>
 #include <cstdio>
 #include <deque>
-#include <functional>
 #include <map>
 #include <optional>
 #include <set>
