@@ -65,9 +65,10 @@ target_link_libraries(rdh_runtime PUBLIC rdh_run rdh_dds)
 target_precompile_headers(rdh_runtime REUSE_FROM rdh_policy)
 
 # inspect: what rdh_topic reads and writes: discovery of any vendor's participants and endpoints,
-# ROS 2 names, the project's types as text and from YAML. No LibTorch.
+# ROS 2 names, the project's types as text and from YAML, any other type as raw bytes. No LibTorch.
 add_library(rdh_inspect STATIC
   inspect/discovery.cc
+  inspect/raw.cc
   inspect/samples.cc
 )
 target_link_libraries(rdh_inspect PUBLIC rdh_dds yaml-cpp)

@@ -101,6 +101,9 @@ Discovery Discovered(const dds_guid_t& self, dds_entity_t parts, dds_entity_t pu
       e.topic = s->topic_name ? s->topic_name : "";
       e.type = s->type_name ? s->type_name : "";
       e.participant_key = GuidKey(s->participant_key);
+      // RTPS entity kinds: 0x02 writer and 0x07 reader with a key, 0x03 and 0x04 without.
+      const unsigned kind = s->key.v[15] & 0x3fu;
+      e.keyed = kind == 0x02u || kind == 0x07u;
       const auto it = names.find(e.participant_key);
       e.participant = it != names.end() ? it->second : "?";
       if (s->qos) QosText(s->qos, e);

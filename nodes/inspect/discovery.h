@@ -19,6 +19,7 @@ struct Endpoint {
   std::string participant_key;  // its participant's GUID, as the bytes of Node::key
   std::string reliability, durability, history, liveliness, deadline;
   bool transient_local = false, reliable = false;
+  bool keyed = false;  // its topic's type has a key (the entity kind in its GUID says so)
 };
 
 // A participant as discovery shows it: its entity name and what Cyclone adds to its QoS

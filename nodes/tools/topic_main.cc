@@ -1,9 +1,10 @@
 // rdh_topic: inspect a DDS domain the way `ros2 topic` does, with no ROS 2 installation.
 //   list            every topic in the domain (-t: with its type; from discovery: any vendor's)
 //   info TOPIC      its type, and each publisher / subscriber with participant and QoS
-//   echo TOPIC      print samples of the project's types readably
-//   hz TOPIC        the publishing rate (from the samples' source timestamps)
-//   bw TOPIC        the bandwidth (serialized bytes per second)
+//   echo TOPIC      print samples of the project's types readably (any other type, or --raw:
+//                   its serialized bytes)
+//   hz TOPIC        the publishing rate (from the samples' source timestamps), of any type
+//   bw TOPIC        the bandwidth (serialized bytes per second), of any type
 //   pub TOPIC VALUES  publish an observation or an action written as YAML, like `ros2 topic pub`
 //   node list       every participant (a node of the project is one), like `ros2 node list`
 //   node info NAME  a participant's host, process, publishers and subscribers
@@ -30,6 +31,7 @@
 #include "nodes/base/stats.h"
 #include "nodes/dds/dds.h"
 #include "nodes/inspect/discovery.h"
+#include "nodes/inspect/raw.h"
 #include "nodes/inspect/samples.h"
 
 namespace rdh::nodes {
@@ -40,7 +42,8 @@ using namespace inspect;
 // ---- commands ----------------------------------------------------------------------------------
 
 struct Options {
-  std::string topic;
+  std::string topic;        // as a DDS name (rt/world/state)
+  std::string topic_arg;    // as given (/world/state, world/state, rt/world/state, KS)
   std::string values;       // pub: the sample as YAML
   double rate = 1.0;        // [Hz] pub: how often (0 with --once: one sample)
   std::string node;         // node info: the participant's name (/agent_0 or agent_0)
@@ -48,13 +51,20 @@ struct Options {
   double duration = 0;      // [s] hz/bw/echo: stop after this long (0 = until Ctrl-C)
   int count = 0;            // echo: stop after this many samples (0 = unlimited)
   int window = 10000;       // hz: samples in the rate window
-  bool full = false;        // echo: every value of long sequences
+  bool full = false;        // echo: every value of long sequences (--raw: every byte)
+  bool raw = false;         // echo: the serialized bytes, whatever the type
   bool verbose = false;     // list, node list: endpoint counts; info: every QoS policy
   bool types = false;       // list: each topic's type
   bool ros2 = false;        // print ROS 2 names and types
   std::string field;        // echo: only this top-level field
   std::string reliability;  // echo/hz/bw: reliable | best_effort (default: what the writers offer)
   std::string TopicName(const std::string& dds) const { return ros2 ? Ros2TopicName(dds) : dds; }
+  // The names looked for: 'rt/chatter', or 'KS' or 'rt/KS' for a name with neither prefix.
+  std::string Sought() const {
+    return topic_arg == topic || topic_arg.rfind('/', 0) == 0
+               ? "'" + topic + "'"
+               : "'" + topic_arg + "' or '" + topic + "'";
+  }
   std::string TypeName(const std::string& dds) const { return ros2 ? Ros2TypeName(dds) : dds; }
 };
 
@@ -81,17 +91,28 @@ int List(dds::Participant& p, const Options& o) {
   return 0;
 }
 
+// The topic a name given on the command line means among `all`: the name as given when a topic
+// of exactly that name exists (a plain DDS topic such as ddsperf's KS), else its DDS form
+// (chatter and /chatter are rt/chatter, as ROS 2 maps them).
+std::string Resolve(const Options& o, const std::vector<Endpoint>& all) {
+  const bool exact = std::any_of(all.begin(), all.end(),
+                                 [&o](const Endpoint& e) { return e.topic == o.topic_arg; });
+  return exact ? o.topic_arg : o.topic;
+}
+
 int Info(dds::Participant& p, const Options& o) {
+  const std::vector<Endpoint> all = Discover(p, o.wait).endpoints;
+  const std::string topic = Resolve(o, all);
   std::vector<Endpoint> found;
-  for (const Endpoint& e : Discover(p, o.wait).endpoints) {
-    if (e.topic == o.topic) found.push_back(e);
+  for (const Endpoint& e : all) {
+    if (e.topic == topic) found.push_back(e);
   }
   if (found.empty()) {
-    std::fprintf(stderr, "topic '%s' not found in the domain (after %.1f s)\n", o.topic.c_str(),
+    std::fprintf(stderr, "topic %s not found in the domain (after %.1f s)\n", o.Sought().c_str(),
                  o.wait);
     return 1;
   }
-  std::printf("Topic: %s\nType: %s\n", o.TopicName(o.topic).c_str(),
+  std::printf("Topic: %s\nType: %s\n", o.TopicName(topic).c_str(),
               o.TypeName(found[0].type).c_str());
   for (bool writer : {true, false}) {
     const auto count = std::count_if(found.begin(), found.end(),
@@ -243,28 +264,42 @@ int Pub(dds::Participant& p, const Options& o, PubSample& sample) {
   return Publish(p, o, *sample.action);
 }
 
+// A reader on a topic, and what it reads: one of the project's types (decoded), or, for any
+// other type and with --raw, the serialized bytes (`known` null).
+struct Subscription {
+  dds_entity_t reader = 0;
+  const KnownType* known = nullptr;
+  std::string topic, type;
+};
+
 // A reader on `topic` whose QoS matches what its writers offer (transient-local when they all
 // are, so `echo` of a latched topic shows its last sample).
-dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType** known) {
+Subscription SubscribeTo(dds::Participant& p, const Options& o) {
   std::vector<Endpoint> writers;
-  const auto has_writer = [&o](const std::vector<Endpoint>& all) {
-    return std::any_of(all.begin(), all.end(),
-                       [&o](const Endpoint& e) { return e.topic == o.topic && e.writer; });
+  const auto named = [&o](const Endpoint& e) {
+    return e.writer && (e.topic == o.topic || e.topic == o.topic_arg);
+  };
+  const auto has_writer = [&named](const std::vector<Endpoint>& all) {
+    return std::any_of(all.begin(), all.end(), named);
   };
   for (const Endpoint& e : Discover(p, o.wait, has_writer).endpoints) {
-    if (e.topic == o.topic && e.writer) writers.push_back(e);
+    if (named(e)) writers.push_back(e);
   }
+  const std::string topic = Resolve(o, writers);
+  writers.erase(std::remove_if(writers.begin(), writers.end(),
+                               [&topic](const Endpoint& e) { return e.topic != topic; }),
+                writers.end());
   if (writers.empty()) {
-    throw std::runtime_error("topic '" + o.topic + "' has no publisher in the domain (after " +
-                             std::to_string(o.wait) + " s); see `rdh_topic list`");
+    char wait[32];
+    std::snprintf(wait, sizeof(wait), "%.1f", o.wait);
+    throw std::runtime_error("topic " + o.Sought() + " has no publisher in the domain (after " +
+                             wait + " s); see `rdh_topic list`");
   }
-  const auto it = KnownTypes().find(writers[0].type);
-  if (it == KnownTypes().end()) {
-    throw std::runtime_error(
-        "topic '" + o.topic + "' has type " + writers[0].type +
-        ", which is not one of rdhnet's (echo, hz and bw read rdhnet_msgs types)");
-  }
-  *known = &it->second;
+  Subscription sub;
+  sub.topic = topic;
+  sub.type = writers[0].type;
+  const auto it = KnownTypes().find(sub.type);
+  if (it != KnownTypes().end() && !o.raw) sub.known = &it->second;
   const bool latched = std::all_of(writers.begin(), writers.end(), [](const Endpoint& e) {
     return e.transient_local && e.reliable;
   });
@@ -279,11 +314,12 @@ dds_entity_t SubscribeTo(dds::Participant& p, const Options& o, const KnownType*
   if (latched && reliable) dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1000);
-  const dds_entity_t reader =
-      dds::Check(dds_create_reader(p.handle(), p.Topic(it->second.descriptor, o.topic), q, nullptr),
-                 "reader on " + o.topic);
+  const dds_entity_t t = sub.known != nullptr
+                             ? p.Topic(sub.known->descriptor, topic)
+                             : CreateRawTopic(p.handle(), topic, sub.type, writers[0].keyed);
+  sub.reader = dds::Check(dds_create_reader(p.handle(), t, q, nullptr), "reader on " + topic);
   dds_delete_qos(q);
-  return reader;
+  return sub;
 }
 
 bool TimeUp(const Options& o, double start) {
@@ -304,9 +340,38 @@ std::string FieldOf(const std::string& text, const std::string& field) {
   return out;
 }
 
+// echo of a type rdh_topic cannot decode, or with --raw: each sample's bytes.
+int EchoRaw(const Subscription& sub, const Options& o) {
+  const double start = MonotonicSeconds();
+  int shown = 0;
+  ddsi_serdata* buf[64];
+  dds_sample_info_t info[64];
+  while (!TimeUp(o, start) && (o.count == 0 || shown < o.count)) {
+    const dds_return_t n = dds::Check(dds_takecdr(sub.reader, buf, 64, info, 0), "take");
+    for (int i = 0; i < n; ++i) {
+      if (info[i].valid_data && (o.count == 0 || shown < o.count)) {
+        const std::string text = PrintRaw(sub.type, SerializedBytes(buf[i]), o.full ? 0 : 256);
+        std::printf("%s---\n", text.c_str());
+        ++shown;
+      }
+      ddsi_serdata_unref(buf[i]);
+    }
+    std::fflush(stdout);
+    if (n == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return 0;
+}
+
 int Echo(dds::Participant& p, const Options& o) {
-  const KnownType* known = nullptr;
-  const dds_entity_t reader = SubscribeTo(p, o, &known);
+  const Subscription sub = SubscribeTo(p, o);
+  if (sub.known == nullptr && !o.field.empty()) {
+    throw std::runtime_error("echo --field: " + sub.topic + " is shown as raw bytes (type " +
+                             sub.type + (o.raw ? ", --raw" : ", not one of rdhnet's") +
+                             "), which have no fields");
+  }
+  if (sub.known == nullptr) return EchoRaw(sub, o);
+  const KnownType* known = sub.known;
+  const dds_entity_t reader = sub.reader;
   const double start = MonotonicSeconds();
   int shown = 0;
   void* buf[64] = {};
@@ -329,8 +394,7 @@ int Echo(dds::Participant& p, const Options& o) {
 
 // hz and bw: arrival times and serialized sizes of every sample.
 int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
-  const KnownType* known = nullptr;
-  const dds_entity_t reader = SubscribeTo(p, o, &known);
+  const dds_entity_t reader = SubscribeTo(p, o).reader;
   // (source timestamp [s], bytes): the writer's clock, so a batch taken at once keeps its spacing.
   std::deque<std::pair<double, uint32_t>> window;
   const double start = MonotonicSeconds();
@@ -406,7 +470,9 @@ int main(int argc, char** argv) {
   echo->add_option("-n,--count", o.count, "stop after this many samples");
   bool once = false;
   echo->add_flag("--once", once, "print one sample and exit (-n 1)");
-  echo->add_flag("--full", o.full, "print every value of long sequences");
+  echo->add_flag("--full", o.full, "print every value of long sequences (--raw: every byte)");
+  echo->add_flag("--raw", o.raw,
+                 "print the serialized bytes (CDR, as hex), as for a type rdh_topic does not know");
   echo->add_option("--field", o.field, "print only this top-level field, e.g. step");
   auto* hz = app.add_subcommand("hz", "measure a topic's rate");
   hz->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
@@ -448,6 +514,7 @@ int main(int argc, char** argv) {
   }
   RDH_PARSE(app, argc, argv);
   if (once || pub_once) o.count = 1;
+  o.topic_arg = o.topic;
   if (!o.topic.empty()) o.topic = DdsTopicName(o.topic);
   return RunMain([&] {
     InstallStopHandlers();

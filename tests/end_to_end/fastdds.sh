@@ -3,7 +3,9 @@
 # has a multicast-capable interface (a veth pair), like a real host. The peer takes agent 0's
 # place: the simulator accepts its actions as agent 0's and every episode completes with no
 # missed step; it decodes observations, world states, episode summaries, evaluations, the
-# learner's status and every weights chunk, and the blob it reassembles loads as a model.
+# learner's status and every weights chunk, and the blob it reassembles loads as a model. It also
+# talks on rt/chatter (std_msgs/String at 10 Hz), a type rdhnet does not know: rdh_topic's hz, bw
+# and echo read it as bytes.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 if [[ -n "${RDH_TEST_NETNS:-}" ]]; then
@@ -26,6 +28,23 @@ check "the simulator accepts the Fast DDS peer as agent_0" wait_for 60 grep -q "
 cat "$WORK/peer_node.out"
 check "rdh_topic node info shows the Fast DDS participant writing agent 0's action" \
   grep -qx "    rt/$NS/agent_0/action: rdhnet_msgs::msg::dds_::Action_" "$WORK/peer_node.out"
+"$TOPIC" hz /chatter --duration 4 > "$WORK/chatter_hz.out" 2>&1
+cat "$WORK/chatter_hz.out"
+rate=$(sed -n 's/^average rate: \([0-9.]*\)$/\1/p' "$WORK/chatter_hz.out" | tail -n1)
+check "rdh_topic hz measures the peer's foreign-typed rt/chatter at 10 Hz (${rate:-none})" \
+  awk -v r="${rate:-0}" 'BEGIN { exit !(r > 9 && r < 11) }'
+"$TOPIC" bw /chatter --duration 3 > "$WORK/chatter_bw.out" 2>&1
+cat "$WORK/chatter_bw.out"
+# "Hello World: N" is 4 + 4 + 16-18 bytes of CDR: 0.02-0.03 KB a message, ~0.25 KB/s.
+check "rdh_topic bw measures it (about 0.25 KB/s of 0.02-0.03 KB messages)" \
+  grep -Eq "^0\.(2|3)[0-9] KB/s from .*" "$WORK/chatter_bw.out"
+"$TOPIC" echo /chatter -n 2 --wait 5 > "$WORK/chatter_echo.out" 2>&1
+cat "$WORK/chatter_echo.out"
+check "rdh_topic echo prints its samples' bytes, type and encapsulation" \
+  grep -q "^type: std_msgs::msg::dds_::String_" "$WORK/chatter_echo.out"
+check "... in Fast DDS's little-endian CDR" \
+  grep -q "^encapsulation: CDR_LE" "$WORK/chatter_echo.out"
+check "... with the talker's text" grep -q "|........Hello Wo|" "$WORK/chatter_echo.out"
 check "the run finishes" wait_for 150 grep -q "done at" "$L/sim.log"
 wait "$LEARNER"
 check "the learner finishes (exit $?)" grep -q "\[learner\] done at 500 env steps" "$L/learner.log"
@@ -33,6 +52,8 @@ kill -INT "$PEER_PID"; wait "$PEER_PID"
 rc=$?
 cat "$WORK/peer.out"
 check "the peer decoded every value right (exit $rc)" test "$rc" = 0
+check "the peer talked on rt/chatter ($(sed -n 's/^chatter: //p' "$WORK/peer.out") messages)" \
+  test "$(sed -n 's/^chatter: //p' "$WORK/peer.out")" -ge 50
 check "sim: 500 steps, no missed action" grep -q "done at 500 env steps; 0 missed actions, 0 rejected" "$L/sim.log"
 n() { sed -n "s/^$1: \([0-9]*\).*/\1/p" "$WORK/peer.out"; }
 # 500 training steps and the evaluations' greedy episodes (3 x 2 episodes of 25 steps).

@@ -3,7 +3,8 @@
 // cross-vendor test. Types come from idl/dds/ through fastddsgen. It takes agent 0's place: it
 // answers each of agent 0's observations with an action, and it reads what a viewer reads (the
 // world state, the episode summaries, the evaluations), the weights (transient-local) and the
-// learner's status, checking what it decodes.
+// learner's status, checking what it decodes. Like a ROS 2 talker, it also publishes
+// std_msgs/String "Hello World: <n>" on rt/chatter at 10 Hz: a type rdhnet does not know.
 //   fastdds_peer NAMESPACE --entities N --duration S --blob FILE
 // Prints one summary line per topic at the end; exits 1 if any decoded value was wrong.
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -34,6 +35,7 @@
 #include "NodeStatusPubSubTypes.h"
 #include "ObservationPubSubTypes.h"
 #include "PolicyWeightsPubSubTypes.h"
+#include "StringPubSubTypes.h"
 #include "WorldStatePubSubTypes.h"
 
 using namespace eprosima::fastdds::dds;
@@ -111,8 +113,10 @@ int main(int argc, char** argv) {
   TypeSupport obs_t(new rm::Observation_PubSubType()), act_t(new rm::Action_PubSubType()),
       world_t(new rm::WorldState_PubSubType()), weights_t(new rm::PolicyWeights_PubSubType()),
       status_t(new rm::NodeStatus_PubSubType()), episode_t(new rm::EpisodeSummary_PubSubType()),
-      eval_t(new rm::Evaluation_PubSubType());
-  for (TypeSupport* t : {&obs_t, &act_t, &world_t, &weights_t, &status_t, &episode_t, &eval_t}) {
+      eval_t(new rm::Evaluation_PubSubType()),
+      string_t(new std_msgs::msg::dds_::String_PubSubType());
+  for (TypeSupport* t :
+       {&obs_t, &act_t, &world_t, &weights_t, &status_t, &episode_t, &eval_t, &string_t}) {
     t->register_type(p);
   }
   const std::string rt = "rt/" + ns + "/";
@@ -130,6 +134,7 @@ int main(int argc, char** argv) {
       p->create_topic(rt + "sim/episodes", episode_t.get_type_name(), TOPIC_QOS_DEFAULT);
   Topic* eval_topic =
       p->create_topic(rt + "sim/evaluation", eval_t.get_type_name(), TOPIC_QOS_DEFAULT);
+  Topic* chatter_topic = p->create_topic("rt/chatter", string_t.get_type_name(), TOPIC_QOS_DEFAULT);
   Subscriber* sub = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   Publisher* pub = p->create_publisher(PUBLISHER_QOS_DEFAULT);
   DataReader* obs_r = sub->create_datareader(obs_topic, Ros2ReaderQos(false, false));
@@ -144,14 +149,17 @@ int main(int argc, char** argv) {
   wq.history().kind = KEEP_LAST_HISTORY_QOS;
   wq.history().depth = 10;
   DataWriter* act_w = pub->create_datawriter(act_topic, wq);
-  if (!obs_r || !world_r || !weights_r || !status_r || !episode_r || !eval_r || !act_w) {
+  DataWriter* chatter_w = pub->create_datawriter(chatter_topic, wq);
+  if (!obs_r || !world_r || !weights_r || !status_r || !episode_r || !eval_r || !act_w ||
+      !chatter_w) {
     std::fprintf(stderr, "fastdds_peer: cannot create the readers and writer\n");
     return 1;
   }
 
   Bad bad;
   uint64_t observations = 0, actions = 0, worlds = 0, chunks = 0, statuses = 0, blobs = 0;
-  uint64_t summaries = 0, evaluations = 0;
+  uint64_t summaries = 0, evaluations = 0, chatter = 0;
+  auto next_chatter = std::chrono::steady_clock::now();
   uint32_t last_episode = 0, last_step = 0, episodes = 0;
   uint64_t last_version = 0, learner_steps = 0;
   size_t blob_bytes = 0;
@@ -161,6 +169,12 @@ int main(int argc, char** argv) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
   while (!g_stop && std::chrono::steady_clock::now() < end) {
     bool any = false;
+    if (std::chrono::steady_clock::now() >= next_chatter) {
+      next_chatter += std::chrono::milliseconds(100);
+      std_msgs::msg::dds_::String_ hello;
+      hello.data_("Hello World: " + std::to_string(chatter + 1));
+      if (chatter_w->write(&hello)) ++chatter;
+    }
     rm::Observation_ o;
     while (obs_r->take_next_sample(&o, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
@@ -252,6 +266,7 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(learner_steps));
   std::printf("episode summaries: %llu\n", static_cast<unsigned long long>(summaries));
   std::printf("evaluations: %llu\n", static_cast<unsigned long long>(evaluations));
+  std::printf("chatter: %llu\n", static_cast<unsigned long long>(chatter));
   std::printf("wrong values: %d\n", bad.count);
   std::fflush(stdout);
   p->delete_contained_entities();

@@ -68,6 +68,22 @@ check "every chunk says 3 chunks" test "$(sed -n 's/^num_chunks: //p' "$WORK/wei
 "$TOPIC" echo "rt/$NS/agent_0/observation" -n 1 > "$WORK/echo.out"
 check "echo prints an observation" grep -q "^agent: 0$" "$WORK/echo.out"
 check "an RDHNet observation carries no absolute position" grep -qx "own_position: \[\]" "$WORK/echo.out"
+"$TOPIC" echo "rt/$NS/agent_0/observation" -n 1 --raw > "$WORK/raw.out"
+check "echo --raw prints an observation's bytes" \
+  grep -qx "type: rdhnet_msgs::msg::dds_::Observation_" "$WORK/raw.out"
+check "... in Cyclone's little-endian CDR" grep -qx "encapsulation: CDR_LE" "$WORK/raw.out"
+# A plain DDS topic (no rt/ prefix) of a keyed type rdh_topic does not know: ddsperf's data.
+ddsperf -i "$ROS_DOMAIN_ID" -D 12 pub 20Hz > "$WORK/ddsperf.out" 2>&1 &
+"$TOPIC" hz DDSPerfRDataKS --wait 10 --duration 4 > "$WORK/hz_dds.out" 2>&1
+cat "$WORK/hz_dds.out"
+rate=$(sed -n 's/^average rate: //p' "$WORK/hz_dds.out" | tail -1)
+check "hz reads ddsperf's DDSPerfRDataKS, a keyed type it does not know, at 20 Hz (got ${rate:-none})" \
+  awk -v r="${rate:-0}" 'BEGIN { exit !(r > 18 && r < 22) }'
+"$TOPIC" echo DDSPerfRDataKS -n 1 > "$WORK/echo_dds.out" 2>&1
+check "echo prints its bytes" grep -qx "type: KeyedSeq" "$WORK/echo_dds.out"
+out=$("$TOPIC" echo DDSPerfRDataKS -n 1 --field seq 2>&1); rc=$?
+check "echo --field on raw bytes exits 1 (got $rc), saying why ($out)" \
+  test "$rc" = 1 -a -n "$(grep "which have no fields" <<<"$out")"
 "$FAULT" world "rt/$NS/probe" --rate 50 --duration 6 &
 # The probe process may take a few seconds to start under load: hz waits up to 10 s for it.
 "$TOPIC" hz "rt/$NS/probe" --wait 10 --duration 10 > "$WORK/hz.out"

@@ -1,12 +1,21 @@
-// rdh_topic's pieces without a domain: the DDS <-> ROS 2 name mapping, namespaces read from status
-// topics, pub's YAML (defaults, refusals naming the field) and echo's printing of it.
+// rdh_topic's pieces: the DDS <-> ROS 2 name mapping, namespaces read from status topics, pub's
+// YAML (defaults, refusals naming the field) and echo's printing of it, and the raw type that
+// reads any type's samples as bytes (in one process, over Cyclone's local delivery).
+#include <dds/ddsi/ddsi_serdata.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <chrono>
+#include <cstring>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "nodes/base/input_error.h"
+#include "nodes/dds/dds.h"
 #include "nodes/inspect/discovery.h"
+#include "nodes/inspect/raw.h"
 #include "nodes/inspect/samples.h"
 
 namespace rdh::nodes::inspect {
@@ -97,6 +106,84 @@ TEST(PubYaml, RefusesNamingTheField) {
             std::string::npos);
   EXPECT_NE(Refusal([] { ParseAction(YAML::Load("[1, 2]")); }).find("Action: expected a mapping"),
             std::string::npos);
+}
+
+TEST(Raw, NamesTheEncapsulation) {
+  EXPECT_EQ(EncapsulationName({0x00, 0x01, 0x00, 0x00}), "CDR_LE");
+  EXPECT_EQ(EncapsulationName({0x00, 0x00, 0x00, 0x00}), "CDR_BE");
+  EXPECT_EQ(EncapsulationName({0x00, 0x0b, 0x00, 0x00}), "PL_CDR2_LE");
+  EXPECT_EQ(EncapsulationName({0x00, 0x0c, 0x00, 0x00}), "?");
+  EXPECT_EQ(EncapsulationName({0x00, 0x01}), "?");  // shorter than a header
+}
+
+TEST(Raw, PrintsAHexDumpWithItsText) {
+  // std_msgs/String "Hello World: 7" as a ROS 2 talker sends it (CDR, little-endian).
+  std::vector<uint8_t> b = {0x00, 0x01, 0x00, 0x00, 0x0f, 0x00, 0x00, 0x00};
+  for (char c : std::string("Hello World: 7")) b.push_back(static_cast<uint8_t>(c));
+  b.push_back(0);
+  b.push_back(0);  // padding to 4
+  const std::string text = PrintRaw("std_msgs::msg::dds_::String_", b, 0);
+  EXPECT_EQ(text,
+            "type: std_msgs::msg::dds_::String_\nsize: 24\nencapsulation: CDR_LE\ndata: |\n"
+            "  0000: 00 01 00 00 0f 00 00 00 48 65 6c 6c 6f 20 57 6f  |........Hello Wo|\n"
+            "  0010: 72 6c 64 3a 20 37 00 00                          |rld: 7..|\n");
+  EXPECT_NO_THROW(YAML::Load(text));  // what echo prints reads as YAML
+  const std::string cut = PrintRaw("T", b, 16);
+  EXPECT_NE(cut.find("|........Hello Wo|\n  ... 8 more bytes (--full shows all)\n"),
+            std::string::npos)
+      << cut;
+}
+
+// A sample written with the project's Action type arrives through a raw topic of the same type
+// name as the bytes of its CDR form.
+TEST(Raw, ReadsAnotherTypesSamplesAsTheirBytes) {
+  const uint32_t domain = 180 + static_cast<uint32_t>(getpid() % 40);
+  dds::Participant writer_side("raw_test_writer", domain), reader_side("raw_test_reader", domain);
+  const std::string topic = "rt/raw_test/agent_3/action";
+  const dds::Writer<msg::Action> writer(writer_side, topic, dds::Profile::kLockstep);
+  const dds_entity_t raw_topic =
+      CreateRawTopic(reader_side.handle(), topic, "rdhnet_msgs::msg::dds_::Action_", false);
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  const dds_entity_t reader = dds_create_reader(reader_side.handle(), raw_topic, q, nullptr);
+  dds_delete_qos(q);
+  ASSERT_GT(reader, 0) << dds_strretcode(reader);
+  for (int i = 0; i < 500 && writer.Matched() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(writer.Matched(), 1u) << "the raw reader matches a typed writer by type name";
+
+  msg::Action a{};
+  a.agent = 3, a.episode = 11, a.step = 24, a.policy_version = 0x0102030405060708ull;
+  a.force[0] = 0.5f, a.force[1] = -1.0f;
+  ASSERT_TRUE(writer.Write(a));
+  std::vector<uint8_t> bytes;
+  for (int i = 0; i < 500 && bytes.empty(); ++i) {
+    ddsi_serdata* d = nullptr;
+    dds_sample_info_t info;
+    if (dds_takecdr(reader, &d, 1, &info, 0) == 1) {
+      if (info.valid_data) bytes = SerializedBytes(d);
+      ddsi_serdata_unref(d);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  // Header, then agent, episode, step (u32), policy_version (u64, aligned to 8), force (2 f32).
+  ASSERT_EQ(bytes.size(), 4u + 12u + 4u + 8u + 8u);
+  EXPECT_EQ(EncapsulationName(bytes), "CDR_LE");
+  uint32_t agent = 0, episode = 0, step = 0;
+  uint64_t version = 0;
+  float force[2] = {};
+  std::memcpy(&agent, &bytes[4], 4);
+  std::memcpy(&episode, &bytes[8], 4);
+  std::memcpy(&step, &bytes[12], 4);
+  std::memcpy(&version, &bytes[20], 8);
+  std::memcpy(force, &bytes[28], 8);
+  EXPECT_EQ(agent, 3u);
+  EXPECT_EQ(episode, 11u);
+  EXPECT_EQ(step, 24u);
+  EXPECT_EQ(version, 0x0102030405060708ull);
+  EXPECT_EQ(force[0], 0.5f);
+  EXPECT_EQ(force[1], -1.0f);
 }
 
 }  // namespace
