@@ -13,6 +13,8 @@ namespace {
 constexpr auto kSlice = std::chrono::milliseconds(50);
 // [s] the longest wait for an agent's first action after it joins (CollectActions).
 constexpr double kFirstActionSeconds = 5.0;
+// How long an agent's first observation after it joined goes unanswered before it is sent again.
+constexpr double kFirstObservationResend = 0.5;
 
 }  // namespace
 
@@ -183,15 +185,21 @@ void SimNode::PublishSlot(uint32_t step, bool last, double reward, bool terminal
   transitions_.Write(m);
 }
 
-void SimNode::CollectActions(uint32_t step) {
+void SimNode::CollectActions(sim::Env& env, uint32_t step, bool test) {
   std::fill(got_.begin(), got_.end(), false);
   const double start = MonotonicSeconds(), timeout = config_.runtime.step_timeout_ms / 1000.0;
   // An agent's first action after it joins may take longer than the step timeout: its first
-  // inference warms LibTorch up, and with DDS Security the keys of its data may still be on
-  // their way (measured: a step-0 miss in about one secure run in four).
+  // inference warms LibTorch up.
   const auto deadline = [&](int i) {
     return start + (agents_[i].answered ? timeout : std::max(timeout, kFirstActionSeconds));
   };
+  // "Joined" is what this side sees: the agent's action writer alive and our observation writer
+  // matched to its reader. The agent's reader may match us later, DDS Security's data keys
+  // reaching it after ours reached us; a volatile reader drops what was written before it
+  // matched, so that first observation never arrives (measured: a step-0 miss in 2 of 20 secure
+  // runs). Until the agent first answers, its observation is sent again; the world has not
+  // moved, and an answer to a copy already answered is stale and ignored.
+  std::vector<double> sent(n_, start);
   for (;;) {
     int pending = 0;
     double until = start;
@@ -217,6 +225,16 @@ void SimNode::CollectActions(uint32_t step) {
       if (!got_[i] && agents_[i].live && MonotonicSeconds() < deadline(i)) {
         ++pending;
         until = std::max(until, deadline(i));
+        if (!agents_[i].answered && MonotonicSeconds() - sent[i] >= kFirstObservationResend) {
+          ObserveAgent(env, i);
+          PublishObservation(i, step, test);
+          sent[i] = MonotonicSeconds();
+          ++resent_;
+          NodeLog("sim",
+                  "%s has not answered its first observation (episode %u step %u) in %.1f s: "
+                  "sent it again",
+                  Topics::Agent(i).c_str(), episode_, step, kFirstObservationResend);
+        }
       }
     }
     const double left = until - MonotonicSeconds();
@@ -276,7 +294,7 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
       PublishObservation(i, t, test);
     }
     const double t1 = MonotonicSeconds();
-    CollectActions(t);
+    CollectActions(env, t, test);
     wait_seconds_ += MonotonicSeconds() - t1;
     const sim::StepResult r = env.Step(actions_);
     ret += r.reward;

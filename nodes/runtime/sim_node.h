@@ -50,7 +50,9 @@ class SimNode {
   void ObserveAll(sim::Env& env);
   // Publishes the agent's observation from what ObserveAgent just filled.
   void PublishObservation(int agent, uint32_t step, bool test);
-  void CollectActions(uint32_t step);
+  // Waits for every live agent's action for `step`; an agent's first observation after it joined
+  // is sent again every kFirstObservationResend until it answers (see sim_node.cc).
+  void CollectActions(sim::Env& env, uint32_t step, bool test);
   void PublishSlot(uint32_t step, bool last, double reward, bool terminal);
   void PublishWorld(const sim::Env& env, bool test, double reward, double ret);
   void Evaluate();
@@ -90,6 +92,7 @@ class SimNode {
   int64_t env_steps_ = 0, train_episodes_ = 0, next_eval_ = 0;
   int64_t last_train_episode_ = -1;
   uint64_t missed_ = 0, rejected_ = 0, stale_ = 0, received_ = 0;
+  uint64_t resent_ = 0;  // first observations sent again (see CollectActions)
   double eval_mean_ = 0;
   // Where a step's time goes (for the closed-loop benchmark): waiting for the agents' actions
   // (DDS round trip + their inference) and everything else (physics, publishing).

@@ -14,6 +14,9 @@
 //       default QoS (transient-local for the weights) on the transitions, agent 0's observations
 //       and the weights; it takes samples until stopped and prints the counts each second. Sent
 //       SIGSTOP, it stops acknowledging while its participant stays known for its lease.
+//   deaf NAMESPACE --agent I --duration S   plays agent I but drops the first observation it
+//       gets, as an agent whose reader matched the simulator after that one was written does;
+//       it answers every later one with a zero force, for S seconds
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -64,6 +67,10 @@ int main(int argc, char** argv) {
   auto* stall = app.add_subcommand("stall");
   std::string ns;
   stall->add_option("namespace", ns)->required();
+  auto* deaf = app.add_subcommand("deaf");
+  deaf->add_option("namespace", ns)->required();
+  deaf->add_option("--agent", agent)->required();
+  deaf->add_option("--duration", duration);
   RDH_PARSE(app, argc, argv);
   return RunMain([&] {
     dds::Participant p("rdh_fault", dds::DomainFromEnvironment(), "/rdh/viewer");
@@ -84,6 +91,35 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
         std::this_thread::sleep_for(std::chrono::seconds(1));
       }
+      return 0;
+    }
+    if (*deaf) {
+      InstallStopHandlers();
+      const Topics t{ns};
+      dds::Reader<msg::Observation> observations(p, t.Observation(agent), dds::Profile::kLockstep);
+      dds::Writer<msg::Action> actions(p, t.Action(agent), dds::Profile::kLockstep);
+      bool dropped = false;
+      uint64_t answered = 0;
+      const double end = MonotonicSeconds() + duration;
+      while (!StopRequested() && MonotonicSeconds() < end) {
+        observations.Take([&](const msg::Observation& o) {
+          if (!dropped) {
+            dropped = true;
+            std::printf("deaf: dropped episode %u step %u\n", o.episode, o.step);
+            return;
+          }
+          msg::Action m{};
+          m.agent = agent;
+          m.episode = o.episode;
+          m.step = o.step;
+          actions.Write(m);
+          if (answered++ == 0)
+            std::printf("deaf: answered episode %u step %u\n", o.episode, o.step);
+        });
+        std::fflush(stdout);
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      std::printf("deaf: %llu answers\n", static_cast<unsigned long long>(answered));
       return 0;
     }
     // Up to 5 s for `readers` matched readers (a writer security refuses matches none), then a

@@ -1,6 +1,7 @@
 # The faults a user hits: an agent killed mid-run (noticed within about a second, the run goes on,
 # the restarted agent rejoins with the current weights), the learner killed (restarted with
-# --resume from its checkpoint), malformed weights and actions (rejected, counted, not applied).
+# --resume from its checkpoint), malformed weights and actions (rejected, counted, not applied),
+# an agent that never got its first observation (sent again).
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train --config config/cn3_comix.yaml "${SMALL[@]}" --set learner.t_max=1000000 \
@@ -57,3 +58,27 @@ q1=$(status sim rejected)
 check "a ROS 2-QoS writer's action reaches the simulator (rejected: $q1 -> more)" wait_for 10 bash -c "test \$(\"$TOPIC\" echo rt/$NS/sim/status -n 1 | sed -n 's/^rejected: //p') -gt $q1"
 kill -INT "$TRAIN"; wait "$TRAIN"
 check "the run still ends cleanly" test -z "$(leftovers)"
+
+# An agent whose first observation never reaches it (under DDS Security its reader may match the
+# simulator only after that one was written): the simulator sends it again and the step is not
+# missed. The deaf agent drops the first observation it gets; the other two act on a model.
+"$NODES/rdh_train" --config config/cn3_comix.yaml "${SMALL[@]}" --set learner.t_max=25 \
+  --set learner.eval_episodes=0 --out "$WORK/tiny" > "$WORK/tiny.log" 2>&1
+D="${NS}_deaf"
+"$FAULT" deaf "$D" --agent 0 --duration 60 > "$WORK/deaf.out" 2>&1 &
+DEAF=$!
+for i in 1 2; do
+  "$NODES/agent_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --agent "$i" \
+    --model "$WORK/tiny/model.rdhw" > "$WORK/deaf_agent_$i.log" 2>&1 &
+done
+"$NODES/sim_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --evaluate 1 \
+  > "$WORK/deaf_sim.out" 2> "$WORK/deaf_sim.log"
+kill -INT "$DEAF"; wait "$DEAF"
+pkill -INT -f "runtime.namespace=$D"
+cat "$WORK/deaf.out" "$WORK/deaf_sim.log"
+check "the deaf agent dropped its first observation" grep -qx "deaf: dropped episode 0 step 0" "$WORK/deaf.out"
+check "the simulator sent it again" \
+  grep -q "agent_0 has not answered its first observation (episode 0 step 0) in 0.5 s: sent it again" "$WORK/deaf_sim.log"
+check "the agent answered the copy" grep -qx "deaf: answered episode 0 step 0" "$WORK/deaf.out"
+check "and no step was missed" grep -q "done at 0 env steps; 0 missed actions, 0 rejected" "$WORK/deaf_sim.log"
+check "no process left" wait_for 15 none_left
