@@ -45,6 +45,7 @@ ddsi_serdata* FromSer(const ddsi_sertype* type, ddsi_serdata_kind kind, const nn
   uint32_t off = 0;
   for (const nn_rdata* f = fragchain; f != nullptr; f = f->nextfrag) {
     if (f->maxp1 <= off) continue;
+    if (f->min > off) break;  // a gap: never in a complete sample, and nothing to copy from
     const unsigned char* payload = NN_RMSG_PAYLOADOFF(f->rmsg, NN_RDATA_PAYLOAD_OFF(f));
     const uint32_t end = std::min<uint32_t>(f->maxp1, static_cast<uint32_t>(size));
     if (end > off) std::memcpy(d->bytes.data() + off, payload + (off - f->min), end - off);
