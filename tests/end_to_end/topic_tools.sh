@@ -65,10 +65,12 @@ complete=$(paste <(sed -n 's/^version: //p' "$WORK/weights.out") <(sed -n 's/^ch
   sort -u | awk '{n[$1]++} END {for (v in n) if (n[v] == 3) c++; print c + 0}')
 check "a late reader gets all 3 chunks of a version ($complete complete)" test "$complete" -ge 1
 check "every chunk says 3 chunks" test "$(sed -n 's/^num_chunks: //p' "$WORK/weights.out" | sort -u)" = 3
-# A raw reader reassembles a sample from its UDP fragments: a 512 KiB chunk is ~400 of them.
-"$TOPIC" echo "rt/$NS/learner/policy_weights" -n 1 --raw --duration 20 > "$WORK/weights_raw.out"
-size=$(sed -n 's/^size: //p' "$WORK/weights_raw.out")
-check "echo --raw reads a whole weights chunk from its fragments ($size bytes)" test "${size:-0}" -gt 524288
+# A raw reader reassembles a sample from its UDP fragments: a 512 KiB chunk is ~400 of them. Of
+# any 3 chunks in a row one is a whole 512 KiB one (only a blob's last chunk is shorter).
+"$TOPIC" echo "rt/$NS/learner/policy_weights" -n 3 --raw --duration 20 > "$WORK/weights_raw.out"
+size=$(sed -n 's/^size: //p' "$WORK/weights_raw.out" | sort -n | tail -1)
+check "echo --raw reads a whole 512 KiB weights chunk from its fragments (largest of 3: $size bytes)" \
+  test "${size:-0}" -gt 524288
 "$TOPIC" echo "rt/$NS/agent_0/observation" -n 1 > "$WORK/echo.out"
 check "echo prints an observation" grep -q "^agent: 0$" "$WORK/echo.out"
 check "an RDHNet observation carries no absolute position" grep -qx "own_position: \[\]" "$WORK/echo.out"
