@@ -59,13 +59,13 @@ struct Options {
   std::string field;        // echo: only this top-level field
   std::string reliability;  // echo/hz/bw: reliable | best_effort (default: what the writers offer)
   std::string TopicName(const std::string& dds) const { return ros2 ? Ros2TopicName(dds) : dds; }
+  std::string TypeName(const std::string& dds) const { return ros2 ? Ros2TypeName(dds) : dds; }
   // The names looked for: 'rt/chatter', or 'KS' or 'rt/KS' for a name with neither prefix.
   std::string Sought() const {
     return topic_arg == topic || topic_arg.rfind('/', 0) == 0
                ? "'" + topic + "'"
                : "'" + topic_arg + "' or '" + topic + "'";
   }
-  std::string TypeName(const std::string& dds) const { return ros2 ? Ros2TypeName(dds) : dds; }
 };
 
 int List(dds::Participant& p, const Options& o) {
@@ -366,8 +366,7 @@ int Echo(dds::Participant& p, const Options& o) {
   const Subscription sub = SubscribeTo(p, o);
   if (sub.known == nullptr && !o.field.empty()) {
     throw std::runtime_error("echo --field: " + sub.topic + " is shown as raw bytes (type " +
-                             sub.type + (o.raw ? ", --raw" : ", not one of rdhnet's") +
-                             "), which have no fields");
+                             sub.type + ", not one of rdhnet's), which have no fields");
   }
   if (sub.known == nullptr) return EchoRaw(sub, o);
   const KnownType* known = sub.known;
@@ -473,7 +472,8 @@ int main(int argc, char** argv) {
   echo->add_flag("--full", o.full, "print every value of long sequences (--raw: every byte)");
   echo->add_flag("--raw", o.raw,
                  "print the serialized bytes (CDR, as hex), as for a type rdh_topic does not know");
-  echo->add_option("--field", o.field, "print only this top-level field, e.g. step");
+  echo->add_option("--field", o.field, "print only this top-level field, e.g. step")
+      ->excludes(echo->get_option("--raw"));
   auto* hz = app.add_subcommand("hz", "measure a topic's rate");
   hz->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
   auto* bw = app.add_subcommand("bw", "measure a topic's bandwidth");
