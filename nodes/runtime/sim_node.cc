@@ -408,9 +408,12 @@ double SimNode::Run() {
       std::this_thread::sleep_for(kSlice);
     }
   }
-  NodeLog("sim", "%s at %lld env steps; %llu missed actions, %llu rejected",
+  const std::string resent =
+      resent_ ? "; " + std::to_string(resent_) + " first observations sent again" : "";
+  NodeLog("sim", "%s at %lld env steps; %llu missed actions, %llu rejected%s",
           StopRequested() ? "stopped" : "done", static_cast<long long>(env_steps_),
-          static_cast<unsigned long long>(missed_), static_cast<unsigned long long>(rejected_));
+          static_cast<unsigned long long>(missed_), static_cast<unsigned long long>(rejected_),
+          resent.c_str());
   return train ? NAN : eval_mean_;
 }
 

@@ -80,5 +80,6 @@ check "the deaf agent dropped its first observation" grep -qx "deaf: dropped epi
 check "the simulator sent it again" \
   grep -q "agent_0 has not answered its first observation (episode 0 step 0) in 0.5 s: sent it again" "$WORK/deaf_sim.log"
 check "the agent answered the copy" grep -qx "deaf: answered episode 0 step 0" "$WORK/deaf.out"
-check "and no step was missed" grep -q "done at 0 env steps; 0 missed actions, 0 rejected" "$WORK/deaf_sim.log"
+check "and no step was missed; the count is in the last line" \
+  grep -q "done at 0 env steps; 0 missed actions, 0 rejected; 1 first observations sent again" "$WORK/deaf_sim.log"
 check "no process left" wait_for 15 none_left
