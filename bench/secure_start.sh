@@ -2,8 +2,8 @@
 # How often a secure run's first observation misses an agent, and whether the simulator's resend
 # covers it: RUNS short secure closed-loop evaluations over DDS on cn3 (the simulator and one
 # process per agent acting greedily on a 25-step model, no learner, 2 episodes each, a keystore
-# made here by keystore.sh). Per run it counts the simulator's "sent it again" lines (an agent
-# that did not get its first observation) and the steps missed; prints the totals.
+# made here by keystore.sh). Per run it counts the agents whose first observation the simulator
+# had to send again (it says so once per agent) and the steps missed; prints the totals.
 #   bench/secure_start.sh [RUNS=20]
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,7 +33,7 @@ for ((r = 0; r < runs; r++)); do
   wait "${pids[@]}" 2>/dev/null
   s=$(grep -c "sent it again" "$work/sim.log")
   m=$(sed -n 's/.*done at [0-9]* env steps; \([0-9]*\) missed actions.*/\1/p' "$work/sim.log")
-  printf 'run %d: %d first observations sent again, %s steps missed\n' "$r" "$s" "${m:-?}"
+  printf 'run %d: %d agents sent their first observation again, %s steps missed\n' "$r" "$s" "${m:-?}"
   resent=$((resent + s)) missed=$((missed + ${m:-0})) affected=$((affected + (s > 0)))
 done
-echo "secure_start: $runs runs; $affected with a first observation sent again ($resent in all); $missed steps missed"
+echo "secure_start: $runs runs; $affected with a first observation sent again ($resent agents in all); $missed steps missed"

@@ -68,6 +68,7 @@ bool SimNode::Live(int i) {
             live ? "joined" : "lost (its steps get a zero force)");
     a.live = live;
     a.answered = false;
+    a.resent = false;
   }
   return live;
 }
@@ -230,10 +231,13 @@ void SimNode::CollectActions(sim::Env& env, uint32_t step, bool test) {
           PublishObservation(i, step, test);
           sent[i] = MonotonicSeconds();
           ++resent_;
-          NodeLog("sim",
-                  "%s has not answered its first observation (episode %u step %u) in %.1f s: "
-                  "sent it again",
-                  Topics::Agent(i).c_str(), episode_, step, kFirstObservationResend);
+          if (!agents_[i].resent) {  // once per join: an agent that never answers is not spam
+            NodeLog("sim",
+                    "%s has not answered its first observation (episode %u step %u) in %.1f s: "
+                    "sent it again (until it answers)",
+                    Topics::Agent(i).c_str(), episode_, step, kFirstObservationResend);
+            agents_[i].resent = true;
+          }
         }
       }
     }

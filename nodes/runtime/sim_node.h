@@ -38,6 +38,7 @@ class SimNode {
     dds::Reader<msg::Action> action;
     bool live = false;
     bool answered = false;  // an action arrived since the agent (re)joined
+    bool resent = false;    // its first observation was sent again since it (re)joined (logged)
   };
   bool Live(int agent);
   bool WaitForAgents();
