@@ -67,7 +67,7 @@ bool SimNode::Live(int i) {
     NodeLog("sim", "%s %s", Topics::Agent(i).c_str(),
             live ? "joined" : "lost (its steps get a zero force)");
     a.live = live;
-    a.answered = false;
+    a.warm = false;
     a.resent = false;
   }
   return live;
@@ -192,7 +192,7 @@ void SimNode::CollectActions(sim::Env& env, uint32_t step, bool test) {
   // An agent's first action after it joins may take longer than the step timeout: its first
   // inference warms LibTorch up.
   const auto deadline = [&](int i) {
-    return start + (agents_[i].answered ? timeout : std::max(timeout, kFirstActionSeconds));
+    return start + (agents_[i].warm ? timeout : std::max(timeout, kFirstActionSeconds));
   };
   // "Joined" is what this side sees: the agent's action writer alive and our observation writer
   // matched to its reader. The agent's reader may match us later, DDS Security's data keys
@@ -221,12 +221,12 @@ void SimNode::CollectActions(sim::Env& env, uint32_t step, bool test) {
         actions_[i] = sim::Vec2(a.force[0], a.force[1]);
         versions_[i] = a.policy_version;
         got_[i] = true;
-        agents_[i].answered = true;
+        agents_[i].warm = true;
       });
       if (!got_[i] && agents_[i].live && MonotonicSeconds() < deadline(i)) {
         ++pending;
         until = std::max(until, deadline(i));
-        if (!agents_[i].answered && MonotonicSeconds() - sent[i] >= kFirstObservationResend) {
+        if (!agents_[i].warm && MonotonicSeconds() - sent[i] >= kFirstObservationResend) {
           ObserveAgent(env, i);
           PublishObservation(i, step, test);
           sent[i] = MonotonicSeconds();
@@ -257,6 +257,9 @@ void SimNode::CollectActions(sim::Env& env, uint32_t step, bool test) {
       if (agents_[i].live) {
         NodeLog("sim", "%s missed the deadline of episode %u step %u", Topics::Agent(i).c_str(),
                 episode_, step);
+        // Joined but silent (rejecting every observation, say): the long first wait is spent
+        // once, not at every step.
+        agents_[i].warm = true;
       }
     }
   }

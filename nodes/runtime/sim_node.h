@@ -37,7 +37,9 @@ class SimNode {
     dds::Writer<msg::Observation> observation;
     dds::Reader<msg::Action> action;
     bool live = false;
-    bool answered = false;  // an action arrived since the agent (re)joined
+    // Since the agent (re)joined, it answered a step or missed its long first deadline: later
+    // steps wait the step timeout and its observation is not sent again.
+    bool warm = false;
     bool resent = false;    // its first observation was sent again since it (re)joined (logged)
   };
   bool Live(int agent);

@@ -14,9 +14,10 @@
 //       default QoS (transient-local for the weights) on the transitions, agent 0's observations
 //       and the weights; it takes samples until stopped and prints the counts each second. Sent
 //       SIGSTOP, it stops acknowledging while its participant stays known for its lease.
-//   deaf NAMESPACE --agent I --duration S   plays agent I but drops the first observation it
-//       gets, as an agent whose reader matched the simulator after that one was written does;
-//       it answers every later one with a zero force, for S seconds
+//   deaf NAMESPACE --agent I --duration S [--mute]   plays agent I but drops the first
+//       observation it gets, as an agent whose reader matched the simulator after that one was
+//       written does; it answers every later one with a zero force, for S seconds. --mute: it
+//       answers none (joined but silent, as an agent rejecting every observation is)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
   std::string topic, architecture;
   uint64_t version = 0;
   uint32_t bytes = 100, agent = 0, readers = 1;
-  bool bad_size = false, ros2_qos = false;
+  bool bad_size = false, ros2_qos = false, mute = false;
   double rate = 50, duration = 2;
   auto* w = app.add_subcommand("weights");
   w->add_option("--version", version)->required();
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
   deaf->add_option("namespace", ns)->required();
   deaf->add_option("--agent", agent)->required();
   deaf->add_option("--duration", duration);
+  deaf->add_flag("--mute", mute);
   RDH_PARSE(app, argc, argv);
   return RunMain([&] {
     dds::Participant p("rdh_fault", dds::DomainFromEnvironment(), "/rdh/viewer");
@@ -103,7 +105,8 @@ int main(int argc, char** argv) {
       const double end = MonotonicSeconds() + duration;
       while (!StopRequested() && MonotonicSeconds() < end) {
         observations.Take([&](const msg::Observation& o) {
-          if (!dropped) {
+          if (!dropped || mute) {
+            if (dropped) return;
             dropped = true;
             std::printf("deaf: dropped episode %u step %u\n", o.episode, o.step);
             return;

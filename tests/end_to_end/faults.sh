@@ -1,7 +1,8 @@
 # The faults a user hits: an agent killed mid-run (noticed within about a second, the run goes on,
 # the restarted agent rejoins with the current weights), the learner killed (restarted with
 # --resume from its checkpoint), malformed weights and actions (rejected, counted, not applied),
-# an agent that never got its first observation (sent again).
+# an agent that never got its first observation (sent again), one that never answers (one long
+# first wait, then the step timeout).
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train --config config/cn3_comix.yaml "${SMALL[@]}" --set learner.t_max=1000000 \
@@ -82,4 +83,23 @@ check "the simulator sent it again" \
 check "the agent answered the copy" grep -qx "deaf: answered episode 0 step 0" "$WORK/deaf.out"
 check "and no step was missed; the count is in the last line" \
   grep -q "done at 0 env steps; 0 missed actions, 0 rejected; 1 first observations sent again" "$WORK/deaf_sim.log"
+check "no process left" wait_for 15 none_left
+
+# Joined but silent (as an agent rejecting every observation is): the 5 s first-action wait is
+# spent once, then each step waits the 1 s step timeout (25 steps at 5 s each took 125 s before).
+"$FAULT" deaf "$D" --agent 0 --duration 120 --mute > "$WORK/mute.out" 2>&1 &
+MUTE=$!
+for i in 1 2; do
+  "$NODES/agent_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --agent "$i" \
+    --model "$WORK/tiny/model.rdhw" > "$WORK/mute_agent_$i.log" 2>&1 &
+done
+t0=$SECONDS
+"$NODES/sim_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --evaluate 1 \
+  > "$WORK/mute_sim.out" 2> "$WORK/mute_sim.log"
+took=$((SECONDS - t0))
+kill -INT "$MUTE"; wait "$MUTE"
+pkill -INT -f "runtime.namespace=$D"
+tail -3 "$WORK/mute_sim.log"
+check "a silent agent misses every step of the episode" grep -q "done at 0 env steps; 25 missed actions" "$WORK/mute_sim.log"
+check "and costs one long wait, not one a step (${took} s for 25 steps)" test "$took" -lt 60
 check "no process left" wait_for 15 none_left
