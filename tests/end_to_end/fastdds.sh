@@ -35,8 +35,9 @@ check "rdh_topic hz measures the peer's foreign-typed rt/chatter at 10 Hz (${rat
   awk -v r="${rate:-0}" 'BEGIN { exit !(r > 9 && r < 11) }'
 "$TOPIC" bw /chatter --duration 3 > "$WORK/chatter_bw.out" 2>&1
 cat "$WORK/chatter_bw.out"
-# "Hello World: N" is 4 + 4 + 16-18 bytes of CDR: 0.02-0.03 KB a message, ~0.25 KB/s.
-check "rdh_topic bw measures it (about 0.25 KB/s of 0.02-0.03 KB messages)" \
+# "Hello World: N" is 24-28 bytes of CDR (header, length, text with its NUL, padding): 0.02-0.03
+# KB a message, 0.24-0.28 KB/s at 10 Hz.
+check "rdh_topic bw measures it (0.2-0.4 KB/s of 0.02-0.03 KB messages)" \
   grep -Eq "^0\.(2|3)[0-9] KB/s from .*" "$WORK/chatter_bw.out"
 "$TOPIC" echo /chatter -n 2 --wait 5 > "$WORK/chatter_echo.out" 2>&1
 cat "$WORK/chatter_echo.out"
