@@ -120,8 +120,8 @@ TEST(Raw, PrintsAHexDumpWithItsText) {
   // std_msgs/String "Hello World: 7" as a ROS 2 talker sends it (CDR, little-endian).
   std::vector<uint8_t> b = {0x00, 0x01, 0x00, 0x00, 0x0f, 0x00, 0x00, 0x00};
   for (char c : std::string("Hello World: 7")) b.push_back(static_cast<uint8_t>(c));
-  b.push_back(0);
-  b.push_back(0);  // padding to 4
+  b.push_back(0);  // the string's NUL (its length, 15, counts it)
+  b.push_back(0);  // padding to a multiple of 4
   const std::string text = PrintRaw("std_msgs::msg::dds_::String_", b, 0);
   EXPECT_EQ(text,
             "type: std_msgs::msg::dds_::String_\nsize: 24\nencapsulation: CDR_LE\ndata: |\n"
