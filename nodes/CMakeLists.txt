@@ -66,8 +66,20 @@ target_precompile_headers(rdh_runtime REUSE_FROM rdh_policy)
 
 # inspect: what rdh_topic reads and writes: discovery of any vendor's participants and endpoints,
 # ROS 2 names, the project's types as text and from YAML, any other type as raw bytes. No LibTorch.
+# The ROS 2 interface definitions are compiled in for `rdh_topic interface show`.
+file(GLOB rdh_msg_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/idl/rdhnet_msgs/msg/*.msg)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${rdh_msg_files})  # re-read on edit
+set(RDH_MSG_ENTRIES "")
+foreach(f ${rdh_msg_files})
+  get_filename_component(n ${f} NAME_WE)
+  file(READ ${f} text)
+  string(APPEND RDH_MSG_ENTRIES "      {\"${n}\", R\"rdhmsg(${text})rdhmsg\"},\n")
+endforeach()
+configure_file(inspect/interfaces_data.cc.in ${CMAKE_CURRENT_BINARY_DIR}/interfaces_data.cc @ONLY)
 add_library(rdh_inspect STATIC
   inspect/discovery.cc
+  inspect/interfaces.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/interfaces_data.cc
   inspect/raw.cc
   inspect/samples.cc
 )

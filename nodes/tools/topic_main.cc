@@ -8,6 +8,7 @@
 //   pub TOPIC VALUES  publish an observation or an action written as YAML, like `ros2 topic pub`
 //   node list       every participant (a node of the project is one), like `ros2 node list`
 //   node info NAME  a participant's host, process, publishers and subscribers
+//   interface list / show TYPE   the project's message definitions, like `ros2 interface`
 // TOPIC is a DDS name (rt/agent_0/observation) or a ROS 2 one (/agent_0/observation); --ros2
 // prints ROS 2 names and types (rdhnet_msgs/msg/Observation).
 #include <dds/ddsi/ddsi_serdata.h>
@@ -31,6 +32,7 @@
 #include "nodes/base/stats.h"
 #include "nodes/dds/dds.h"
 #include "nodes/inspect/discovery.h"
+#include "nodes/inspect/interfaces.h"
 #include "nodes/inspect/raw.h"
 #include "nodes/inspect/samples.h"
 
@@ -47,6 +49,7 @@ struct Options {
   std::string values;       // pub: the sample as YAML
   double rate = 1.0;        // [Hz] pub: how often (0 with --once: one sample)
   std::string node;         // node info: the participant's name (/agent_0 or agent_0)
+  std::string interface;    // interface show: Observation, rdhnet_msgs/msg/Observation, ...
   double wait = 1.5;        // [s] discovery time
   double duration = 0;      // [s] hz/bw/echo: stop after this long (0 = until Ctrl-C)
   int count = 0;            // echo: stop after this many samples (0 = unlimited)
@@ -506,6 +509,17 @@ int main(int argc, char** argv) {
   auto* node_info =
       node->add_subcommand("info", "a participant's host, process, publishers and subscribers");
   node_info->add_option("name", o.node, "/agent_0 (or agent_0)")->required();
+  auto* interface = app.add_subcommand(
+      "interface", "the project's message definitions (.msg), like `ros2 interface`");
+  interface->require_subcommand(1);
+  auto* interface_list = interface->add_subcommand("list", "every message type of rdhnet_msgs");
+  auto* interface_show = interface->add_subcommand(
+      "show", "a message's definition, nested messages indented under their field");
+  interface_show
+      ->add_option(
+          "type", o.interface,
+          "Observation, rdhnet_msgs/msg/Observation or rdhnet_msgs::msg::dds_::Observation_")
+      ->required();
   for (auto* c : {list, info, echo, hz, bw, pub, node_list, node_info}) {
     c->add_option("--wait", o.wait,
                   "discovery time [s] (echo, hz, bw: the longest wait for a publisher)");
@@ -517,6 +531,15 @@ int main(int argc, char** argv) {
   o.topic_arg = o.topic;
   if (!o.topic.empty()) o.topic = DdsTopicName(o.topic);
   return RunMain([&] {
+    if (*interface_list) {  // no DDS: compiled-in definitions
+      for (const auto& [name, text] : Interfaces())
+        std::printf("rdhnet_msgs/msg/%s\n", name.c_str());
+      return 0;
+    }
+    if (*interface_show) {
+      std::printf("%s", ShowInterface(o.interface).c_str());
+      return 0;
+    }
     InstallStopHandlers();
     PubSample sample;
     if (*pub) sample = ParsePub(o);

@@ -143,3 +143,12 @@ out=$("$TOPIC" pub "rt/$P/agent_0/observation" '{agent: 0, speed: 2}' --once 2>&
 check "pub refuses an unknown field with exit 2 (got $rc), naming it ($out)" \
   bash -c "test $rc = 2 && grep -q \"unknown field 'speed'\" <<<\"\$1\"" _ "$out"
 kill -INT "$AGENT"; wait "$AGENT"
+# interface: the compiled-in .msg definitions, like `ros2 interface`.
+check "interface list names the 10 message types" \
+  test "$("$TOPIC" interface list | grep -c '^rdhnet_msgs/msg/')" = 10
+"$TOPIC" interface show rdhnet_msgs/msg/WorldState > "$WORK/iface.out"
+check "interface show prints a definition" grep -qx "Entity\[\] entities" "$WORK/iface.out"
+check "... with the nested message's fields indented under it" grep -qx "$(printf '\t')float64 radius" "$WORK/iface.out"
+out=$("$TOPIC" interface show Nothing 2>&1); rc=$?
+check "interface show of an unknown type exits 2 (got $rc), listing the types ($out)" \
+  test "$rc" = 2 -a -n "$(grep "is not one of rdhnet_msgs's (Action, " <<<"$out")"

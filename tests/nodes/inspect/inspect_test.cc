@@ -8,6 +8,10 @@
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,6 +19,7 @@
 #include "nodes/base/input_error.h"
 #include "nodes/dds/dds.h"
 #include "nodes/inspect/discovery.h"
+#include "nodes/inspect/interfaces.h"
 #include "nodes/inspect/raw.h"
 #include "nodes/inspect/samples.h"
 
@@ -184,6 +189,66 @@ TEST(Raw, ReadsAnotherTypesSamplesAsTheirBytes) {
   EXPECT_EQ(version, 0x0102030405060708ull);
   EXPECT_EQ(force[0], 0.5f);
   EXPECT_EQ(force[1], -1.0f);
+}
+
+// The members of the one struct of an IDL file, whitespace-normalised ("sequence<float> flat").
+std::vector<std::string> IdlMembers(const std::filesystem::path& idl) {
+  std::ifstream in(idl);
+  std::string line;
+  std::vector<std::string> members;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    line = line.substr(0, line.find("//"));
+    if (line.find("struct ") != std::string::npos) {
+      inside = true;
+      continue;
+    }
+    if (!inside) continue;
+    if (line.find("};") != std::string::npos) break;
+    line = std::regex_replace(line, std::regex("\\s+"), " ");
+    line = std::regex_replace(line, std::regex("^ | ?; ?$"), "");
+    if (!line.empty()) members.push_back(line);
+  }
+  return members;
+}
+
+// The ROS 2 interface package (not built here) and the IDL the runtime is built from must say the
+// same: a ROS 2 node built from the .msg files reads the same bytes only if every field's rosidl
+// IDL is the member the project's IDL declares, in the same order.
+TEST(Interfaces, EveryMsgMatchesItsIdl) {
+  const std::filesystem::path dds = std::filesystem::path(RDH_SOURCE_DIR) / "idl" / "dds";
+  size_t idl_files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dds))
+    idl_files += e.path().extension() == ".idl";
+  EXPECT_EQ(Interfaces().size(), idl_files) << "a .msg for every idl/dds file and back";
+  for (const auto& [name, text] : Interfaces()) {
+    const std::filesystem::path idl = dds / (name + ".idl");
+    ASSERT_TRUE(std::filesystem::exists(idl)) << name << ".msg has no " << idl;
+    std::vector<std::string> from_msg;
+    for (const MsgField& f : MsgFields(text)) from_msg.push_back(IdlDeclaration(f));
+    EXPECT_EQ(from_msg, IdlMembers(idl)) << name;
+  }
+}
+
+TEST(Interfaces, MapFieldsAsRosidlDoes) {
+  EXPECT_EQ(IdlDeclaration({"float32[2]", "force"}), "float force[2]");
+  EXPECT_EQ(IdlDeclaration({"float64[]", "returns"}), "sequence<double> returns");
+  EXPECT_EQ(IdlDeclaration({"bool", "test"}), "boolean test");
+  EXPECT_EQ(IdlDeclaration({"ObservedEntity[]", "others"}),
+            "sequence<rdhnet_msgs::msg::dds_::ObservedEntity_> others");
+  const auto fields = MsgFields("# c\nuint8 KIND_AGENT=0\nuint8 kind  # the kind\n\nfloat64 x\n");
+  ASSERT_EQ(fields.size(), 2u);  // the constant and the comments are not fields
+  EXPECT_EQ(fields[0].name, "kind");
+  EXPECT_EQ(fields[1].type, "float64");
+}
+
+TEST(Interfaces, ShowExpandsNestedMessagesAsRos2Does) {
+  const std::string text = ShowInterface("rdhnet_msgs/msg/Observation");
+  EXPECT_NE(text.find("ObservedEntity[] others\n\t# "), std::string::npos) << text;
+  EXPECT_NE(text.find("\n\tfloat32 vy\nfloat32[] flat\n"), std::string::npos) << text;
+  EXPECT_EQ(ShowInterface("rdhnet_msgs::msg::dds_::Observation_"), text);
+  EXPECT_EQ(ShowInterface("Observation"), text);
+  EXPECT_THROW(ShowInterface("Obs"), InputError);
 }
 
 }  // namespace

@@ -1,0 +1,93 @@
+#include "nodes/inspect/interfaces.h"
+
+#include <sstream>
+
+#include "nodes/base/input_error.h"
+
+namespace rdh::nodes::inspect {
+namespace {
+
+const char kPackage[] = "rdhnet_msgs";
+
+// rosidl's IDL names of the .msg primitive types.
+std::string IdlType(const std::string& msg_type) {
+  static const std::map<std::string, std::string> primitives = {
+      {"bool", "boolean"},   {"byte", "octet"},   {"char", "uint8"},    {"float32", "float"},
+      {"float64", "double"}, {"int8", "int8"},    {"uint8", "uint8"},   {"int16", "int16"},
+      {"uint16", "uint16"},  {"int32", "int32"},  {"uint32", "uint32"}, {"int64", "int64"},
+      {"uint64", "uint64"},  {"string", "string"}};
+  const auto it = primitives.find(msg_type);
+  if (it != primitives.end()) return it->second;
+  return std::string(kPackage) + "::msg::dds_::" + msg_type + "_";  // a message of the package
+}
+
+// The type without its array suffix: "ObservedEntity[]" -> "ObservedEntity".
+std::string BaseType(const std::string& type) { return type.substr(0, type.find('[')); }
+
+void Show(const std::string& name, const std::string& indent, std::string& out) {
+  std::istringstream in(Interfaces().at(name));
+  std::string line;
+  while (std::getline(in, line)) {
+    out += indent + line + "\n";
+    std::istringstream words(line);
+    std::string type;
+    if (line.empty() || line[0] == '#' || !(words >> type) || line.find('=') != std::string::npos)
+      continue;
+    const std::string base = BaseType(type);
+    if (Interfaces().count(base)) Show(base, indent + "\t", out);
+  }
+}
+
+}  // namespace
+
+std::string InterfaceName(const std::string& any) {
+  std::string name = any;
+  const std::string prefixes[] = {std::string(kPackage) + "/msg/",
+                                  std::string(kPackage) + "::msg::dds_::"};
+  for (const std::string& prefix : prefixes) {
+    if (name.rfind(prefix, 0) == 0) {
+      name = name.substr(prefix.size());
+      if (prefix.back() == ':' && !name.empty() && name.back() == '_') name.pop_back();
+      break;
+    }
+  }
+  return Interfaces().count(name) ? name : "";
+}
+
+std::vector<MsgField> MsgFields(const std::string& msg) {
+  std::vector<MsgField> fields;
+  std::istringstream in(msg);
+  std::string line;
+  while (std::getline(in, line)) {
+    line = line.substr(0, line.find('#'));
+    if (line.find('=') != std::string::npos) continue;  // a constant
+    std::istringstream words(line);
+    MsgField f;
+    if (words >> f.type >> f.name) fields.push_back(f);
+  }
+  return fields;
+}
+
+std::string IdlDeclaration(const MsgField& field) {
+  const std::string base = IdlType(BaseType(field.type));
+  const size_t open = field.type.find('[');
+  if (open == std::string::npos) return base + " " + field.name;
+  const std::string size = field.type.substr(open + 1, field.type.size() - open - 2);
+  if (size.empty()) return "sequence<" + base + "> " + field.name;  // T[]: unbounded
+  return base + " " + field.name + "[" + size + "]";                // T[N]: an array
+}
+
+std::string ShowInterface(const std::string& any) {
+  const std::string name = InterfaceName(any);
+  if (name.empty()) {
+    std::string known;
+    for (const auto& [n, text] : Interfaces()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("interface show: '" + any + "' is not one of " + kPackage + "'s (" + known +
+                     ")");
+  }
+  std::string out;
+  Show(name, "", out);
+  return out;
+}
+
+}  // namespace rdh::nodes::inspect
