@@ -69,12 +69,19 @@ std::vector<MsgField> MsgFields(const std::string& msg) {
 }
 
 std::string IdlDeclaration(const MsgField& field) {
-  const std::string base = IdlType(BaseType(field.type));
+  const std::string element = BaseType(field.type);
+  const size_t bound = element.find("<=");  // string<=N: a bounded string
+  const std::string base = bound == std::string::npos ? IdlType(element)
+                                                      : IdlType(element.substr(0, bound)) + "<" +
+                                                            element.substr(bound + 2) + ">";
   const size_t open = field.type.find('[');
   if (open == std::string::npos) return base + " " + field.name;
   const std::string size = field.type.substr(open + 1, field.type.size() - open - 2);
   if (size.empty()) return "sequence<" + base + "> " + field.name;  // T[]: unbounded
-  return base + " " + field.name + "[" + size + "]";                // T[N]: an array
+  if (size.rfind("<=", 0) == 0) {                                   // T[<=N]: bounded
+    return "sequence<" + base + ", " + size.substr(2) + "> " + field.name;
+  }
+  return base + " " + field.name + "[" + size + "]";  // T[N]: an array
 }
 
 std::string ShowInterface(const std::string& any) {

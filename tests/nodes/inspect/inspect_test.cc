@@ -234,6 +234,8 @@ TEST(Interfaces, MapFieldsAsRosidlDoes) {
   EXPECT_EQ(IdlDeclaration({"float32[2]", "force"}), "float force[2]");
   EXPECT_EQ(IdlDeclaration({"float64[]", "returns"}), "sequence<double> returns");
   EXPECT_EQ(IdlDeclaration({"bool", "test"}), "boolean test");
+  EXPECT_EQ(IdlDeclaration({"uint8[<=16]", "id"}), "sequence<uint8, 16> id");
+  EXPECT_EQ(IdlDeclaration({"string<=256", "node"}), "string<256> node");
   EXPECT_EQ(IdlDeclaration({"ObservedEntity[]", "others"}),
             "sequence<rdhnet_msgs::msg::dds_::ObservedEntity_> others");
   const auto fields = MsgFields("# c\nuint8 KIND_AGENT=0\nuint8 kind  # the kind\n\nfloat64 x\n");
