@@ -40,7 +40,7 @@ class SimNode {
     // Since the agent (re)joined, it answered a step or missed its long first deadline: later
     // steps wait the step timeout and its observation is not sent again.
     bool warm = false;
-    bool resent = false;    // its first observation was sent again since it (re)joined (logged)
+    bool resent = false;  // its first observation was sent again since it (re)joined (logged)
   };
   bool Live(int agent);
   bool WaitForAgents();
