@@ -139,28 +139,35 @@ TEST(Raw, PrintsAHexDumpWithItsText) {
       << cut;
 }
 
-// A sample written with the project's Action type arrives through a raw topic of the same type
-// name as the bytes of its CDR form.
-TEST(Raw, ReadsAnotherTypesSamplesAsTheirBytes) {
+// One Action written with the project's type in `representation` (XCDR1 or XCDR2), read through
+// a raw topic of the same type name: the bytes of its CDR form, header included.
+std::vector<uint8_t> RawRoundTrip(dds_data_representation_id_t representation) {
   const uint32_t domain = 180 + static_cast<uint32_t>(getpid() % 40);
   dds::Participant writer_side("raw_test_writer", domain), reader_side("raw_test_reader", domain);
-  const std::string topic = "rt/raw_test/agent_3/action";
-  const dds::Writer<msg::Action> writer(writer_side, topic, dds::Profile::kLockstep);
-  const dds_entity_t raw_topic =
-      CreateRawTopic(reader_side.handle(), topic, "rdhnet_msgs::msg::dds_::Action_", false);
+  const std::string topic = "rt/raw_test/agent_3/action_" + std::to_string(representation);
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  const dds_entity_t raw_topic =
+      CreateRawTopic(reader_side.handle(), topic, "rdhnet_msgs::msg::dds_::Action_", false);
   const dds_entity_t reader = dds_create_reader(reader_side.handle(), raw_topic, q, nullptr);
+  dds_qset_data_representation(q, 1, &representation);
+  const dds_entity_t writer = dds_create_writer(
+      writer_side.handle(), writer_side.Topic(dds::MsgType<msg::Action>::descriptor(), topic), q,
+      nullptr);
   dds_delete_qos(q);
-  ASSERT_GT(reader, 0) << dds_strretcode(reader);
-  for (int i = 0; i < 500 && writer.Matched() == 0; ++i)
+  EXPECT_GT(reader, 0) << dds_strretcode(reader);
+  EXPECT_GT(writer, 0) << dds_strretcode(writer);
+  dds_publication_matched_status_t matched{};
+  for (int i = 0; i < 500 && matched.current_count == 0; ++i) {
+    dds_get_publication_matched_status(writer, &matched);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_EQ(writer.Matched(), 1u) << "the raw reader matches a typed writer by type name";
+  }
+  EXPECT_EQ(matched.current_count, 1u) << "the raw reader matches a typed writer by type name";
 
   msg::Action a{};
   a.agent = 3, a.episode = 11, a.step = 24, a.policy_version = 0x0102030405060708ull;
   a.force[0] = 0.5f, a.force[1] = -1.0f;
-  ASSERT_TRUE(writer.Write(a));
+  EXPECT_EQ(dds_write(writer, &a), DDS_RETCODE_OK);
   std::vector<uint8_t> bytes;
   for (int i = 0; i < 500 && bytes.empty(); ++i) {
     ddsi_serdata* d = nullptr;
@@ -172,23 +179,40 @@ TEST(Raw, ReadsAnotherTypesSamplesAsTheirBytes) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
-  // Header, then agent, episode, step (u32), policy_version (u64, aligned to 8), force (2 f32).
-  ASSERT_EQ(bytes.size(), 4u + 12u + 4u + 8u + 8u);
-  EXPECT_EQ(EncapsulationName(bytes), "CDR_LE");
+  return bytes;
+}
+
+// Checks the Action's fields in `bytes`, policy_version at `version_at`.
+void ExpectAction(const std::vector<uint8_t>& bytes, size_t version_at) {
+  ASSERT_EQ(bytes.size(), version_at + 8u + 8u);
   uint32_t agent = 0, episode = 0, step = 0;
   uint64_t version = 0;
   float force[2] = {};
   std::memcpy(&agent, &bytes[4], 4);
   std::memcpy(&episode, &bytes[8], 4);
   std::memcpy(&step, &bytes[12], 4);
-  std::memcpy(&version, &bytes[20], 8);
-  std::memcpy(force, &bytes[28], 8);
+  std::memcpy(&version, &bytes[version_at], 8);
+  std::memcpy(force, &bytes[version_at + 8], 8);
   EXPECT_EQ(agent, 3u);
   EXPECT_EQ(episode, 11u);
   EXPECT_EQ(step, 24u);
   EXPECT_EQ(version, 0x0102030405060708ull);
   EXPECT_EQ(force[0], 0.5f);
   EXPECT_EQ(force[1], -1.0f);
+}
+
+TEST(Raw, ReadsAnotherTypesSamplesAsTheirBytes) {
+  const std::vector<uint8_t> bytes = RawRoundTrip(DDS_DATA_REPRESENTATION_XCDR1);
+  EXPECT_EQ(EncapsulationName(bytes), "CDR_LE");
+  // Header, agent, episode, step (u32), padding: XCDR1 aligns policy_version (u64) to 8.
+  ExpectAction(bytes, 4 + 12 + 4);
+}
+
+// XCDR2 (what newer vendors may write, and Cyclone for appendable types) arrives as well.
+TEST(Raw, ReadsXcdr2Writers) {
+  const std::vector<uint8_t> bytes = RawRoundTrip(DDS_DATA_REPRESENTATION_XCDR2);
+  EXPECT_EQ(EncapsulationName(bytes), "CDR2_LE");
+  ExpectAction(bytes, 4 + 12);  // XCDR2 aligns 8-byte members to 4: no padding
 }
 
 // The members of the one struct of an IDL file, whitespace-normalised ("sequence<float> flat").
