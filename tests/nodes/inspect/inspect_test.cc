@@ -208,7 +208,7 @@ TEST(Raw, ReadsAnotherTypesSamplesAsTheirBytes) {
   ExpectAction(bytes, 4 + 12 + 4);
 }
 
-// XCDR2 (what newer vendors may write, and Cyclone for appendable types) arrives as well.
+// XCDR2 (a writer may offer it instead of XCDR1) arrives as well.
 TEST(Raw, ReadsXcdr2Writers) {
   const std::vector<uint8_t> bytes = RawRoundTrip(DDS_DATA_REPRESENTATION_XCDR2);
   EXPECT_EQ(EncapsulationName(bytes), "CDR2_LE");
