@@ -1,5 +1,6 @@
 #include "nodes/inspect/interfaces.h"
 
+#include <optional>
 #include <sstream>
 
 #include "nodes/base/input_error.h"
@@ -24,17 +25,24 @@ std::string IdlType(const std::string& msg_type) {
 // The type without its array suffix: "ObservedEntity[]" -> "ObservedEntity".
 std::string BaseType(const std::string& type) { return type.substr(0, type.find('[')); }
 
+// The field one line of a .msg declares, if it declares one (not a comment, a blank or a
+// constant).
+std::optional<MsgField> FieldOf(std::string line) {
+  line = line.substr(0, line.find('#'));
+  if (line.find('=') != std::string::npos) return std::nullopt;  // a constant
+  std::istringstream words(line);
+  MsgField f;
+  if (words >> f.type >> f.name) return f;
+  return std::nullopt;
+}
+
 void Show(const std::string& name, const std::string& indent, std::string& out) {
   std::istringstream in(Interfaces().at(name));
   std::string line;
   while (std::getline(in, line)) {
     out += indent + line + "\n";
-    std::istringstream words(line);
-    std::string type;
-    if (line.empty() || line[0] == '#' || !(words >> type) || line.find('=') != std::string::npos)
-      continue;
-    const std::string base = BaseType(type);
-    if (Interfaces().count(base)) Show(base, indent + "\t", out);
+    const std::optional<MsgField> f = FieldOf(line);
+    if (f && Interfaces().count(BaseType(f->type))) Show(BaseType(f->type), indent + "\t", out);
   }
 }
 
@@ -59,11 +67,7 @@ std::vector<MsgField> MsgFields(const std::string& msg) {
   std::istringstream in(msg);
   std::string line;
   while (std::getline(in, line)) {
-    line = line.substr(0, line.find('#'));
-    if (line.find('=') != std::string::npos) continue;  // a constant
-    std::istringstream words(line);
-    MsgField f;
-    if (words >> f.type >> f.name) fields.push_back(f);
+    if (std::optional<MsgField> f = FieldOf(line)) fields.push_back(*f);
   }
   return fields;
 }

@@ -120,7 +120,8 @@ bool UntypedToSample(const ddsi_sertype*, const ddsi_serdata*, void* sample, voi
 }
 
 size_t Print(const ddsi_sertype*, const ddsi_serdata* d, char* buf, size_t size) {
-  return static_cast<size_t>(std::snprintf(buf, size, "(%zu bytes)", Raw(d)->bytes.size()));
+  const int n = std::snprintf(buf, size, "(%zu bytes)", Raw(d)->bytes.size());
+  return n < 0 || size == 0 ? 0 : std::min(static_cast<size_t>(n), size - 1);  // what was written
 }
 
 void GetKeyhash(const ddsi_serdata*, ddsi_keyhash* buf, bool) { std::memset(buf, 0, sizeof(*buf)); }

@@ -105,12 +105,12 @@ int main(int argc, char** argv) {
       const double end = MonotonicSeconds() + duration;
       while (!StopRequested() && MonotonicSeconds() < end) {
         observations.Take([&](const msg::Observation& o) {
-          if (!dropped || mute) {
-            if (dropped) return;
+          if (!dropped) {
             dropped = true;
             std::printf("deaf: dropped episode %u step %u\n", o.episode, o.step);
             return;
           }
+          if (mute) return;
           msg::Action m{};
           m.agent = agent;
           m.episode = o.episode;

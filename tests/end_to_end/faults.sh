@@ -66,16 +66,24 @@ check "the run still ends cleanly" test -z "$(leftovers)"
 "$NODES/rdh_train" --config config/cn3_comix.yaml "${SMALL[@]}" --set learner.t_max=25 \
   --set learner.eval_episodes=0 --out "$WORK/tiny" > "$WORK/tiny.log" 2>&1
 D="${NS}_deaf"
-"$FAULT" deaf "$D" --agent 0 --duration 60 > "$WORK/deaf.out" 2>&1 &
-DEAF=$!
-for i in 1 2; do
-  "$NODES/agent_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --agent "$i" \
-    --model "$WORK/tiny/model.rdhw" > "$WORK/deaf_agent_$i.log" 2>&1 &
-done
-"$NODES/sim_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --evaluate 1 \
-  > "$WORK/deaf_sim.out" 2> "$WORK/deaf_sim.log"
-kill -INT "$DEAF"; wait "$DEAF"
-pkill -INT -f "runtime.namespace=$D"
+# deaf_episode TAG [--mute]: one evaluation episode with rdh_fault deaf as agent 0 and the other
+# two agents acting on the model; the episode's seconds in $took, its logs in $WORK/TAG*.
+deaf_episode() {
+  local tag="$1" fault i t0; shift
+  "$FAULT" deaf "$D" --agent 0 --duration 120 "$@" > "$WORK/$tag.out" 2>&1 &
+  fault=$!
+  for i in 1 2; do
+    "$NODES/agent_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --agent "$i" \
+      --model "$WORK/tiny/model.rdhw" > "$WORK/${tag}_agent_$i.log" 2>&1 &
+  done
+  t0=$SECONDS
+  "$NODES/sim_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --evaluate 1 \
+    > "$WORK/${tag}_sim.out" 2> "$WORK/${tag}_sim.log"
+  took=$((SECONDS - t0))
+  kill -INT "$fault"; wait "$fault"
+  pkill -INT -f "runtime.namespace=$D"
+}
+deaf_episode deaf
 cat "$WORK/deaf.out" "$WORK/deaf_sim.log"
 check "the deaf agent dropped its first observation" grep -qx "deaf: dropped episode 0 step 0" "$WORK/deaf.out"
 check "the simulator sent it again" \
@@ -86,19 +94,8 @@ check "and no step was missed; the count is in the last line" \
 check "no process left" wait_for 15 none_left
 
 # Joined but silent (as an agent rejecting every observation is): the 5 s first-action wait is
-# spent once, then each step waits the 1 s step timeout (25 steps at 5 s each took 125 s before).
-"$FAULT" deaf "$D" --agent 0 --duration 120 --mute > "$WORK/mute.out" 2>&1 &
-MUTE=$!
-for i in 1 2; do
-  "$NODES/agent_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --agent "$i" \
-    --model "$WORK/tiny/model.rdhw" > "$WORK/mute_agent_$i.log" 2>&1 &
-done
-t0=$SECONDS
-"$NODES/sim_node" --config config/cn3_comix.yaml --set "runtime.namespace=$D" --evaluate 1 \
-  > "$WORK/mute_sim.out" 2> "$WORK/mute_sim.log"
-took=$((SECONDS - t0))
-kill -INT "$MUTE"; wait "$MUTE"
-pkill -INT -f "runtime.namespace=$D"
+# spent once, then each step waits the 1 s step timeout (25 steps at 5 s each took 127 s before).
+deaf_episode mute --mute
 tail -3 "$WORK/mute_sim.log"
 check "a silent agent misses every step of the episode" grep -q "done at 0 env steps; 25 missed actions" "$WORK/mute_sim.log"
 check "and costs one long wait, not one a step (${took} s for 25 steps)" test "$took" -lt 60
