@@ -329,6 +329,27 @@ bool TimeUp(const Options& o, double start) {
   return StopRequested() || (o.duration > 0 && MonotonicSeconds() - start >= o.duration);
 }
 
+// The take loop of echo, hz and bw: every valid sample's serialized form, 64 at a time, until the
+// duration is up, Ctrl-C, or `each` returns false. `round` runs after every take; the loop sleeps
+// `idle` when a take found nothing.
+template <class Each, class Round>
+void TakeSerialized(dds_entity_t reader, const Options& o, std::chrono::milliseconds idle,
+                    Each each, Round round) {
+  const double start = MonotonicSeconds();
+  ddsi_serdata* buf[64];
+  dds_sample_info_t info[64];
+  bool more = true;
+  while (more && !TimeUp(o, start)) {
+    const dds_return_t n = dds::Check(dds_takecdr(reader, buf, 64, info, 0), "take");
+    for (int i = 0; i < n; ++i) {
+      if (more && info[i].valid_data) more = each(info[i], buf[i]);
+      ddsi_serdata_unref(buf[i]);
+    }
+    round();
+    if (n == 0) std::this_thread::sleep_for(idle);
+  }
+}
+
 // The lines of one top-level field of a printed sample ("name: value", or "name:" and its "- "
 // items).
 std::string FieldOf(const std::string& text, const std::string& field) {
@@ -343,54 +364,31 @@ std::string FieldOf(const std::string& text, const std::string& field) {
   return out;
 }
 
-// echo of a type rdh_topic cannot decode, or with --raw: each sample's bytes.
-int EchoRaw(const Subscription& sub, const Options& o) {
-  const double start = MonotonicSeconds();
-  int shown = 0;
-  ddsi_serdata* buf[64];
-  dds_sample_info_t info[64];
-  while (!TimeUp(o, start) && (o.count == 0 || shown < o.count)) {
-    const dds_return_t n = dds::Check(dds_takecdr(sub.reader, buf, 64, info, 0), "take");
-    for (int i = 0; i < n; ++i) {
-      if (info[i].valid_data && (o.count == 0 || shown < o.count)) {
-        const std::string text = PrintRaw(sub.type, SerializedBytes(buf[i]), o.full ? 0 : 256);
-        std::printf("%s---\n", text.c_str());
-        ++shown;
-      }
-      ddsi_serdata_unref(buf[i]);
-    }
-    std::fflush(stdout);
-    if (n == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return 0;
-}
-
 int Echo(dds::Participant& p, const Options& o) {
   const Subscription sub = SubscribeTo(p, o);
   if (sub.known == nullptr && !o.field.empty()) {
     throw std::runtime_error("echo --field: " + sub.topic + " is shown as raw bytes (type " +
                              sub.type + ", not one of rdhnet's), which have no fields");
   }
-  if (sub.known == nullptr) return EchoRaw(sub, o);
-  const KnownType* known = sub.known;
-  const dds_entity_t reader = sub.reader;
-  const double start = MonotonicSeconds();
+  // A type rdh_topic cannot decode, or --raw: each sample's bytes.
+  const auto print = [&sub, &o](const ddsi_serdata* d) -> std::string {
+    if (sub.known == nullptr) return PrintRaw(sub.type, SerializedBytes(d), o.full ? 0 : 256);
+    const dds_topic_descriptor_t* desc = sub.known->descriptor;
+    void* sample = dds_alloc(desc->m_size);  // zeroed, as deserializing into it expects
+    std::string text = ddsi_serdata_to_sample(d, sample, nullptr, nullptr)
+                           ? sub.known->print(sample, o.full)
+                           : "# a sample that does not deserialize as " + sub.type + "\n";
+    dds_sample_free(sample, desc, DDS_FREE_ALL);
+    return o.field.empty() ? text : FieldOf(text, o.field);
+  };
   int shown = 0;
-  void* buf[64] = {};
-  dds_sample_info_t info[64];
-  while (!TimeUp(o, start) && (o.count == 0 || shown < o.count)) {
-    std::fill(std::begin(buf), std::end(buf), nullptr);  // loaned buffers
-    const dds_return_t n = dds::Check(dds_take(reader, buf, info, 64, 64), "take");
-    for (int i = 0; i < n && (o.count == 0 || shown < o.count); ++i) {
-      if (!info[i].valid_data) continue;
-      const std::string text = known->print(buf[i], o.full);
-      std::printf("%s---\n", o.field.empty() ? text.c_str() : FieldOf(text, o.field).c_str());
-      ++shown;
-    }
-    if (n > 0) dds_return_loan(reader, buf, n);
-    std::fflush(stdout);
-    if (n == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  TakeSerialized(
+      sub.reader, o, std::chrono::milliseconds(5),
+      [&](const dds_sample_info_t&, const ddsi_serdata* d) {
+        std::printf("%s---\n", print(d).c_str());
+        return o.count == 0 || ++shown < o.count;
+      },
+      [] { std::fflush(stdout); });
   return 0;
 }
 
@@ -399,56 +397,53 @@ int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
   const dds_entity_t reader = SubscribeTo(p, o).reader;
   // (source timestamp [s], bytes): the writer's clock, so a batch taken at once keeps its spacing.
   std::deque<std::pair<double, uint32_t>> window;
-  const double start = MonotonicSeconds();
-  double last_print = start;
+  double last_print = MonotonicSeconds();
   uint64_t taken = 0, taken_at_print = 0;
-  ddsi_serdata* buf[64];
-  dds_sample_info_t info[64];
-  while (!TimeUp(o, start)) {
-    const dds_return_t n = dds::Check(dds_takecdr(reader, buf, 64, info, 0), "take");
-    const double now = MonotonicSeconds();
-    for (int i = 0; i < n; ++i) {
-      if (info[i].valid_data) {
-        window.emplace_back(static_cast<double>(info[i].source_timestamp) / 1e9,
-                            ddsi_serdata_size(buf[i]));
+  bool unsorted = false;
+  TakeSerialized(
+      reader, o, std::chrono::milliseconds(1),
+      [&](const dds_sample_info_t& info, const ddsi_serdata* d) {
+        const double stamp = static_cast<double>(info.source_timestamp) / 1e9;
+        unsorted = unsorted || (!window.empty() && stamp < window.back().first);
+        window.emplace_back(stamp, ddsi_serdata_size(d));
         if (static_cast<int>(window.size()) > o.window) window.pop_front();
         ++taken;
-      }
-      ddsi_serdata_unref(buf[i]);
-    }
-    // Several writers' samples may interleave out of time order: keep the window sorted.
-    if (n > 0 && !std::is_sorted(window.begin(), window.end()))
-      std::sort(window.begin(), window.end());
-    if (now - last_print >= 1.0) {
-      last_print = now;
-      const bool fresh = taken > taken_at_print;  // a publisher that stopped shows no stale rate
-      taken_at_print = taken;
-      if (!fresh || window.size() < 2) {
-        std::printf("no new messages\n");
-      } else if (!bandwidth) {
-        const double span = window.back().first - window.front().first;
-        std::vector<double> periods;
-        for (size_t i = 1; i < window.size(); ++i)
-          periods.push_back(window[i].first - window[i - 1].first);
-        const double k = static_cast<double>(periods.size());
-        std::printf("average rate: %.3f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n",
-                    span > 0 ? k / span : 0.0, *std::min_element(periods.begin(), periods.end()),
-                    *std::max_element(periods.begin(), periods.end()), MeanAndStd(periods).std,
-                    window.size());
-      } else {
-        const double span = window.back().first - window.front().first;
-        double bytes = 0;
-        uint32_t mn = UINT32_MAX, mx = 0;
-        for (const auto& [t, b] : window) bytes += b, mn = std::min(mn, b), mx = std::max(mx, b);
-        std::printf(
-            "%.2f KB/s from %zu messages\n\tMessage size mean: %.2f KB min: %.2f KB max: %.2f KB\n",
-            span > 0 ? bytes / span / 1000.0 : 0.0, window.size(), bytes / window.size() / 1000.0,
-            mn / 1000.0, mx / 1000.0);
-      }
-      std::fflush(stdout);
-    }
-    if (n == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+        return true;
+      },
+      [&] {
+        // Several writers' samples may interleave out of time order: keep the window sorted.
+        if (unsorted) std::sort(window.begin(), window.end());
+        unsorted = false;
+        const double now = MonotonicSeconds();
+        if (now - last_print < 1.0) return;
+        last_print = now;
+        const bool fresh = taken > taken_at_print;  // a publisher that stopped shows no stale rate
+        taken_at_print = taken;
+        if (!fresh || window.size() < 2) {
+          std::printf("no new messages\n");
+        } else if (!bandwidth) {
+          const double span = window.back().first - window.front().first;
+          std::vector<double> periods;
+          for (size_t i = 1; i < window.size(); ++i)
+            periods.push_back(window[i].first - window[i - 1].first);
+          const double k = static_cast<double>(periods.size());
+          std::printf("average rate: %.3f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n",
+                      span > 0 ? k / span : 0.0, *std::min_element(periods.begin(), periods.end()),
+                      *std::max_element(periods.begin(), periods.end()), MeanAndStd(periods).std,
+                      window.size());
+        } else {
+          const double span = window.back().first - window.front().first;
+          double bytes = 0;
+          uint32_t mn = UINT32_MAX, mx = 0;
+          for (const auto& [t, b] : window) bytes += b, mn = std::min(mn, b), mx = std::max(mx, b);
+          std::printf(
+              "%.2f KB/s from %zu messages\n\tMessage size mean: %.2f KB min: %.2f KB max: %.2f "
+              "KB\n",
+              span > 0 ? bytes / span / 1000.0 : 0.0, window.size(), bytes / window.size() / 1000.0,
+              mn / 1000.0, mx / 1000.0);
+        }
+        std::fflush(stdout);
+      });
   return 0;
 }
 
