@@ -89,8 +89,8 @@ class Participant {
   dds_entity_t handle_;
   std::string name_;
   uint32_t domain_;
-  std::string
-      enclave_;  // the DDS Security enclave (claimed on domain_), empty when security is off
+  // The DDS Security enclave (claimed on domain_), empty when security is off.
+  std::string enclave_;
   uint64_t write_failures_ = 0;
   double last_log_ = -1e9;
 };
