@@ -38,8 +38,12 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
       progress_(loop_.env_steps(), config.learner.t_max) {
   if (resume) {
     // The simulator resumes its count at the checkpoint's env steps (SimNode::Run): its next
-    // evaluation's row and every later one come again.
-    loop_.DropRowsFrom(FirstEvaluationFrom(loop_.env_steps(), config.learner.eval_interval));
+    // evaluation's row and every later one come again, and so does the final test of a run
+    // resumed at t_max.
+    const int64_t env = loop_.env_steps();
+    loop_.DropRowsFrom(env >= config.learner.t_max
+                           ? env
+                           : FirstEvaluationFrom(env, config.learner.eval_interval));
   }
   waitset_.Attach(transitions_.handle());
   waitset_.Attach(evaluations_.handle());

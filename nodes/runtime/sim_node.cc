@@ -353,6 +353,7 @@ void SimNode::Evaluate() {
   dds::Borrow(m.returns, returns);
   evaluations_.Write(m);
   eval_mean_ = stats.mean;
+  evaluated_at_ = env_steps_;
 }
 
 void SimNode::UpdateStatus() {
@@ -401,7 +402,8 @@ double SimNode::Run() {
       if (!WaitForLearner(false)) break;
       RunEpisode(env_, false);
     }
-    if (env_steps_ >= l.t_max && env_steps_ >= next_eval_ && !StopRequested()) Evaluate();
+    // The final test at t_max, also off the evaluation schedule, as the in-process trainer.
+    if (env_steps_ >= l.t_max && evaluated_at_ != env_steps_ && !StopRequested()) Evaluate();
   }
   UpdateStatus();
   status_.SetState(StopRequested() ? "stopping" : "done");

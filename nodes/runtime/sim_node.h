@@ -93,6 +93,7 @@ class SimNode {
   std::vector<float> state_, entity_pos_, entity_vel_, own_vel_, own_pos_, flat_, slot_actions_;
 
   int64_t env_steps_ = 0, train_episodes_ = 0, next_eval_ = 0;
+  int64_t evaluated_at_ = -1;  // env steps of the last evaluation published
   int64_t last_train_episode_ = -1;
   uint64_t missed_ = 0, rejected_ = 0, stale_ = 0, received_ = 0;
   uint64_t resent_ = 0;  // first observations sent again (see CollectActions)

@@ -1,13 +1,26 @@
 # The real train.sh for a small budget: every transition reaches the learner, the agents end on a
-# newer weights version than the first, the run folder is complete, and nothing is left running.
+# newer weights version than the first, the final test at t_max is logged off the evaluation
+# schedule (as the in-process trainer logs it), the run folder is complete, and nothing is left
+# running.
 # evaluate.sh on the result. Then a long run stopped with SIGINT: exit 0 within seconds, a checkpoint, no process left.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
-train_within 150 "${SMALL[@]}" --set learner.t_max=500 --set learner.eval_interval=250 \
+train_within 150 "${SMALL[@]}" --set learner.t_max=500 --set learner.eval_interval=200 \
   --out "$WORK/run" > "$WORK/train.out" 2>&1
 rc=$?
 check "train.sh exits 0 (got $rc)" test "$rc" = 0
-check_trained "$WORK/run" 500 3
+check_trained "$WORK/run" 500 4
+rows=$(cut -d, -f1 "$WORK/run/log.csv" | tail -n +2 | paste -sd' ')
+check "evaluations at 0, 200, 400 and the final test at 500 (got $rows)" test "$rows" = "0 200 400 500"
+wall() { tail -n1 "$WORK/run/log.csv" | awk -F, '{print $NF}'; }  # the last row's wall_time
+before=$(wall)
+train_within 150 "${SMALL[@]}" --resume "$WORK/run" > "$WORK/resume.out" 2>&1
+rc=$?
+rows=$(cut -d, -f1 "$WORK/run/log.csv" | tail -n +2 | paste -sd' ') after=$(wall)
+check "resumed at t_max: train.sh exits 0 (got $rc)" test "$rc" = 0
+check "resumed at t_max: the final test is redone in its own row (got $rows)" test "$rows" = "0 200 400 500"
+check "resumed at t_max: the row is the new test (wall time $before -> $after s)" \
+  awk -v a="$before" -v b="$after" 'BEGIN { exit !(b > a) }'
 check "checkpoint written" test -s "$WORK/run/checkpoint.pt"
 check "model written" test -s "$WORK/run/model.rdhw"
 check "config written" test -s "$WORK/run/config.yaml"
