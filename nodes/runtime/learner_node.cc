@@ -41,9 +41,8 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
     // evaluation's row and every later one come again, and so does the final test of a run
     // resumed at t_max.
     const int64_t env = loop_.env_steps();
-    loop_.DropRowsFrom(env >= config.learner.t_max
-                           ? env
-                           : FirstEvaluationFrom(env, config.learner.eval_interval));
+    loop_.DropRowsFrom(
+        env >= config.learner.t_max ? env : FirstEvaluationFrom(env, config.learner.eval_interval));
   }
   waitset_.Attach(transitions_.handle());
   waitset_.Attach(evaluations_.handle());
