@@ -371,11 +371,15 @@ double SimNode::Run() {
   if (!WaitForAgents()) return NAN;
   if (train) {
     if (!WaitForLearner(/*at_start=*/true)) return NAN;
-    if (learner_.env_steps > 0) {  // a resumed learner: continue its count
+    if (learner_.env_steps > 0) {  // a resumed learner, or a restarted simulator: continue
       env_steps_ = static_cast<int64_t>(learner_.env_steps);
       train_episodes_ = env_steps_ / config_.env.episode_limit;
-      NodeLog("sim", "continuing the learner's run at %lld env steps",
-              static_cast<long long>(env_steps_));
+      // Episode ids go on from the learner's last one. An id that a lost simulator left
+      // unfinished at the learner is filled again slot by slot (EpisodeAssembler::Add
+      // overwrites), so no episode mixes the two.
+      if (learner_.episode >= 0) episode_ = static_cast<uint32_t>(learner_.episode) + 1;
+      NodeLog("sim", "continuing the learner's run at %lld env steps, episode %u",
+              static_cast<long long>(env_steps_), episode_);
     }
     next_eval_ = FirstEvaluationFrom(env_steps_, config_.learner.eval_interval);
   }

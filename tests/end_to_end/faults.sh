@@ -1,6 +1,6 @@
 # The faults a user hits: an agent killed mid-run (noticed within about a second, the run goes on,
 # the restarted agent rejoins with the current weights), the learner killed (restarted with
-# --resume from its checkpoint), malformed weights and actions (rejected, counted, not applied),
+# --resume from its checkpoint), the simulator killed (restarted, continuing the run), malformed weights and actions (rejected, counted, not applied),
 # an agent that never got its first observation (sent again), one that never answers (one long
 # first wait, then the step timeout).
 source "$(dirname "$0")/lib.sh"
@@ -31,6 +31,17 @@ check "the learner is restarted with --resume" wait_for 30 grep -q "^resuming:" 
 check "it continues from its checkpoint" wait_for 30 grep -Eq "ready: .*, [1-9][0-9]* env steps so far" "$L/learner.log"
 g1=$(status learner gradient_steps); sleep 3; g2=$(status learner gradient_steps)
 check "the resumed learner trains on ($g1 -> $g2 gradient steps)" test "$g2" -gt "$g1"
+
+# The simulator killed: train.sh restarts it, and it continues the learner's env steps and
+# episode ids (a new numbering from 0 would reuse ids the learner has seen).
+e1=$(status learner episode)
+kill -KILL "$(pgrep -f "sim_node.*runtime.namespace=$NS")"
+check "the simulator is restarted and continues the run" \
+  wait_for 30 grep -Eq "continuing the learner's run at [1-9][0-9]* env steps, episode [1-9]" "$L/sim.log"
+e2=$(sed -n "s/.*continuing the learner's run at .*, episode \([0-9]*\)/\1/p" "$L/sim.log" | tail -1)
+check "its episode ids go on after the learner's last one ($e1 -> $e2)" test "${e2:-0}" -gt "${e1:-0}"
+g1=$(status learner gradient_steps); sleep 3; g2=$(status learner gradient_steps)
+check "the learner trains on the restarted simulator's episodes ($g1 -> $g2 gradient steps)" test "$g2" -gt "$g1"
 
 # Malformed weights: garbage (fails the checksum), a chunk that contradicts its header, another
 # network's weights, each sent once the three agents' readers have matched. Each is rejected and

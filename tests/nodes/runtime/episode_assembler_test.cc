@@ -100,6 +100,30 @@ TEST(EpisodeAssemblerTest, ARepeatedSlotCompletesNothingTwice) {
   EXPECT_TRUE(a.Add(Slot(1, 3).m));
 }
 
+// A restarted simulator goes on from the learner's last episode id (SimNode::Run), so it reuses
+// an id the lost one left unfinished: the new episode completes at its own last slot, with
+// nothing of the old one left in it.
+TEST(EpisodeAssemblerTest, AReusedIdIsFilledAgainByTheNewEpisode) {
+  EpisodeAssembler a(Spec());
+  for (uint32_t t : {0u, 1u}) {
+    Slot lost(9, t);  // values 900 + t
+    lost.m.episode = 5;
+    EXPECT_FALSE(a.Add(lost.m));
+  }
+  std::optional<EpisodeAssembler::Complete> done;
+  for (uint32_t t = 0; t <= 3; ++t) {
+    done = a.Add(Slot(5, t).m);
+    EXPECT_EQ(done.has_value(), t == 3) << "slot " << t;
+  }
+  ASSERT_TRUE(done);
+  for (int t = 0; t <= 3; ++t) EXPECT_FLOAT_EQ(done->data.state[0][t][0].item<float>(), 500.0f + t);
+  for (int t = 0; t < 3; ++t) {
+    EXPECT_FLOAT_EQ(done->data.reward[0][t].item<float>(), -(500.0f + t));
+    EXPECT_FLOAT_EQ(done->data.actions[0][t][0][0].item<float>(), 0.5f * (500.0f + t));
+  }
+  EXPECT_EQ(a.pending(), 0u);
+}
+
 TEST(EpisodeAssemblerTest, RejectsAndCountsMalformedSlotsWithTheReason) {
   EpisodeAssembler a(Spec());
   struct Case {
