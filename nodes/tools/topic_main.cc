@@ -5,6 +5,8 @@
 //                   its serialized bytes)
 //   hz TOPIC        the publishing rate (from the samples' source timestamps), of any type
 //   bw TOPIC        the bandwidth (serialized bytes per second), of any type
+//   delay TOPIC     each sample's age on arrival (from its source timestamp), of any type
+//   type TOPIC      its type; find TYPE: the topics of that type
 //   pub TOPIC VALUES  publish an observation or an action written as YAML, like `ros2 topic pub`
 //   node list       every participant (a node of the project is one), like `ros2 node list`
 //   node info NAME  a participant's host, process, publishers and subscribers
@@ -44,23 +46,25 @@ using namespace inspect;
 // ---- commands ----------------------------------------------------------------------------------
 
 struct Options {
-  std::string topic;        // as a DDS name (rt/world/state)
-  std::string topic_arg;    // as given (/world/state, world/state, rt/world/state, KS)
-  std::string values;       // pub: the sample as YAML
-  double rate = 1.0;        // [Hz] pub: how often (0 with --once: one sample)
-  std::string node;         // node info: the participant's name (/agent_0 or agent_0)
-  std::string interface;    // interface show: Observation, rdhnet_msgs/msg/Observation, ...
-  double wait = 1.5;        // [s] discovery time
-  double duration = 0;      // [s] hz/bw/echo: stop after this long (0 = until Ctrl-C)
-  int count = 0;            // echo: stop after this many samples (0 = unlimited)
-  int window = 10000;       // hz: samples in the rate window
-  bool full = false;        // echo: every value of long sequences (--raw: every byte)
-  bool raw = false;         // echo: the serialized bytes, whatever the type
-  bool verbose = false;     // list, node list: endpoint counts; info: every QoS policy
-  bool types = false;       // list: each topic's type
-  bool ros2 = false;        // print ROS 2 names and types
-  std::string field;        // echo: only this top-level field
-  std::string reliability;  // echo/hz/bw: reliable | best_effort (default: what the writers offer)
+  std::string topic;      // as a DDS name (rt/world/state)
+  std::string topic_arg;  // as given (/world/state, world/state, rt/world/state, KS)
+  std::string values;     // pub: the sample as YAML
+  double rate = 1.0;      // [Hz] pub: how often (0 with --once: one sample)
+  std::string node;       // node info: the participant's name (/agent_0 or agent_0)
+  std::string interface;  // interface show: Observation, rdhnet_msgs/msg/Observation, ...
+  std::string type;       // find: a DDS or ROS 2 type name
+  double wait = 1.5;      // [s] discovery time
+  double duration = 0;    // [s] echo/hz/bw/delay: stop after this long (0 = until Ctrl-C)
+  int count = 0;          // echo: stop after this many samples (0 = unlimited)
+  int window = 10000;     // hz/bw/delay: samples in the window
+  bool full = false;      // echo: every value of long sequences (--raw: every byte)
+  bool raw = false;       // echo: the serialized bytes, whatever the type
+  bool verbose = false;   // list, node list: endpoint counts; info: every QoS policy
+  bool types = false;     // list: each topic's type
+  bool ros2 = false;      // print ROS 2 names and types
+  std::string field;      // echo: only this top-level field
+  // echo/hz/bw/delay: the reader's reliable | best_effort (default: what the writers offer)
+  std::string reliability;
   std::string TopicName(const std::string& dds) const { return ros2 ? Ros2TopicName(dds) : dds; }
   std::string TypeName(const std::string& dds) const { return ros2 ? Ros2TypeName(dds) : dds; }
   // The names looked for: 'rt/chatter', or 'KS' or 'rt/KS' for a name with neither prefix.
@@ -136,6 +140,34 @@ int Info(dds::Participant& p, const Options& o) {
       }
     }
   }
+  return 0;
+}
+
+// `ros2 topic type`: the topic's type (each of them, if its endpoints disagree).
+int Type(dds::Participant& p, const Options& o) {
+  const std::vector<Endpoint> all = Discover(p, o.wait).endpoints;
+  const std::string topic = Resolve(o, all);
+  std::set<std::string> types;
+  for (const Endpoint& e : all) {
+    if (e.topic == topic) types.insert(o.TypeName(e.type));
+  }
+  if (types.empty()) {
+    std::fprintf(stderr, "topic %s not found in the domain (after %.1f s)\n", o.Sought().c_str(),
+                 o.wait);
+    return 1;
+  }
+  for (const std::string& t : types) std::printf("%s\n", t.c_str());
+  return 0;
+}
+
+// `ros2 topic find`: every topic of a type, given by its DDS name
+// (rdhnet_msgs::msg::dds_::Action_) or its ROS 2 one (rdhnet_msgs/msg/Action); none is no error.
+int Find(dds::Participant& p, const Options& o) {
+  std::set<std::string> topics;
+  for (const Endpoint& e : Discover(p, o.wait).endpoints) {
+    if (e.type == o.type || Ros2TypeName(e.type) == o.type) topics.insert(o.TopicName(e.topic));
+  }
+  for (const std::string& t : topics) std::printf("%s\n", t.c_str());
   return 0;
 }
 
@@ -329,13 +361,15 @@ bool TimeUp(const Options& o, double start) {
   return StopRequested() || (o.duration > 0 && MonotonicSeconds() - start >= o.duration);
 }
 
-// The take loop of echo, hz and bw: every valid sample's serialized form, 64 at a time, until the
-// duration is up, Ctrl-C, or `each` returns false. `round` runs after every take; the loop sleeps
-// `idle` when a take found nothing.
+// The take loop of echo, hz, bw and delay: every valid sample's serialized form, 64 at a time,
+// until the duration is up, Ctrl-C, or `each` returns false. `round` runs after every take, and at
+// least every 50 ms; between takes the loop sleeps until a sample arrives, so a sample is taken
+// as soon as it is there (delay measures its age at that moment).
 template <class Each, class Round>
-void TakeSerialized(dds_entity_t reader, const Options& o, std::chrono::milliseconds idle,
-                    Each each, Round round) {
+void TakeSerialized(dds_entity_t reader, const Options& o, Each each, Round round) {
   const double start = MonotonicSeconds();
+  dds::WaitSet arrivals;
+  arrivals.Attach(reader);
   ddsi_serdata* buf[64];
   dds_sample_info_t info[64];
   bool more = true;
@@ -346,7 +380,7 @@ void TakeSerialized(dds_entity_t reader, const Options& o, std::chrono::millisec
       ddsi_serdata_unref(buf[i]);
     }
     round();
-    if (n == 0) std::this_thread::sleep_for(idle);
+    if (n == 0) arrivals.Wait(std::chrono::milliseconds(50));
   }
 }
 
@@ -383,7 +417,7 @@ int Echo(dds::Participant& p, const Options& o) {
   };
   int shown = 0;
   TakeSerialized(
-      sub.reader, o, std::chrono::milliseconds(5),
+      sub.reader, o,
       [&](const dds_sample_info_t&, const ddsi_serdata* d) {
         std::printf("%s---\n", print(d).c_str());
         return o.count == 0 || ++shown < o.count;
@@ -392,20 +426,29 @@ int Echo(dds::Participant& p, const Options& o) {
   return 0;
 }
 
-// hz and bw: arrival times and serialized sizes of every sample.
-int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
+// What hz, bw and delay measure over their window of samples.
+enum class Measure { kRate, kBandwidth, kDelay };
+
+// hz, bw and delay: each sample's source timestamp, serialized size and age on arrival.
+int Rate(dds::Participant& p, const Options& o, Measure measure) {
   const dds_entity_t reader = SubscribeTo(p, o).reader;
-  // (source timestamp [s], bytes): the writer's clock, so a batch taken at once keeps its spacing.
-  std::deque<std::pair<double, uint32_t>> window;
+  struct Arrival {
+    double stamp;  // [s] the writer's clock, so a batch taken at once keeps its spacing
+    uint32_t bytes;
+    double delay;  // [s] taken at, on this host's clock, minus the stamp
+    bool operator<(const Arrival& b) const { return stamp < b.stamp; }
+  };
+  std::deque<Arrival> window;
   double last_print = MonotonicSeconds();
   uint64_t taken = 0, taken_at_print = 0;
   bool unsorted = false;
   TakeSerialized(
-      reader, o, std::chrono::milliseconds(1),
+      reader, o,
       [&](const dds_sample_info_t& info, const ddsi_serdata* d) {
         const double stamp = static_cast<double>(info.source_timestamp) / 1e9;
-        unsorted = unsorted || (!window.empty() && stamp < window.back().first);
-        window.emplace_back(stamp, ddsi_serdata_size(d));
+        unsorted = unsorted || (!window.empty() && stamp < window.back().stamp);
+        window.push_back(
+            {stamp, ddsi_serdata_size(d), static_cast<double>(dds_time()) / 1e9 - stamp});
         if (static_cast<int>(window.size()) > o.window) window.pop_front();
         ++taken;
         return true;
@@ -419,23 +462,30 @@ int Rate(dds::Participant& p, const Options& o, bool bandwidth) {
         last_print = now;
         const bool fresh = taken > taken_at_print;  // a publisher that stopped shows no stale rate
         taken_at_print = taken;
+        const double span = window.empty() ? 0.0 : window.back().stamp - window.front().stamp;
         if (!fresh || window.size() < 2) {
           std::printf("no new messages\n");
-        } else if (!bandwidth) {
-          const double span = window.back().first - window.front().first;
+        } else if (measure == Measure::kRate) {
           std::vector<double> periods;
           for (size_t i = 1; i < window.size(); ++i)
-            periods.push_back(window[i].first - window[i - 1].first);
+            periods.push_back(window[i].stamp - window[i - 1].stamp);
           const double k = static_cast<double>(periods.size());
           std::printf("average rate: %.3f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n",
                       span > 0 ? k / span : 0.0, *std::min_element(periods.begin(), periods.end()),
                       *std::max_element(periods.begin(), periods.end()), MeanAndStd(periods).std,
                       window.size());
+        } else if (measure == Measure::kDelay) {
+          std::vector<double> delays;
+          for (const Arrival& a : window) delays.push_back(a.delay);
+          const MeanStd m = MeanAndStd(delays);
+          std::printf("average delay: %.6f\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n",
+                      m.mean, *std::min_element(delays.begin(), delays.end()),
+                      *std::max_element(delays.begin(), delays.end()), m.std, window.size());
         } else {
-          const double span = window.back().first - window.front().first;
           double bytes = 0;
           uint32_t mn = UINT32_MAX, mx = 0;
-          for (const auto& [t, b] : window) bytes += b, mn = std::min(mn, b), mx = std::max(mx, b);
+          for (const Arrival& a : window)
+            bytes += a.bytes, mn = std::min(mn, a.bytes), mx = std::max(mx, a.bytes);
           std::printf(
               "%.2f KB/s from %zu messages\n\tMessage size mean: %.2f KB min: %.2f KB max: %.2f "
               "KB\n",
@@ -476,20 +526,30 @@ int main(int argc, char** argv) {
   hz->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
   auto* bw = app.add_subcommand("bw", "measure a topic's bandwidth");
   bw->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
+  auto* delay = app.add_subcommand(
+      "delay",
+      "measure each sample's age on arrival (from its source timestamp: the publisher's clock "
+      "must agree with this host's, as on one host or with NTP/PTP)");
+  delay->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));
+  auto* type = app.add_subcommand("type", "print a topic's type");
+  auto* find = app.add_subcommand("find", "list the topics of a type");
+  find->add_option("type", o.type,
+                   "rdhnet_msgs/msg/Action (ROS 2) or rdhnet_msgs::msg::dds_::Action_")
+      ->required();
   auto* pub = app.add_subcommand(
       "pub", "publish an agent's observation or action given as YAML, like `ros2 topic pub`");
   pub->add_option("-r,--rate", o.rate, "samples per second")->check(CLI::PositiveNumber);
   pub->add_option("-t,--times", o.count, "stop after this many samples");
   bool pub_once = false;
   pub->add_flag("-1,--once", pub_once, "publish one sample, wait for a subscriber's ack, exit");
-  for (auto* c : {info, echo, hz, bw, pub}) {
+  for (auto* c : {info, echo, hz, bw, delay, type, pub}) {
     c->add_option("topic", o.topic, "rt/world/state (DDS) or /world/state (ROS 2)")->required();
   }
   pub->add_option("values", o.values,
                   "the sample, e.g. '{agent: 0, test: true, others: [{kind: 1, x: 0.5}]}' "
                   "(missing fields are 0)")
       ->required();
-  for (auto* c : {echo, hz, bw}) {
+  for (auto* c : {echo, hz, bw, delay}) {
     c->add_option("--duration", o.duration, "stop after this many seconds");
     c->add_option("--qos-reliability", o.reliability,
                   "the reader's reliability (default: the writers')")
@@ -515,7 +575,7 @@ int main(int argc, char** argv) {
           "type", o.interface,
           "Observation, rdhnet_msgs/msg/Observation or rdhnet_msgs::msg::dds_::Observation_")
       ->required();
-  for (auto* c : {list, info, echo, hz, bw, pub, node_list, node_info}) {
+  for (auto* c : {list, info, echo, hz, bw, delay, type, find, pub, node_list, node_info}) {
     c->add_option("--wait", o.wait,
                   "discovery time [s] (echo, hz, bw: the longest wait for a publisher)");
     c->add_flag("--ros2", o.ros2,
@@ -545,7 +605,10 @@ int main(int argc, char** argv) {
     if (*node_info) return NodeInfo(p, o);
     if (*info) return Info(p, o);
     if (*echo) return Echo(p, o);
-    if (*hz) return Rate(p, o, false);
-    return Rate(p, o, true);
+    if (*type) return Type(p, o);
+    if (*find) return Find(p, o);
+    if (*hz) return Rate(p, o, Measure::kRate);
+    if (*delay) return Rate(p, o, Measure::kDelay);
+    return Rate(p, o, Measure::kBandwidth);
   });
 }

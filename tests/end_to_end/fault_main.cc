@@ -5,7 +5,8 @@
 //   action TOPIC --agent I [--ros2-qos] [--readers N]   an action with a NaN force; --ros2-qos
 //   publishes it
 //       with ROS 2's default QoS (reliable, keep-last 10, volatile, infinite liveliness lease)
-//   world TOPIC --rate HZ --duration S   WorldState samples at a fixed rate (for `rdh_topic hz`)
+//   world TOPIC --rate HZ --duration S [--age A]   WorldState samples at a fixed rate (for
+//       `rdh_topic hz`); --age: each stamped A seconds before it is written (for `rdh_topic delay`)
 //   capture TOPIC FILE   waits for one complete weights blob on TOPIC and saves it (version,
 //       architecture, bytes) to FILE
 //   replay TOPIC FILE [--version-offset N]   republishes a captured blob on TOPIC as version
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
   uint64_t version = 0;
   uint32_t bytes = 100, agent = 0, readers = 1;
   bool bad_size = false, ros2_qos = false, mute = false;
-  double rate = 50, duration = 2;
+  double rate = 50, duration = 2, age = 0;
   auto* w = app.add_subcommand("weights");
   w->add_option("--version", version)->required();
   w->add_option("--architecture", architecture)->required();
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   auto* world = app.add_subcommand("world");
   world->add_option("--rate", rate);
   world->add_option("--duration", duration);
+  world->add_option("--age", age);
   for (auto* c : {w, a, world}) c->add_option("topic", topic)->required();
   for (auto* c : {w, a}) c->add_option("--readers", readers, "wait for this many matched readers");
   std::string file;
@@ -211,7 +213,9 @@ int main(int argc, char** argv) {
       for (uint32_t k = 0; std::chrono::steady_clock::now() < end; ++k) {
         msg::WorldState m{};
         m.step = k;
-        writer.Write(m);
+        dds::Check(
+            dds_write_ts(writer.handle(), &m, dds_time() - static_cast<dds_time_t>(age * 1e9)),
+            "write " + topic);
         // On a fixed schedule (the rate), but never sooner than half a period after this write:
         // a write delayed by the machine's load is not followed by one a few ms later.
         next = std::max(next + step, std::chrono::steady_clock::now() + step / 2);

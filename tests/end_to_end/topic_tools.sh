@@ -1,7 +1,9 @@
 # rdh_topic on a running system: list shows every topic with its type (DDS or ROS 2 names); node
 # list and node info show the processes and what each reads and writes; info shows the endpoints
 # and QoS (-v: every policy); echo prints a sample or one field; hz measures a
-# known 50 Hz publisher from source timestamps and stops reporting a rate when it stops; pub
+# known 50 Hz publisher from source timestamps and stops reporting a rate when it stops; delay
+# measures a publisher that stamps its samples 0.25 s early; type and find name types and
+# topics; pub
 # feeds a hand-written observation to a lone agent on the trained model, which answers it.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
@@ -106,6 +108,27 @@ check "hz: no interval under 5 ms at 50 Hz (smallest $mn s)" awk -v m="$mn" 'BEG
 check "hz: no stale rate once the publisher stopped" test "$(tail -1 "$WORK/hz.out")" = "no new messages"
 "$TOPIC" hz "rt/$NS/world/state" --duration 3 > "$WORK/hz2.out"
 check "hz measures the world state" grep -q "average rate" "$WORK/hz2.out"
+# delay: a probe that stamps each sample 0.25 s before writing it.
+"$FAULT" world "rt/$NS/old_probe" --rate 50 --duration 6 --age 0.25 &
+"$TOPIC" delay "rt/$NS/old_probe" --wait 10 --duration 10 > "$WORK/delay.out"
+cat "$WORK/delay.out"
+age=$(sed -n 's/^average delay: //p' "$WORK/delay.out" | tail -1)
+check "delay measures samples stamped 0.25 s early as 0.25 s old (got ${age:-none})" \
+  awk -v a="$age" 'BEGIN { exit !(a >= 0.25 && a < 0.3) }'
+"$TOPIC" delay "rt/$NS/agent_0/action" --duration 3 > "$WORK/delay2.out"
+age=$(sed -n 's/^average delay: //p' "$WORK/delay2.out" | tail -1)
+check "an action reaches this host within 50 ms of its stamp (got ${age:-none} s)" \
+  awk -v a="$age" 'BEGIN { exit !(a >= 0 && a < 0.05) }'
+check "type prints a topic's type" \
+  test "$("$TOPIC" type "rt/$NS/world/state")" = "rdhnet_msgs::msg::dds_::WorldState_"
+check "type --ros2 takes a ROS 2 name and prints a ROS 2 type" \
+  test "$("$TOPIC" type "/$NS/agent_1/action" --ros2)" = "rdhnet_msgs/msg/Action"
+"$TOPIC" find rdhnet_msgs/msg/Action > "$WORK/find.out"
+check "find lists the three agents' action topics ($(grep -c "^rt/$NS/" "$WORK/find.out") of the run's)" \
+  test "$(grep "^rt/$NS/" "$WORK/find.out" | paste -sd' ')" = "rt/$NS/agent_0/action rt/$NS/agent_1/action rt/$NS/agent_2/action"
+out=$("$TOPIC" type "rt/$NS/nowhere" 2>&1); rc=$?
+check "type of an unknown topic exits 1 (got $rc), saying so ($out)" \
+  test "$rc" = 1 -a -n "$(grep "not found in the domain" <<<"$out")"
 kill -INT "$TRAIN"; wait "$TRAIN"
 
 # pub: a hand-written observation to an agent acting alone on the trained model (no simulator,
