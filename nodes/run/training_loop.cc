@@ -65,6 +65,12 @@ bool TrainingLoop::AddEpisode(const learner::EpisodeBatch& episode, double train
 
 LogRow TrainingLoop::AppendRow(int64_t env_steps, int64_t episodes, double test_mean,
                                double test_std) {
+  if (env_steps <= last_row_steps_) {
+    const int n = folder_.DropRowsFrom(env_steps);
+    NodeLog("log", "%s: evaluated again at env step %lld: replaced %d log rows from there on",
+            folder_.log().string().c_str(), static_cast<long long>(env_steps), n);
+  }
+  last_row_steps_ = env_steps;
   const LogRow row =
       rows_.Take(env_steps, episodes, test_mean, test_std, MonotonicSeconds(), WallTime());
   folder_.Append(row);

@@ -49,7 +49,9 @@ class TrainingLoop {
   // A finished training episode and its return: into the buffer, one gradient step when the
   // buffer holds a batch, a checkpoint when one is due. True when it took a gradient step.
   bool AddEpisode(const learner::EpisodeBatch& episode, double train_return);
-  // The log row of an evaluation at (env_steps, episodes), appended to log.csv.
+  // The log row of an evaluation at (env_steps, episodes), appended to log.csv. Env steps only
+  // increase down the log: a row at steps already logged (a restarted simulator evaluating again
+  // where the lost one had) replaces the rows from there on.
   LogRow AppendRow(int64_t env_steps, int64_t episodes, double test_mean, double test_std);
   // After a resume: drops the log rows from env step `first_stale` on, which a run killed after
   // its last checkpoint wrote and the resumed run writes again (a note on stderr says how many).
@@ -77,9 +79,10 @@ class TrainingLoop {
   CheckpointExtras extras_;
 
   int64_t env_steps_ = 0, episodes_ = 0, next_checkpoint_ = 0;
-  double wall_offset_ = 0;  // [s] of the sessions before the current one
-  double start_ = -1;       // [s] monotonic start of the current session (-1: none yet)
-  RowAccumulator rows_;     // since the previous log row
+  int64_t last_row_steps_ = -1;  // env steps of the last row appended in this process
+  double wall_offset_ = 0;       // [s] of the sessions before the current one
+  double start_ = -1;            // [s] monotonic start of the current session (-1: none yet)
+  RowAccumulator rows_;          // since the previous log row
 };
 
 }  // namespace rdh::nodes

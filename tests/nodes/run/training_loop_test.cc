@@ -6,6 +6,9 @@
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "nodes/run/agent_factory.h"
 
@@ -42,6 +45,35 @@ TEST(TrainingLoopTest, OneGradientStepPerEpisodeOnceABatchIsBuffered) {
   EXPECT_EQ(row.env_steps, 75);
   EXPECT_DOUBLE_EQ(row.test_return_mean, -1.0);
   EXPECT_TRUE(std::isnan(loop.AppendRow(75, 3, 0, 0).train_return));  // nothing since
+}
+
+// The lines of a run's log.csv after its header.
+std::vector<std::string> LogRows(const TrainingLoop& loop) {
+  std::ifstream in(loop.folder().log());
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(line);
+  if (!rows.empty()) rows.erase(rows.begin());
+  return rows;
+}
+
+// A restarted simulator evaluates again at the learner's env steps when the lost one had
+// already done so (SimNode::Run): the log keeps one row per evaluation, the newer one.
+TEST(TrainingLoopTest, AnEvaluationAtStepsAlreadyLoggedReplacesTheirRows) {
+  torch::set_num_threads(1);
+  const RunConfig config = Config();
+  const sim::Env env(config.env);
+  TrainingLoop loop(config, env, Fresh("again"), false);
+  loop.BeginSession();
+  loop.AppendRow(0, 0, -1.0, 0);
+  loop.AppendRow(25, 1, -2.0, 0);
+  loop.AppendRow(50, 2, -3.0, 0);
+  loop.AppendRow(25, 1, -4.0, 0);  // evaluated again at 25
+  const std::vector<std::string> rows = LogRows(loop);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].rfind("0,0,-1.0000,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("25,1,-4.0000,", 0), 0u) << rows[1];
+  loop.AppendRow(50, 2, -5.0, 0);
+  EXPECT_EQ(LogRows(loop).size(), 3u);
 }
 
 TEST(TrainingLoopTest, ACheckpointResumesTheCountersAndTheRowSums) {
