@@ -577,7 +577,7 @@ int main(int argc, char** argv) {
       ->required();
   for (auto* c : {list, info, echo, hz, bw, delay, type, find, pub, node_list, node_info}) {
     c->add_option("--wait", o.wait,
-                  "discovery time [s] (echo, hz, bw: the longest wait for a publisher)");
+                  "discovery time [s] (echo, hz, bw, delay: the longest wait for a publisher)");
     c->add_flag("--ros2", o.ros2,
                 "print ROS 2 names and types (/world/state, rdhnet_msgs/msg/WorldState)");
   }

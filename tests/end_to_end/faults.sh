@@ -1,8 +1,8 @@
 # The faults a user hits: an agent killed mid-run (noticed within about a second, the run goes on,
 # the restarted agent rejoins with the current weights), the learner killed (restarted with
-# --resume from its checkpoint), the simulator killed (restarted, continuing the run), malformed weights and actions (rejected, counted, not applied),
-# an agent that never got its first observation (sent again), one that never answers (one long
-# first wait, then the step timeout).
+# --resume from its checkpoint), the simulator killed (restarted, continuing the run), malformed
+# weights and actions (rejected, counted, not applied), an agent that never got its first
+# observation (sent again), one that never answers (one long first wait, then the step timeout).
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train --config config/cn3_comix.yaml "${SMALL[@]}" --set learner.t_max=1000000 \

@@ -1,10 +1,9 @@
 # rdh_topic on a running system: list shows every topic with its type (DDS or ROS 2 names); node
 # list and node info show the processes and what each reads and writes; info shows the endpoints
-# and QoS (-v: every policy); echo prints a sample or one field; hz measures a
-# known 50 Hz publisher from source timestamps and stops reporting a rate when it stops; delay
-# measures a publisher that stamps its samples 0.25 s early; type and find name types and
-# topics; pub
-# feeds a hand-written observation to a lone agent on the trained model, which answers it.
+# and QoS (-v: every policy); echo prints a sample or one field; hz measures a known 50 Hz
+# publisher from source timestamps and stops reporting a rate when it stops; delay measures a
+# publisher that stamps its samples 0.25 s early; type and find name types and topics; pub feeds
+# a hand-written observation to a lone agent on the trained model, which answers it.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train "${SMALL[@]}" --set learner.t_max=1000000 --out "$WORK/run"
