@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <deque>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -59,6 +60,7 @@ struct Options {
   int window = 10000;     // hz/bw/delay: samples in the window
   bool full = false;      // echo: every value of long sequences (--raw: every byte)
   bool raw = false;       // echo: the serialized bytes, whatever the type
+  bool csv = false;       // echo: each sample as one line of comma-separated values
   bool verbose = false;   // list, node list: endpoint counts; info: every QoS policy
   bool types = false;     // list: each topic's type
   bool ros2 = false;      // print ROS 2 names and types
@@ -398,28 +400,50 @@ std::string FieldOf(const std::string& text, const std::string& field) {
   return out;
 }
 
+// A printed sample as `ros2 topic echo --csv` prints one: its values in order, nested ones
+// flattened, comma-separated, no names.
+std::string CsvLine(const std::string& yaml) {
+  std::string line;
+  const std::function<void(const YAML::Node&)> add = [&](const YAML::Node& n) {
+    if (n.IsMap()) {
+      for (const auto& kv : n) add(kv.second);
+    } else if (n.IsSequence()) {
+      for (const auto& v : n) add(v);
+    } else {
+      line += (line.empty() ? "" : ",") + (n.IsNull() ? std::string() : n.Scalar());
+    }
+  };
+  add(YAML::Load(yaml));
+  return line + "\n";
+}
+
 int Echo(dds::Participant& p, const Options& o) {
   const Subscription sub = SubscribeTo(p, o);
   if (sub.known == nullptr && !o.field.empty()) {
     throw std::runtime_error("echo --field: " + sub.topic + " is shown as raw bytes (type " +
                              sub.type + ", not one of rdhnet's), which have no fields");
   }
+  if (sub.known == nullptr && o.csv) {
+    throw std::runtime_error("echo --csv: " + sub.topic + " is shown as raw bytes (type " +
+                             sub.type + ", not one of rdhnet's), which have no values to list");
+  }
   // A type rdh_topic cannot decode, or --raw: each sample's bytes.
   const auto print = [&sub, &o](const ddsi_serdata* d) -> std::string {
     if (sub.known == nullptr) return PrintRaw(sub.type, SerializedBytes(d), o.full ? 0 : 256);
     const dds_topic_descriptor_t* desc = sub.known->descriptor;
     void* sample = dds_alloc(desc->m_size);  // zeroed, as deserializing into it expects
-    std::string text = ddsi_serdata_to_sample(d, sample, nullptr, nullptr)
-                           ? sub.known->print(sample, o.full)
-                           : "# a sample that does not deserialize as " + sub.type + "\n";
+    const bool ok = ddsi_serdata_to_sample(d, sample, nullptr, nullptr);
+    std::string text = ok ? sub.known->print(sample, o.full || o.csv)
+                          : "# a sample that does not deserialize as " + sub.type + "\n";
     dds_sample_free(sample, desc, DDS_FREE_ALL);
-    return o.field.empty() ? text : FieldOf(text, o.field);
+    if (!o.field.empty()) text = FieldOf(text, o.field);
+    return ok && o.csv ? CsvLine(text) : text;
   };
   int shown = 0;
   TakeSerialized(
       sub.reader, o,
       [&](const dds_sample_info_t&, const ddsi_serdata* d) {
-        std::printf("%s---\n", print(d).c_str());
+        std::printf("%s%s", print(d).c_str(), o.csv ? "" : "---\n");
         return o.count == 0 || ++shown < o.count;
       },
       [] { std::fflush(stdout); });
@@ -521,6 +545,10 @@ int main(int argc, char** argv) {
   echo->add_flag("--raw", o.raw,
                  "print the serialized bytes (CDR, as hex), as for a type rdh_topic does not know");
   echo->add_option("--field", o.field, "print only this top-level field, e.g. step")
+      ->excludes(echo->get_option("--raw"));
+  echo->add_flag("--csv", o.csv,
+                 "print each sample as one line of comma-separated values (every value, in "
+                 "order; like ros2 topic echo --csv)")
       ->excludes(echo->get_option("--raw"));
   auto* hz = app.add_subcommand("hz", "measure a topic's rate");
   hz->add_option("--window", o.window, "samples in the window")->check(CLI::Range(2, 1000000));

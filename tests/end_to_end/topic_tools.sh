@@ -1,9 +1,10 @@
 # rdh_topic on a running system: list shows every topic with its type (DDS or ROS 2 names); node
 # list and node info show the processes and what each reads and writes; info shows the endpoints
-# and QoS (-v: every policy); echo prints a sample or one field; hz measures a known 50 Hz
-# publisher from source timestamps and stops reporting a rate when it stops; delay measures a
-# publisher that stamps its samples 0.25 s early; type and find name types and topics; pub feeds
-# a hand-written observation to a lone agent on the trained model, which answers it.
+# and QoS (-v: every policy); echo prints a sample, one field, or values as CSV; hz measures a
+# known 50 Hz publisher from source timestamps and stops reporting a rate when it stops; delay
+# measures a publisher that stamps its samples 0.25 s early; type and find name types and
+# topics; pub feeds a hand-written observation to a lone agent on the trained model, which
+# answers it.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train "${SMALL[@]}" --set learner.t_max=1000000 --out "$WORK/run"
@@ -52,6 +53,14 @@ check "info -v: no deadline" grep -qx "    Deadline: infinite" "$WORK/info2.out"
 "$TOPIC" echo "/$NS/agent_0/observation" --once --field step > "$WORK/field.out"
 check "echo --once --field step prints one step line (got: $(tr '\n' '|' < "$WORK/field.out"))" \
   test "$(grep -c . "$WORK/field.out")" = 2 -a "$(grep -c '^step: [0-9]*$' "$WORK/field.out")" = 1
+"$TOPIC" echo "rt/$NS/agent_0/action" -n 2 --csv > "$WORK/csv.out"
+cat "$WORK/csv.out"
+check "echo --csv: one line per action, its 6 values (agent 0 first, the force in [-1, 1] last)" \
+  awk -F, 'NF != 6 || $1 != 0 || $5 < -1 || $5 > 1 || $6 < -1 || $6 > 1 { bad = 1 }
+           END { exit bad || NR != 2 }' "$WORK/csv.out"
+"$TOPIC" echo "rt/$NS/world/state" --once --csv > "$WORK/csv2.out"
+check "echo --csv flattens the world state's entities: 5 fields, then 6 per entity (3 agents, 3 landmarks)" \
+  awk -F, 'END { exit NR != 1 || NF != 5 + 6 * 6 }' "$WORK/csv2.out"
 "$TOPIC" echo "rt/$NS/learner/status" --once --qos-reliability best_effort --duration 10 > "$WORK/be.out"
 check "echo --qos-reliability best_effort receives" grep -qx "node: learner" "$WORK/be.out"
 "$TOPIC" info "rt/$NS/learner/policy_weights" > "$WORK/info.out"
@@ -91,6 +100,9 @@ check "echo prints its bytes" grep -qx "type: KeyedSeq" "$WORK/echo_dds.out"
 out=$("$TOPIC" echo DDSPerfRDataKS -n 1 --field seq 2>&1); rc=$?
 check "echo --field on raw bytes exits 1 (got $rc), saying why ($out)" \
   test "$rc" = 1 -a -n "$(grep "which have no fields" <<<"$out")"
+out=$("$TOPIC" echo DDSPerfRDataKS -n 1 --csv 2>&1); rc=$?
+check "echo --csv on raw bytes exits 1 (got $rc), saying why ($out)" \
+  test "$rc" = 1 -a -n "$(grep "which have no values to list" <<<"$out")"
 "$FAULT" world "rt/$NS/probe" --rate 50 --duration 6 &
 # The probe process may take a few seconds to start under load: hz waits up to 10 s for it.
 "$TOPIC" hz "rt/$NS/probe" --wait 10 --duration 10 > "$WORK/hz.out"
