@@ -80,6 +80,7 @@ add_library(rdh_inspect STATIC
   inspect/discovery.cc
   inspect/interfaces.cc
   ${CMAKE_CURRENT_BINARY_DIR}/interfaces_data.cc
+  inspect/mcap.cc
   inspect/raw.cc
   inspect/samples.cc
 )

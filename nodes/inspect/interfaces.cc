@@ -1,5 +1,6 @@
 #include "nodes/inspect/interfaces.h"
 
+#include <algorithm>
 #include <optional>
 #include <sstream>
 
@@ -46,7 +47,31 @@ void Show(const std::string& name, const std::string& indent, std::string& out) 
   }
 }
 
+// The messages `name` uses, at any depth, each once, in the order a depth-first walk meets them.
+void Dependencies(const std::string& name, std::vector<std::string>& out) {
+  for (const MsgField& f : MsgFields(Interfaces().at(name))) {
+    const std::string t = BaseType(f.type);
+    if (Interfaces().count(t) && std::find(out.begin(), out.end(), t) == out.end()) {
+      out.push_back(t);
+      Dependencies(t, out);
+    }
+  }
+}
+
 }  // namespace
+
+std::string Ros2MsgSchema(const std::string& any) {
+  const std::string name = InterfaceName(any);
+  if (name.empty()) return "";
+  std::string out = Interfaces().at(name);
+  std::vector<std::string> deps;
+  Dependencies(name, deps);
+  for (const std::string& d : deps) {
+    out += "\n" + std::string(80, '=') + "\nMSG: " + kPackage + "/msg/" + d + "\n" +
+           Interfaces().at(d);
+  }
+  return out;
+}
 
 std::string InterfaceName(const std::string& any) {
   std::string name = any;

@@ -25,6 +25,11 @@ std::vector<MsgField> MsgFields(const std::string& msg);
 // "sequence<float> flat", "sequence<rdhnet_msgs::msg::dds_::ObservedEntity_> others".
 std::string IdlDeclaration(const MsgField& field);
 
+// The definition as a ros2msg schema (what ros2 bag stores in an MCAP file): the .msg text, then
+// each message it uses, at any depth, once, after a line of 80 '=' and "MSG: rdhnet_msgs/msg/X".
+// Empty for a name that is none of the project's.
+std::string Ros2MsgSchema(const std::string& any);
+
 // `interface show`: the definition as written, each nested message's definition indented by a
 // tab under the field that uses it, as ros2 prints it. Throws InputError naming the interfaces
 // for a name that is none of them.

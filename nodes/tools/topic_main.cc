@@ -11,6 +11,7 @@
 //   node list       every participant (a node of the project is one), like `ros2 node list`
 //   node info NAME  a participant's host, process, publishers and subscribers
 //   interface list / show TYPE   the project's message definitions, like `ros2 interface`
+//   bag record TOPIC... / bag info FILE   record to an MCAP file, describe one, like `ros2 bag`
 // TOPIC is a DDS name (rt/agent_0/observation) or a ROS 2 one (/agent_0/observation); --ros2
 // prints ROS 2 names and types (rdhnet_msgs/msg/Observation).
 #include <dds/ddsi/ddsi_serdata.h>
@@ -18,7 +19,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <deque>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -36,6 +39,7 @@
 #include "nodes/dds/dds.h"
 #include "nodes/inspect/discovery.h"
 #include "nodes/inspect/interfaces.h"
+#include "nodes/inspect/mcap.h"
 #include "nodes/inspect/raw.h"
 #include "nodes/inspect/samples.h"
 
@@ -47,24 +51,26 @@ using namespace inspect;
 // ---- commands ----------------------------------------------------------------------------------
 
 struct Options {
-  std::string topic;      // as a DDS name (rt/world/state)
-  std::string topic_arg;  // as given (/world/state, world/state, rt/world/state, KS)
-  std::string values;     // pub: the sample as YAML
-  double rate = 1.0;      // [Hz] pub: how often (0 with --once: one sample)
-  std::string node;       // node info: the participant's name (/agent_0 or agent_0)
-  std::string interface;  // interface show: Observation, rdhnet_msgs/msg/Observation, ...
-  std::string type;       // find: a DDS or ROS 2 type name
-  double wait = 1.5;      // [s] discovery time
-  double duration = 0;    // [s] echo/hz/bw/delay: stop after this long (0 = until Ctrl-C)
-  int count = 0;          // echo: stop after this many samples (0 = unlimited)
-  int window = 10000;     // hz/bw/delay: samples in the window
-  bool full = false;      // echo: every value of long sequences (--raw: every byte)
-  bool raw = false;       // echo: the serialized bytes, whatever the type
-  bool csv = false;       // echo: each sample as one line of comma-separated values
-  bool verbose = false;   // list, node list: endpoint counts; info: every QoS policy
-  bool types = false;     // list: each topic's type
-  bool ros2 = false;      // print ROS 2 names and types
-  std::string field;      // echo: only this top-level field
+  std::string topic;                // as a DDS name (rt/world/state)
+  std::string topic_arg;            // as given (/world/state, world/state, rt/world/state, KS)
+  std::string values;               // pub: the sample as YAML
+  double rate = 1.0;                // [Hz] pub: how often (0 with --once: one sample)
+  std::string node;                 // node info: the participant's name (/agent_0 or agent_0)
+  std::string interface;            // interface show: Observation, rdhnet_msgs/msg/Observation, ...
+  std::string type;                 // find: a DDS or ROS 2 type name
+  double wait = 1.5;                // [s] discovery time
+  double duration = 0;              // [s] echo/hz/bw/delay: stop after this long (0 = until Ctrl-C)
+  int count = 0;                    // echo: stop after this many samples (0 = unlimited)
+  int window = 10000;               // hz/bw/delay: samples in the window
+  bool full = false;                // echo: every value of long sequences (--raw: every byte)
+  bool raw = false;                 // echo: the serialized bytes, whatever the type
+  bool csv = false;                 // echo: each sample as one line of comma-separated values
+  bool verbose = false;             // list, node list: endpoint counts; info: every QoS policy
+  bool types = false;               // list: each topic's type
+  bool ros2 = false;                // print ROS 2 names and types
+  std::string field;                // echo: only this top-level field
+  std::vector<std::string> topics;  // bag record: the topics, as given
+  std::string bag;                  // bag record: the file to write; bag info: to read
   // echo/hz/bw/delay: the reader's reliable | best_effort (default: what the writers offer)
   std::string reliability;
   std::string TopicName(const std::string& dds) const { return ros2 ? Ros2TopicName(dds) : dds; }
@@ -450,6 +456,78 @@ int Echo(dds::Participant& p, const Options& o) {
   return 0;
 }
 
+// `ros2 bag record -s mcap`: every sample of `o.topics` as received, into one MCAP file, until
+// the duration is up or Ctrl-C.
+int Record(dds::Participant& p, const Options& o) {
+  struct Recorded {
+    Subscription sub;
+    uint16_t channel = 0;
+    uint32_t sequence = 0;
+  };
+  std::vector<Recorded> topics;
+  dds::WaitSet arrivals;
+  for (const std::string& t : o.topics) {  // every topic found before the file exists
+    Options one = o;
+    one.topic_arg = t;
+    one.topic = DdsTopicName(t);
+    one.raw = true;  // the bytes as received, whatever the type
+    topics.push_back({SubscribeTo(p, one)});
+    arrivals.Attach(topics.back().sub.reader);
+  }
+  McapWriter bag(o.bag);
+  for (Recorded& r : topics) {
+    r.channel = bag.AddChannel(Ros2TopicName(r.sub.topic), Ros2TypeName(r.sub.type),
+                               Ros2MsgSchema(r.sub.type));
+  }
+  std::printf("recording %zu topic(s) to %s (Ctrl-C to stop)\n", topics.size(), o.bag.c_str());
+  std::fflush(stdout);
+  const double start = MonotonicSeconds();
+  uint64_t messages = 0;
+  ddsi_serdata* buf[64];
+  dds_sample_info_t info[64];
+  while (!TimeUp(o, start)) {
+    bool any = false;
+    for (Recorded& r : topics) {
+      const dds_return_t n = dds::Check(dds_takecdr(r.sub.reader, buf, 64, info, 0), "take");
+      const auto now = static_cast<uint64_t>(dds_time());
+      for (int i = 0; i < n; ++i) {
+        if (info[i].valid_data) {
+          const std::vector<uint8_t> bytes = SerializedBytes(buf[i]);
+          bag.Write(r.channel, r.sequence++, now, static_cast<uint64_t>(info[i].source_timestamp),
+                    bytes);
+          ++messages;
+        }
+        ddsi_serdata_unref(buf[i]);
+      }
+      any = any || n > 0;
+    }
+    if (!any) arrivals.Wait(std::chrono::milliseconds(50));
+  }
+  bag.Close();
+  std::printf("recorded %llu messages on %zu topic(s) to %s\n",
+              static_cast<unsigned long long>(messages), topics.size(), o.bag.c_str());
+  return 0;
+}
+
+// `ros2 bag info`: what a recording holds, topic by topic.
+int BagInfo(const Options& o) {
+  const McapInfo info = ReadMcap(o.bag);
+  const double span = (info.last_log_time - info.first_log_time) / 1e9;
+  std::printf(
+      "Files:             %s\nBag size:          %.1f KiB\nStorage id:        mcap\n"
+      "Profile:           %s\nDuration:          %.3fs\nMessages:          %llu\n"
+      "Topic information:\n",
+      o.bag.c_str(), std::filesystem::file_size(o.bag) / 1024.0, info.profile.c_str(), span,
+      static_cast<unsigned long long>(info.messages));
+  for (const McapChannelInfo& ch : info.channels) {
+    std::printf("  Topic: %s | Type: %s | Count: %llu | Serialization Format: %s | Schema: %s\n",
+                ch.topic.c_str(), ch.type.empty() ? "?" : ch.type.c_str(),
+                static_cast<unsigned long long>(ch.messages), ch.message_encoding.c_str(),
+                ch.schema_encoding.empty() ? "none" : ch.schema_encoding.c_str());
+  }
+  return 0;
+}
+
 // What hz, bw and delay measure over their window of samples.
 enum class Measure { kRate, kBandwidth, kDelay };
 
@@ -583,6 +661,19 @@ int main(int argc, char** argv) {
                   "the reader's reliability (default: the writers')")
         ->check(CLI::IsMember({"reliable", "best_effort"}));
   }
+  auto* bag = app.add_subcommand(
+      "bag", "record topics to an MCAP file and describe one, like `ros2 bag` (its mcap storage)");
+  bag->require_subcommand(1);
+  auto* bag_record = bag->add_subcommand(
+      "record",
+      "every sample of the topics, as received (CDR), with the .msg schemas of the "
+      "project's types: a file ros2 bag, Foxglove and PlotJuggler open");
+  bag_record->add_option("topics", o.topics, "rt/world/state (DDS) or /world/state (ROS 2)")
+      ->required();
+  bag_record->add_option("-o,--output", o.bag, "the file (default: rdh_<date>-<time>.mcap)");
+  bag_record->add_option("--duration", o.duration, "stop after this many seconds");
+  auto* bag_info = bag->add_subcommand("info", "the topics, types and message counts of a file");
+  bag_info->add_option("file", o.bag, "an .mcap file")->required();
   auto* node = app.add_subcommand(
       "node", "the domain's participants, like `ros2 node` (each process's, named by its role)");
   node->require_subcommand(1);
@@ -603,7 +694,8 @@ int main(int argc, char** argv) {
           "type", o.interface,
           "Observation, rdhnet_msgs/msg/Observation or rdhnet_msgs::msg::dds_::Observation_")
       ->required();
-  for (auto* c : {list, info, echo, hz, bw, delay, type, find, pub, node_list, node_info}) {
+  for (auto* c :
+       {list, info, echo, hz, bw, delay, type, find, pub, bag_record, node_list, node_info}) {
     c->add_option("--wait", o.wait,
                   "discovery time [s] (echo, hz, bw, delay: the longest wait for a publisher)");
     c->add_flag("--ros2", o.ros2,
@@ -613,6 +705,12 @@ int main(int argc, char** argv) {
   if (once || pub_once) o.count = 1;
   o.topic_arg = o.topic;
   if (!o.topic.empty()) o.topic = DdsTopicName(o.topic);
+  if (*bag_record && o.bag.empty()) {
+    char name[64];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(name, sizeof name, "rdh_%Y%m%d-%H%M%S.mcap", std::localtime(&now));
+    o.bag = name;
+  }
   return RunMain([&] {
     if (*interface_list) {  // no DDS: compiled-in definitions
       for (const auto& [name, text] : Interfaces())
@@ -623,11 +721,13 @@ int main(int argc, char** argv) {
       std::printf("%s", ShowInterface(o.interface).c_str());
       return 0;
     }
+    if (*bag_info) return BagInfo(o);  // no DDS: a file
     InstallStopHandlers();
     PubSample sample;
     if (*pub) sample = ParsePub(o);
     dds::Participant p("rdh_topic", dds::DomainFromEnvironment(), "/rdh/viewer");
     if (*list) return List(p, o);
+    if (*bag_record) return Record(p, o);
     if (*pub) return Pub(p, o, sample);
     if (*node_list) return NodeList(p, o);
     if (*node_info) return NodeInfo(p, o);

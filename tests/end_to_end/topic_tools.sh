@@ -3,8 +3,8 @@
 # and QoS (-v: every policy); echo prints a sample, one field, or values as CSV; hz measures a
 # known 50 Hz publisher from source timestamps and stops reporting a rate when it stops; delay
 # measures a publisher that stamps its samples 0.25 s early; type and find name types and
-# topics; pub feeds a hand-written observation to a lone agent on the trained model, which
-# answers it.
+# topics; bag record writes an MCAP file that bag info reads back; pub feeds a hand-written
+# observation to a lone agent on the trained model, which answers it.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train "${SMALL[@]}" --set learner.t_max=1000000 --out "$WORK/run"
@@ -137,6 +137,19 @@ check "type --ros2 takes a ROS 2 name and prints a ROS 2 type" \
 "$TOPIC" find rdhnet_msgs/msg/Action > "$WORK/find.out"
 check "find lists the three agents' action topics ($(grep -c "^rt/$NS/" "$WORK/find.out") of the run's)" \
   test "$(grep "^rt/$NS/" "$WORK/find.out" | paste -sd' ')" = "rt/$NS/agent_0/action rt/$NS/agent_1/action rt/$NS/agent_2/action"
+# bag record: the world state and agent 0's actions for 3 s into an MCAP file; bag info reads it.
+"$TOPIC" bag record "rt/$NS/world/state" "/$NS/agent_0/action" -o "$WORK/run.mcap" --duration 3 \
+  > "$WORK/record.out"
+"$TOPIC" bag info "$WORK/run.mcap" > "$WORK/bag_info.out"
+cat "$WORK/record.out" "$WORK/bag_info.out"
+while read -r topic type; do
+  check "bag info: /$NS/$topic recorded as $type, CDR, with its .msg schema" grep -Eq \
+    "^  Topic: /$NS/$topic \| Type: rdhnet_msgs/msg/$type \| Count: [1-9][0-9]* \| Serialization Format: cdr \| Schema: ros2msg$" \
+    "$WORK/bag_info.out"
+done <<< $'world/state WorldState\nagent_0/action Action'
+n=$(sed -n 's/^recorded \([0-9]*\) messages.*/\1/p' "$WORK/record.out")
+m=$(sed -n 's/^Messages: *//p' "$WORK/bag_info.out")
+check "bag info reads back every message recorded ($m of ${n:-none})" test "${n:-0}" -gt 0 -a "$n" = "$m"
 out=$("$TOPIC" type "rt/$NS/nowhere" 2>&1); rc=$?
 check "type of an unknown topic exits 1 (got $rc), saying so ($out)" \
   test "$rc" = 1 -a -n "$(grep "not found in the domain" <<<"$out")"

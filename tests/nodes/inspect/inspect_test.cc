@@ -20,6 +20,7 @@
 #include "nodes/dds/dds.h"
 #include "nodes/inspect/discovery.h"
 #include "nodes/inspect/interfaces.h"
+#include "nodes/inspect/mcap.h"
 #include "nodes/inspect/raw.h"
 #include "nodes/inspect/samples.h"
 
@@ -275,6 +276,67 @@ TEST(Interfaces, ShowExpandsNestedMessagesAsRos2Does) {
   EXPECT_EQ(ShowInterface("rdhnet_msgs::msg::dds_::Observation_"), text);
   EXPECT_EQ(ShowInterface("Observation"), text);
   EXPECT_THROW(ShowInterface("Obs"), InputError);
+}
+
+// The schema ros2 bag stores: the definition, then each message it uses once, under its
+// "MSG:" line, at any depth.
+TEST(Interfaces, Ros2MsgSchemaAppendsEachNestedMessageOnce) {
+  const std::string s = Ros2MsgSchema("rdhnet_msgs/msg/Observation");
+  ASSERT_EQ(s.rfind(Interfaces().at("Observation"), 0), 0u);
+  const std::string sep = "\n" + std::string(80, '=') + "\nMSG: rdhnet_msgs/msg/ObservedEntity\n";
+  ASSERT_NE(s.find(sep), std::string::npos) << s;
+  EXPECT_EQ(s.find(sep), s.rfind(sep));
+  EXPECT_EQ(s.substr(s.find(sep) + sep.size()), Interfaces().at("ObservedEntity"));
+  EXPECT_EQ(Ros2MsgSchema("Action"), Interfaces().at("Action"));  // nothing nested
+  EXPECT_EQ(Ros2MsgSchema("std_msgs/msg/String"), "");
+}
+
+std::filesystem::path TempFile(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("rdh_inspect_test_" + std::to_string(getpid()) + "_" + name);
+}
+
+TEST(Mcap, WritesWhatItsReaderGetsBack) {
+  const auto file = TempFile("a.mcap");
+  {
+    McapWriter w(file);
+    const uint16_t a =
+        w.AddChannel("/agent_0/action", "rdhnet_msgs/msg/Action", Ros2MsgSchema("Action"));
+    const uint16_t c = w.AddChannel("/chatter", "std_msgs/msg/String", "");  // no schema
+    const std::vector<uint8_t> bytes = {0, 1, 0, 0, 7, 7};
+    w.Write(a, 0, 2000, 1000, bytes);
+    w.Write(c, 0, 5000, 4000, bytes);
+    w.Write(a, 1, 3000, 2500, std::vector<uint8_t>(40, 1));
+  }  // closed by the destructor
+  const McapInfo info = ReadMcap(file);
+  EXPECT_EQ(info.profile, "ros2");
+  EXPECT_EQ(info.messages, 3u);
+  EXPECT_EQ(info.first_log_time, 2000u);
+  EXPECT_EQ(info.last_log_time, 5000u);
+  ASSERT_EQ(info.channels.size(), 2u);
+  EXPECT_EQ(info.channels[0].topic, "/agent_0/action");
+  EXPECT_EQ(info.channels[0].type, "rdhnet_msgs/msg/Action");
+  EXPECT_EQ(info.channels[0].schema_encoding, "ros2msg");
+  EXPECT_EQ(info.channels[0].schema, Interfaces().at("Action"));
+  EXPECT_EQ(info.channels[0].message_encoding, "cdr");
+  EXPECT_EQ(info.channels[0].messages, 2u);
+  EXPECT_EQ(info.channels[0].bytes, 46u);
+  EXPECT_EQ(info.channels[1].type, "");  // no schema record
+  EXPECT_EQ(info.channels[1].messages, 1u);
+
+  // Cut short, or not MCAP at all: refused, naming the file.
+  const auto size = std::filesystem::file_size(file);
+  std::filesystem::resize_file(file, size - 20);
+  try {
+    ReadMcap(file);
+    FAIL() << "a cut file was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string() + ": not an MCAP file"), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(file) << "not mcap";
+  EXPECT_THROW(ReadMcap(file), InputError);
+  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -1,0 +1,209 @@
+#include "nodes/inspect/mcap.h"
+
+#include <algorithm>
+#include <cstring>
+#include <iterator>
+#include <limits>
+
+#include "nodes/base/input_error.h"
+
+namespace rdh::nodes::inspect {
+namespace {
+
+constexpr uint8_t kMagic[] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
+enum Op : uint8_t {
+  kHeader = 0x01,
+  kFooter = 0x02,
+  kSchema = 0x03,
+  kChannel = 0x04,
+  kMessage = 0x05,
+  kDataEnd = 0x0F,
+};
+
+// Little-endian fields and uint32-length-prefixed strings, as the format serializes them.
+struct Bytes {
+  std::vector<uint8_t> b;
+  template <typename T>
+  Bytes& Int(T v) {
+    for (size_t i = 0; i < sizeof(T); ++i) b.push_back(static_cast<uint8_t>(v >> (8 * i)));
+    return *this;
+  }
+  Bytes& Str(const std::string& s) {
+    Int(static_cast<uint32_t>(s.size()));
+    b.insert(b.end(), s.begin(), s.end());
+    return *this;
+  }
+};
+
+// A cursor over a file's bytes that fails with the file and offset when they run out.
+struct Cursor {
+  const std::vector<uint8_t>& b;
+  size_t at, end;
+  const std::filesystem::path& file;
+  void Need(size_t n) const {
+    if (n > end - at) {
+      throw InputError(file.string() + ": not an MCAP file: cut short at byte " +
+                       std::to_string(at));
+    }
+  }
+  template <typename T>
+  T Int() {
+    Need(sizeof(T));
+    T v = 0;
+    for (size_t i = 0; i < sizeof(T); ++i)
+      v |= static_cast<T>(static_cast<T>(b[at + i]) << (8 * i));
+    at += sizeof(T);
+    return v;
+  }
+  std::string Str() {
+    const uint32_t n = Int<uint32_t>();
+    Need(n);
+    std::string s(b.begin() + at, b.begin() + at + n);
+    at += n;
+    return s;
+  }
+};
+
+}  // namespace
+
+McapWriter::McapWriter(const std::filesystem::path& file)
+    : file_(file), out_(file, std::ios::binary | std::ios::trunc) {
+  if (!out_) throw InputError(file.string() + ": cannot create the recording");
+  out_.write(reinterpret_cast<const char*>(kMagic), sizeof(kMagic));
+  Record(kHeader, Bytes().Str("ros2").Str("rdhnet rdh_topic record").b);
+}
+
+McapWriter::~McapWriter() {
+  try {
+    Close();
+  } catch (...) {  // a destructor does not throw; Close() called explicitly reports
+  }
+}
+
+void McapWriter::Record(uint8_t opcode, const std::vector<uint8_t>& content) {
+  Bytes head;
+  head.Int(opcode).Int(static_cast<uint64_t>(content.size()));
+  out_.write(reinterpret_cast<const char*>(head.b.data()),
+             static_cast<std::streamsize>(head.b.size()));
+  out_.write(reinterpret_cast<const char*>(content.data()),
+             static_cast<std::streamsize>(content.size()));
+  if (!out_) throw std::runtime_error(file_.string() + ": write failed (disk full?)");
+}
+
+uint16_t McapWriter::AddChannel(const std::string& topic, const std::string& type,
+                                const std::string& schema) {
+  uint16_t schema_id = 0;  // 0: no schema
+  if (!schema.empty()) {
+    schema_id = ++schemas_;
+    Bytes s;
+    s.Int(schema_id).Str(type).Str("ros2msg").Str(schema);
+    Record(kSchema, s.b);
+  }
+  const uint16_t id = ++channels_;
+  Bytes c;
+  // The ros2 profile asks for the offered QoS; empty lets a player use its defaults.
+  Bytes metadata;
+  metadata.Str("offered_qos_profiles").Str("");
+  c.Int(id).Int(schema_id).Str(topic).Str("cdr").Int(static_cast<uint32_t>(metadata.b.size()));
+  c.b.insert(c.b.end(), metadata.b.begin(), metadata.b.end());
+  Record(kChannel, c.b);
+  return id;
+}
+
+void McapWriter::Write(uint16_t channel, uint32_t sequence, uint64_t log_time,
+                       uint64_t publish_time, std::span<const uint8_t> data) {
+  Bytes m;
+  m.b.reserve(22 + data.size());
+  m.Int(channel).Int(sequence).Int(log_time).Int(publish_time);
+  m.b.insert(m.b.end(), data.begin(), data.end());
+  Record(kMessage, m.b);
+}
+
+void McapWriter::Close() {
+  if (closed_) return;
+  closed_ = true;
+  Record(kDataEnd, Bytes().Int(uint32_t{0}).b);
+  Record(kFooter, Bytes().Int(uint64_t{0}).Int(uint64_t{0}).Int(uint32_t{0}).b);
+  out_.write(reinterpret_cast<const char*>(kMagic), sizeof(kMagic));
+  out_.close();
+  if (!out_) throw std::runtime_error(file_.string() + ": write failed (disk full?)");
+}
+
+McapInfo ReadMcap(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open");
+  const std::vector<uint8_t> b((std::istreambuf_iterator<char>(in)), {});
+  const auto magic_at = [&](size_t at) {
+    return b.size() >= at + sizeof(kMagic) && std::memcmp(&b[at], kMagic, sizeof(kMagic)) == 0;
+  };
+  if (!magic_at(0)) throw InputError(file.string() + ": not an MCAP file (no magic at byte 0)");
+  McapInfo info;
+  std::vector<std::pair<uint16_t, std::pair<std::string, std::string>>>
+      schemas;  // id -> name, data
+  Cursor c{b, sizeof(kMagic), b.size(), file};
+  bool footer = false;
+  while (!footer) {
+    const size_t start = c.at;
+    const auto op = c.Int<uint8_t>();
+    const auto len = c.Int<uint64_t>();
+    c.Need(len);
+    Cursor r{b, c.at, c.at + len, file};
+    c.at += len;
+    switch (op) {
+      case kHeader:
+        info.profile = r.Str();
+        info.library = r.Str();
+        break;
+      case kSchema: {
+        const auto id = r.Int<uint16_t>();
+        std::string name = r.Str(), encoding = r.Str(), data = r.Str();
+        schemas.push_back({id, {name, encoding + "\n" + data}});
+        break;
+      }
+      case kChannel: {
+        McapChannelInfo ch;
+        ch.id = r.Int<uint16_t>();
+        const auto schema_id = r.Int<uint16_t>();
+        ch.topic = r.Str();
+        ch.message_encoding = r.Str();
+        for (const auto& [id, s] : schemas) {
+          if (id != schema_id) continue;
+          ch.type = s.first;
+          ch.schema_encoding = s.second.substr(0, s.second.find('\n'));
+          ch.schema = s.second.substr(s.second.find('\n') + 1);
+        }
+        info.channels.push_back(ch);
+        break;
+      }
+      case kMessage: {
+        const auto channel = r.Int<uint16_t>();
+        r.Int<uint32_t>();  // sequence
+        const auto log_time = r.Int<uint64_t>();
+        r.Int<uint64_t>();  // publish time
+        const auto it = std::find_if(info.channels.begin(), info.channels.end(),
+                                     [&](const McapChannelInfo& ch) { return ch.id == channel; });
+        if (it == info.channels.end()) {
+          throw InputError(file.string() + ": message at byte " + std::to_string(start) +
+                           " is on channel " + std::to_string(channel) + ", never declared");
+        }
+        ++it->messages;
+        it->bytes += len - 22;
+        info.first_log_time = info.messages ? std::min(info.first_log_time, log_time) : log_time;
+        info.last_log_time = std::max(info.last_log_time, log_time);
+        ++info.messages;
+        break;
+      }
+      case kFooter:
+        footer = true;
+        break;
+      default:  // records this reader does not need (data end, indexes, attachments, ...)
+        break;
+    }
+  }
+  if (!magic_at(c.at)) {
+    throw InputError(file.string() + ": not an MCAP file: no closing magic after the footer");
+  }
+  return info;
+}
+
+}  // namespace rdh::nodes::inspect

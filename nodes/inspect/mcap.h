@@ -1,0 +1,56 @@
+#pragma once
+// MCAP files (mcap.dev): the format `ros2 bag record` writes by default and Foxglove and
+// PlotJuggler open. rdh_topic record writes one per recording, with the ros2 profile: one
+// channel per topic, its messages as received (CDR with its encapsulation header), and for the
+// project's types the .msg definitions as ros2msg schemas, so a reader decodes them by name.
+// Unchunked and unindexed (both optional in the format); no CRCs (0: not computed).
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace rdh::nodes::inspect {
+
+class McapWriter {
+ public:
+  // Creates (or truncates) `file` and writes its header; throws naming the file if it cannot.
+  explicit McapWriter(const std::filesystem::path& file);
+  ~McapWriter();  // Close()
+  McapWriter(const McapWriter&) = delete;
+  McapWriter& operator=(const McapWriter&) = delete;
+
+  // A channel for `topic` (a ROS 2 name, /world/state) of `type` (rdhnet_msgs/msg/WorldState)
+  // with its ros2msg schema (empty: no schema, as for a foreign type); returns its id.
+  uint16_t AddChannel(const std::string& topic, const std::string& type, const std::string& schema);
+  // One message: times in ns since the Unix epoch (when it was received, when it was written).
+  void Write(uint16_t channel, uint32_t sequence, uint64_t log_time, uint64_t publish_time,
+             std::span<const uint8_t> data);
+  // Ends the file (data end, footer, magic). Idempotent.
+  void Close();
+
+ private:
+  void Record(uint8_t opcode, const std::vector<uint8_t>& content);
+
+  std::filesystem::path file_;
+  std::ofstream out_;
+  uint16_t schemas_ = 0, channels_ = 0;
+  bool closed_ = false;
+};
+
+// What an MCAP file holds (for `rdh_topic bag info` and the tests), read record by record.
+struct McapChannelInfo {
+  uint16_t id = 0;
+  std::string topic, type, schema_encoding, message_encoding, schema;
+  uint64_t messages = 0, bytes = 0;
+};
+struct McapInfo {
+  std::string profile, library;
+  std::vector<McapChannelInfo> channels;
+  uint64_t messages = 0, first_log_time = 0, last_log_time = 0;
+};
+// Throws InputError naming the file and the byte offset where it is not MCAP or is cut short.
+McapInfo ReadMcap(const std::filesystem::path& file);
+
+}  // namespace rdh::nodes::inspect
