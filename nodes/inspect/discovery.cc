@@ -132,6 +132,13 @@ std::string Ros2TypeName(const std::string& dds) {
          dds.substr(at + mid.size(), dds.size() - at - mid.size() - 1);
 }
 
+std::string DdsTypeName(const std::string& ros2) {
+  const std::string mid = "/msg/";
+  const size_t at = ros2.find(mid);
+  if (at == std::string::npos || at == 0 || at + mid.size() == ros2.size()) return ros2;
+  return ros2.substr(0, at) + "::msg::dds_::" + ros2.substr(at + mid.size()) + "_";
+}
+
 void SetNamespaces(Discovery& d) {
   for (Node& n : d.nodes) {
     const std::string tail = "/" + n.name + "/status";

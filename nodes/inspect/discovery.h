@@ -40,6 +40,7 @@ struct Discovery {
 std::string Ros2TopicName(const std::string& dds);
 std::string DdsTopicName(const std::string& name);
 std::string Ros2TypeName(const std::string& dds);
+std::string DdsTypeName(const std::string& ros2);  // rdhnet_msgs/msg/T -> ...::dds_::T_
 
 // Sets each node's namespace from its own status topic: rt/<ns>/<name>/status -> "/<ns>".
 void SetNamespaces(Discovery& d);

@@ -129,7 +129,7 @@ void McapWriter::Close() {
   if (!out_) throw std::runtime_error(file_.string() + ": write failed (disk full?)");
 }
 
-McapInfo ReadMcap(const std::filesystem::path& file) {
+McapInfo ReadMcap(const std::filesystem::path& file, const McapMessageFn& on_message) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open");
   const std::vector<uint8_t> b((std::istreambuf_iterator<char>(in)), {});
@@ -179,7 +179,7 @@ McapInfo ReadMcap(const std::filesystem::path& file) {
         const auto channel = r.Int<uint16_t>();
         r.Int<uint32_t>();  // sequence
         const auto log_time = r.Int<uint64_t>();
-        r.Int<uint64_t>();  // publish time
+        const auto publish_time = r.Int<uint64_t>();
         const auto it = std::find_if(info.channels.begin(), info.channels.end(),
                                      [&](const McapChannelInfo& ch) { return ch.id == channel; });
         if (it == info.channels.end()) {
@@ -188,7 +188,13 @@ McapInfo ReadMcap(const std::filesystem::path& file) {
         }
         ++it->messages;
         it->bytes += len - 22;
+        if (on_message) {
+          on_message(*it, log_time, publish_time,
+                     std::vector<uint8_t>(b.begin() + r.at, b.begin() + r.end));
+        }
         info.first_log_time = info.messages ? std::min(info.first_log_time, log_time) : log_time;
+        info.first_publish_time =
+            info.messages ? std::min(info.first_publish_time, publish_time) : publish_time;
         info.last_log_time = std::max(info.last_log_time, log_time);
         ++info.messages;
         break;

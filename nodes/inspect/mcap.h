@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -49,8 +50,13 @@ struct McapInfo {
   std::string profile, library;
   std::vector<McapChannelInfo> channels;
   uint64_t messages = 0, first_log_time = 0, last_log_time = 0;
+  uint64_t first_publish_time = 0;  // the earliest source timestamp
 };
+// Each message of a file in order: its channel, receive and source times [ns], and bytes.
+using McapMessageFn = std::function<void(const McapChannelInfo&, uint64_t log_time,
+                                         uint64_t publish_time, const std::vector<uint8_t>&)>;
 // Throws InputError naming the file and the byte offset where it is not MCAP or is cut short.
-McapInfo ReadMcap(const std::filesystem::path& file);
+// With `on_message`, calls it on each message as it is read.
+McapInfo ReadMcap(const std::filesystem::path& file, const McapMessageFn& on_message = nullptr);
 
 }  // namespace rdh::nodes::inspect

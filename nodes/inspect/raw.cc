@@ -208,6 +208,11 @@ dds_entity_t CreateRawTopic(dds_entity_t participant, const std::string& name,
   return topic;
 }
 
+dds_return_t WriteRaw(dds_entity_t writer, const std::vector<uint8_t>& bytes) {
+  RawSample s{static_cast<uint32_t>(bytes.size()), const_cast<uint8_t*>(bytes.data())};
+  return dds_write(writer, &s);  // FromSample copies the bytes
+}
+
 std::vector<uint8_t> SerializedBytes(const ddsi_serdata* d) {
   std::vector<uint8_t> out(ddsi_serdata_size(d));
   if (!out.empty()) ddsi_serdata_to_ser(d, 0, out.size(), out.data());

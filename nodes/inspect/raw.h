@@ -21,6 +21,10 @@ namespace rdh::nodes::inspect {
 dds_entity_t CreateRawTopic(dds_entity_t participant, const std::string& name,
                             const std::string& type_name, bool keyed);
 
+// Writes `bytes` (a serialized sample, encapsulation header included, as SerializedBytes gives
+// them) with a writer on a raw topic. Returns what dds_write returns.
+dds_return_t WriteRaw(dds_entity_t writer, const std::vector<uint8_t>& bytes);
+
 // The serialized form of any sample (this sertype's or a typed one's), header included.
 std::vector<uint8_t> SerializedBytes(const ddsi_serdata* d);
 

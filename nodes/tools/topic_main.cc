@@ -11,7 +11,8 @@
 //   node list       every participant (a node of the project is one), like `ros2 node list`
 //   node info NAME  a participant's host, process, publishers and subscribers
 //   interface list / show TYPE   the project's message definitions, like `ros2 interface`
-//   bag record TOPIC... / bag info FILE   record to an MCAP file, describe one, like `ros2 bag`
+//   bag record TOPIC... / info FILE / play FILE   record to an MCAP file, describe one, play it
+//                   again, like `ros2 bag`
 // TOPIC is a DDS name (rt/agent_0/observation) or a ROS 2 one (/agent_0/observation); --ros2
 // prints ROS 2 names and types (rdhnet_msgs/msg/Observation).
 #include <dds/ddsi/ddsi_serdata.h>
@@ -509,6 +510,58 @@ int Record(dds::Participant& p, const Options& o) {
   return 0;
 }
 
+// `ros2 bag play`: a recording's messages published again on their topics, in the file's order,
+// spaced as their publishers wrote them (source timestamps; the receive times bunch up where a
+// take got several) or `o.rate` times faster, by raw writers that match the project's readers.
+int Play(dds::Participant& p, const Options& o) {
+  const McapInfo info = ReadMcap(o.bag);  // a bad file fails before anything is published
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);  // also matches latched readers
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 100);
+  std::map<uint16_t, dds_entity_t> writers;
+  for (const McapChannelInfo& ch : info.channels) {
+    if (ch.type.empty()) {
+      std::fprintf(stderr, "bag play: %s has no type in the file: not played\n", ch.topic.c_str());
+      continue;
+    }
+    // A ROS 2 name goes back to its DDS name; a plain DDS topic was recorded as it is.
+    const std::string topic = ch.topic.rfind('/', 0) == 0 ? DdsTopicName(ch.topic) : ch.topic;
+    const dds_entity_t t = CreateRawTopic(p.handle(), topic, DdsTypeName(ch.type), false);
+    writers[ch.id] = dds::Check(dds_create_writer(p.handle(), t, q, nullptr), "writer on " + topic);
+  }
+  dds_delete_qos(q);
+  // Discovery first, so that readers already running match before the first sample.
+  const double until = MonotonicSeconds() + o.wait;
+  while (MonotonicSeconds() < until && !StopRequested())
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::printf("playing %llu messages on %zu topic(s) from %s at %gx\n",
+              static_cast<unsigned long long>(info.messages), writers.size(), o.bag.c_str(),
+              o.rate);
+  std::fflush(stdout);
+  const double start = MonotonicSeconds();
+  uint64_t played = 0;
+  try {
+    ReadMcap(o.bag, [&](const McapChannelInfo& ch, uint64_t, uint64_t publish_time,
+                        const std::vector<uint8_t>& bytes) {
+      const auto w = writers.find(ch.id);
+      if (w == writers.end()) return;
+      const double due = start + (publish_time - info.first_publish_time) / 1e9 / o.rate;
+      while (MonotonicSeconds() < due && !StopRequested())
+        std::this_thread::sleep_for(std::chrono::microseconds(
+            std::min<int64_t>(20000, static_cast<int64_t>((due - MonotonicSeconds()) * 1e6) + 1)));
+      if (StopRequested()) throw std::runtime_error("stopped");
+      dds::Check(WriteRaw(w->second, bytes), "write " + ch.topic);
+      ++played;
+    });
+  } catch (const std::runtime_error&) {
+    if (!StopRequested()) throw;
+  }
+  for (const auto& [id, w] : writers) dds_wait_for_acks(w, DDS_SECS(2));
+  std::printf("played %llu messages\n", static_cast<unsigned long long>(played));
+  return 0;
+}
+
 // `ros2 bag info`: what a recording holds, topic by topic.
 int BagInfo(const Options& o) {
   const McapInfo info = ReadMcap(o.bag);
@@ -674,6 +727,11 @@ int main(int argc, char** argv) {
   bag_record->add_option("--duration", o.duration, "stop after this many seconds");
   auto* bag_info = bag->add_subcommand("info", "the topics, types and message counts of a file");
   bag_info->add_option("file", o.bag, "an .mcap file")->required();
+  auto* bag_play = bag->add_subcommand(
+      "play", "publish a file's messages again on their topics, spaced as they were recorded");
+  bag_play->add_option("file", o.bag, "an .mcap file")->required();
+  bag_play->add_option("-r,--rate", o.rate, "play this many times faster")
+      ->check(CLI::PositiveNumber);
   auto* node = app.add_subcommand(
       "node", "the domain's participants, like `ros2 node` (each process's, named by its role)");
   node->require_subcommand(1);
@@ -694,8 +752,8 @@ int main(int argc, char** argv) {
           "type", o.interface,
           "Observation, rdhnet_msgs/msg/Observation or rdhnet_msgs::msg::dds_::Observation_")
       ->required();
-  for (auto* c :
-       {list, info, echo, hz, bw, delay, type, find, pub, bag_record, node_list, node_info}) {
+  for (auto* c : {list, info, echo, hz, bw, delay, type, find, pub, bag_record, bag_play, node_list,
+                  node_info}) {
     c->add_option("--wait", o.wait,
                   "discovery time [s] (echo, hz, bw, delay: the longest wait for a publisher)");
     c->add_flag("--ros2", o.ros2,
@@ -728,6 +786,7 @@ int main(int argc, char** argv) {
     dds::Participant p("rdh_topic", dds::DomainFromEnvironment(), "/rdh/viewer");
     if (*list) return List(p, o);
     if (*bag_record) return Record(p, o);
+    if (*bag_play) return Play(p, o);
     if (*pub) return Pub(p, o, sample);
     if (*node_list) return NodeList(p, o);
     if (*node_info) return NodeInfo(p, o);

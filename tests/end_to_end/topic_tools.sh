@@ -3,8 +3,8 @@
 # and QoS (-v: every policy); echo prints a sample, one field, or values as CSV; hz measures a
 # known 50 Hz publisher from source timestamps and stops reporting a rate when it stops; delay
 # measures a publisher that stamps its samples 0.25 s early; type and find name types and
-# topics; bag record writes an MCAP file that bag info reads back; pub feeds a hand-written
-# observation to a lone agent on the trained model, which answers it.
+# topics; bag record writes an MCAP file that bag info reads back and bag play publishes again;
+# pub feeds a hand-written observation to a lone agent on the trained model, which answers it.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
 start_train "${SMALL[@]}" --set learner.t_max=1000000 --out "$WORK/run"
@@ -154,6 +154,18 @@ out=$("$TOPIC" type "rt/$NS/nowhere" 2>&1); rc=$?
 check "type of an unknown topic exits 1 (got $rc), saying so ($out)" \
   test "$rc" = 1 -a -n "$(grep "not found in the domain" <<<"$out")"
 kill -INT "$TRAIN"; wait "$TRAIN"
+
+# bag play, the run gone: the recording's world states come again on their topic, and echo
+# decodes them as it decodes the simulator's.
+"$TOPIC" echo "rt/$NS/world/state" --wait 15 -n 5 --field step > "$WORK/replayed.out" &
+echo_pid=$!
+"$TOPIC" bag play "$WORK/run.mcap" -r 2 > "$WORK/play.out"
+wait "$echo_pid"
+cat "$WORK/play.out"
+check "bag play publishes every message of the file ($(sed -n 's/^played //p' "$WORK/play.out"))" \
+  grep -qx "played $m messages" "$WORK/play.out"
+check "echo decodes 5 replayed world states ($(grep -c '^step: [0-9]*$' "$WORK/replayed.out"))" \
+  test "$(grep -c '^step: [0-9]*$' "$WORK/replayed.out")" = 5
 
 # pub: a hand-written observation to an agent acting alone on the trained model (no simulator,
 # no learner), as on a robot: it answers with a force for that very step.

@@ -33,6 +33,10 @@ TEST(Names, MapBetweenDdsAndRos2) {
   EXPECT_EQ(DdsTopicName("rt/world/state"), "rt/world/state");
   EXPECT_EQ(Ros2TypeName("rdhnet_msgs::msg::dds_::Observation_"), "rdhnet_msgs/msg/Observation");
   EXPECT_EQ(Ros2TypeName("SomeVendorType"), "SomeVendorType");
+  EXPECT_EQ(DdsTypeName("rdhnet_msgs/msg/Observation"), "rdhnet_msgs::msg::dds_::Observation_");
+  EXPECT_EQ(DdsTypeName("std_msgs/msg/String"), "std_msgs::msg::dds_::String_");
+  EXPECT_EQ(DdsTypeName("SomeVendorType"), "SomeVendorType");
+  EXPECT_EQ(DdsTypeName("/msg/"), "/msg/");
 }
 
 TEST(Names, NamespaceComesFromTheNodesOwnStatusTopic) {
