@@ -71,6 +71,7 @@ struct Options {
   bool ros2 = false;                // print ROS 2 names and types
   std::string field;                // echo: only this top-level field
   std::vector<std::string> topics;  // bag record: the topics, as given
+  bool all = false;                 // bag record: every topic with a publisher
   std::string bag;                  // bag record: the file to write; bag info: to read
   // echo/hz/bw/delay: the reader's reliable | best_effort (default: what the writers offer)
   std::string reliability;
@@ -465,9 +466,18 @@ int Record(dds::Participant& p, const Options& o) {
     uint16_t channel = 0;
     uint32_t sequence = 0;
   };
+  std::vector<std::string> names = o.topics;
+  if (o.all) {  // every topic with a publisher now (DDS names, so each resolves exactly)
+    std::set<std::string> found;
+    for (const Endpoint& e : Discover(p, o.wait).endpoints) {
+      if (e.writer) found.insert(e.topic);
+    }
+    names.assign(found.begin(), found.end());
+    if (names.empty()) throw std::runtime_error("bag record -a: no topic has a publisher");
+  }
   std::vector<Recorded> topics;
   dds::WaitSet arrivals;
-  for (const std::string& t : o.topics) {  // every topic found before the file exists
+  for (const std::string& t : names) {  // every topic found before the file exists
     Options one = o;
     one.topic_arg = t;
     one.topic = DdsTopicName(t);
@@ -721,8 +731,13 @@ int main(int argc, char** argv) {
       "record",
       "every sample of the topics, as received (CDR), with the .msg schemas of the "
       "project's types: a file ros2 bag, Foxglove and PlotJuggler open");
-  bag_record->add_option("topics", o.topics, "rt/world/state (DDS) or /world/state (ROS 2)")
-      ->required();
+  auto* record_topics =
+      bag_record->add_option("topics", o.topics, "rt/world/state (DDS) or /world/state (ROS 2)");
+  bag_record->add_flag("-a,--all", o.all, "every topic that has a publisher when it starts")
+      ->excludes(record_topics);
+  bag_record->callback([&] {
+    if (o.topics.empty() && !o.all) throw CLI::ValidationError("bag record", "name topics or -a");
+  });
   bag_record->add_option("-o,--output", o.bag, "the file (default: rdh_<date>-<time>.mcap)");
   bag_record->add_option("--duration", o.duration, "stop after this many seconds");
   auto* bag_info = bag->add_subcommand("info", "the topics, types and message counts of a file");

@@ -150,6 +150,12 @@ done <<< $'world/state WorldState\nagent_0/action Action'
 n=$(sed -n 's/^recorded \([0-9]*\) messages.*/\1/p' "$WORK/record.out")
 m=$(sed -n 's/^Messages: *//p' "$WORK/bag_info.out")
 check "bag info reads back every message recorded ($m of ${n:-none})" test "${n:-0}" -gt 0 -a "$n" = "$m"
+"$TOPIC" bag record -a -o "$WORK/all.mcap" --duration 1 > /dev/null
+"$TOPIC" bag info "$WORK/all.mcap" > "$WORK/bag_all.out"
+check "bag record -a records every topic of the run, the weights' 512 KiB chunks too" \
+  test "$(grep -c "^  Topic: /$NS/" "$WORK/bag_all.out")" = 16 -a \
+  -n "$(grep -E "^  Topic: /$NS/learner/policy_weights \| Type: rdhnet_msgs/msg/PolicyWeights \| Count: [1-9]" "$WORK/bag_all.out")"
+rm -f "$WORK/all.mcap"
 out=$("$TOPIC" type "rt/$NS/nowhere" 2>&1); rc=$?
 check "type of an unknown topic exits 1 (got $rc), saying so ($out)" \
   test "$rc" = 1 -a -n "$(grep "not found in the domain" <<<"$out")"
