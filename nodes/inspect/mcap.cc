@@ -92,13 +92,12 @@ void McapWriter::Record(uint8_t opcode, const std::vector<uint8_t>& content) {
 
 uint16_t McapWriter::AddChannel(const std::string& topic, const std::string& type,
                                 const std::string& schema) {
-  uint16_t schema_id = 0;  // 0: no schema
-  if (!schema.empty()) {
-    schema_id = ++schemas_;
-    Bytes s;
-    s.Int(schema_id).Str(type).Str("ros2msg").Str(schema);
-    Record(kSchema, s.b);
-  }
+  // A schema record even without a definition: an empty encoding says there is none, and its
+  // name keeps the type (which bag play needs).
+  const uint16_t schema_id = ++schemas_;
+  Bytes s;
+  s.Int(schema_id).Str(type).Str(schema.empty() ? "" : "ros2msg").Str(schema);
+  Record(kSchema, s.b);
   const uint16_t id = ++channels_;
   Bytes c;
   // The ros2 profile asks for the offered QoS; empty lets a player use its defaults.

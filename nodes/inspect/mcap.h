@@ -23,7 +23,8 @@ class McapWriter {
   McapWriter& operator=(const McapWriter&) = delete;
 
   // A channel for `topic` (a ROS 2 name, /world/state) of `type` (rdhnet_msgs/msg/WorldState)
-  // with its ros2msg schema (empty: no schema, as for a foreign type); returns its id.
+  // with its ros2msg schema (empty: no definition, as for a foreign type, whose schema record
+  // then only names the type); returns its id.
   uint16_t AddChannel(const std::string& topic, const std::string& type, const std::string& schema);
   // One message: times in ns since the Unix epoch (when it was received, when it was written).
   void Write(uint16_t channel, uint32_t sequence, uint64_t log_time, uint64_t publish_time,

@@ -306,7 +306,7 @@ TEST(Mcap, WritesWhatItsReaderGetsBack) {
     McapWriter w(file);
     const uint16_t a =
         w.AddChannel("/agent_0/action", "rdhnet_msgs/msg/Action", Ros2MsgSchema("Action"));
-    const uint16_t c = w.AddChannel("/chatter", "std_msgs/msg/String", "");  // no schema
+    const uint16_t c = w.AddChannel("/chatter", "std_msgs/msg/String", "");  // no definition
     const std::vector<uint8_t> bytes = {0, 1, 0, 0, 7, 7};
     w.Write(a, 0, 2000, 1000, bytes);
     w.Write(c, 0, 5000, 4000, bytes);
@@ -325,7 +325,9 @@ TEST(Mcap, WritesWhatItsReaderGetsBack) {
   EXPECT_EQ(info.channels[0].message_encoding, "cdr");
   EXPECT_EQ(info.channels[0].messages, 2u);
   EXPECT_EQ(info.channels[0].bytes, 46u);
-  EXPECT_EQ(info.channels[1].type, "");  // no schema record
+  EXPECT_EQ(info.channels[1].type, "std_msgs/msg/String");  // named, with no definition
+  EXPECT_EQ(info.channels[1].schema_encoding, "");
+  EXPECT_EQ(info.channels[1].schema, "");
   EXPECT_EQ(info.channels[1].messages, 1u);
 
   // Cut short, or not MCAP at all: refused, naming the file.
