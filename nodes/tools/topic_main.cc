@@ -55,7 +55,7 @@ struct Options {
   std::string topic;                // as a DDS name (rt/world/state)
   std::string topic_arg;            // as given (/world/state, world/state, rt/world/state, KS)
   std::string values;               // pub: the sample as YAML
-  double rate = 1.0;                // [Hz] pub: how often (0 with --once: one sample)
+  double rate = 1.0;                // pub: how often [Hz]; bag play: how many times faster
   std::string node;                 // node info: the participant's name (/agent_0 or agent_0)
   std::string interface;            // interface show: Observation, rdhnet_msgs/msg/Observation, ...
   std::string type;                 // find: a DDS or ROS 2 type name
@@ -72,7 +72,7 @@ struct Options {
   std::string field;                // echo: only this top-level field
   std::vector<std::string> topics;  // bag record: the topics, as given
   bool all = false;                 // bag record: every topic with a publisher
-  std::string bag;                  // bag record: the file to write; bag info: to read
+  std::string bag;                  // bag record: the file to write; bag info, play: to read
   // echo/hz/bw/delay: the reader's reliable | best_effort (default: what the writers offer)
   std::string reliability;
   std::string TopicName(const std::string& dds) const { return ros2 ? Ros2TopicName(dds) : dds; }
@@ -725,7 +725,8 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"reliable", "best_effort"}));
   }
   auto* bag = app.add_subcommand(
-      "bag", "record topics to an MCAP file and describe one, like `ros2 bag` (its mcap storage)");
+      "bag",
+      "record topics to an MCAP file, describe one, play one, like `ros2 bag` (mcap storage)");
   bag->require_subcommand(1);
   auto* bag_record = bag->add_subcommand(
       "record",
