@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <iterator>
-#include <limits>
+#include <map>
 
 #include "nodes/base/input_error.h"
 
@@ -137,8 +137,10 @@ McapInfo ReadMcap(const std::filesystem::path& file, const McapMessageFn& on_mes
   };
   if (!magic_at(0)) throw InputError(file.string() + ": not an MCAP file (no magic at byte 0)");
   McapInfo info;
-  std::vector<std::pair<uint16_t, std::pair<std::string, std::string>>>
-      schemas;  // id -> name, data
+  struct Schema {
+    std::string name, encoding, data;
+  };
+  std::map<uint16_t, Schema> schemas;
   Cursor c{b, sizeof(kMagic), b.size(), file};
   bool footer = false;
   while (!footer) {
@@ -154,9 +156,10 @@ McapInfo ReadMcap(const std::filesystem::path& file, const McapMessageFn& on_mes
         info.library = r.Str();
         break;
       case kSchema: {
-        const auto id = r.Int<uint16_t>();
-        std::string name = r.Str(), encoding = r.Str(), data = r.Str();
-        schemas.push_back({id, {name, encoding + "\n" + data}});
+        Schema& s = schemas[r.Int<uint16_t>()];
+        s.name = r.Str();
+        s.encoding = r.Str();
+        s.data = r.Str();
         break;
       }
       case kChannel: {
@@ -165,11 +168,10 @@ McapInfo ReadMcap(const std::filesystem::path& file, const McapMessageFn& on_mes
         const auto schema_id = r.Int<uint16_t>();
         ch.topic = r.Str();
         ch.message_encoding = r.Str();
-        for (const auto& [id, s] : schemas) {
-          if (id != schema_id) continue;
-          ch.type = s.first;
-          ch.schema_encoding = s.second.substr(0, s.second.find('\n'));
-          ch.schema = s.second.substr(s.second.find('\n') + 1);
+        if (const auto s = schemas.find(schema_id); s != schemas.end()) {
+          ch.type = s->second.name;
+          ch.schema_encoding = s->second.encoding;
+          ch.schema = s->second.data;
         }
         info.channels.push_back(ch);
         break;
