@@ -128,15 +128,17 @@ void McapWriter::Close() {
   if (!out_) throw std::runtime_error(file_.string() + ": write failed (disk full?)");
 }
 
-McapInfo ReadMcap(const std::filesystem::path& file, const McapMessageFn& on_message) {
+McapFile ReadMcap(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open");
-  const std::vector<uint8_t> b((std::istreambuf_iterator<char>(in)), {});
+  McapFile out;
+  out.bytes.assign(std::istreambuf_iterator<char>(in), {});
+  const std::vector<uint8_t>& b = out.bytes;
   const auto magic_at = [&](size_t at) {
     return b.size() >= at + sizeof(kMagic) && std::memcmp(&b[at], kMagic, sizeof(kMagic)) == 0;
   };
   if (!magic_at(0)) throw InputError(file.string() + ": not an MCAP file (no magic at byte 0)");
-  McapInfo info;
+  McapInfo& info = out.info;
   struct Schema {
     std::string name, encoding, data;
   };
@@ -189,10 +191,7 @@ McapInfo ReadMcap(const std::filesystem::path& file, const McapMessageFn& on_mes
         }
         ++it->messages;
         it->bytes += len - 22;
-        if (on_message) {
-          on_message(*it, log_time, publish_time,
-                     std::vector<uint8_t>(b.begin() + r.at, b.begin() + r.end));
-        }
+        out.messages.push_back({channel, log_time, publish_time, r.at, r.end - r.at});
         info.first_log_time = info.messages ? std::min(info.first_log_time, log_time) : log_time;
         info.first_publish_time =
             info.messages ? std::min(info.first_publish_time, publish_time) : publish_time;
@@ -210,7 +209,7 @@ McapInfo ReadMcap(const std::filesystem::path& file, const McapMessageFn& on_mes
   if (!magic_at(c.at)) {
     throw InputError(file.string() + ": not an MCAP file: no closing magic after the footer");
   }
-  return info;
+  return out;
 }
 
 }  // namespace rdh::nodes::inspect

@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -53,11 +52,22 @@ struct McapInfo {
   uint64_t messages = 0, first_log_time = 0, last_log_time = 0;
   uint64_t first_publish_time = 0;  // the earliest source timestamp
 };
-// Each message of a file in order: its channel, receive and source times [ns], and bytes.
-using McapMessageFn = std::function<void(const McapChannelInfo&, uint64_t log_time,
-                                         uint64_t publish_time, const std::vector<uint8_t>&)>;
+// One message: its channel, its receive and source times [ns], and where its bytes are.
+struct McapMessage {
+  uint16_t channel = 0;
+  uint64_t log_time = 0, publish_time = 0;
+  size_t offset = 0, size = 0;  // in McapFile::bytes
+};
+// A whole file, read once: what it holds and its messages in file order.
+struct McapFile {
+  McapInfo info;
+  std::vector<McapMessage> messages;
+  std::vector<uint8_t> bytes;  // the file as read
+  std::span<const uint8_t> Data(const McapMessage& m) const {
+    return {bytes.data() + m.offset, m.size};
+  }
+};
 // Throws InputError naming the file and the byte offset where it is not MCAP or is cut short.
-// With `on_message`, calls it on each message as it is read.
-McapInfo ReadMcap(const std::filesystem::path& file, const McapMessageFn& on_message = nullptr);
+McapFile ReadMcap(const std::filesystem::path& file);
 
 }  // namespace rdh::nodes::inspect

@@ -208,7 +208,7 @@ dds_entity_t CreateRawTopic(dds_entity_t participant, const std::string& name,
   return topic;
 }
 
-dds_return_t WriteRaw(dds_entity_t writer, const std::vector<uint8_t>& bytes) {
+dds_return_t WriteRaw(dds_entity_t writer, std::span<const uint8_t> bytes) {
   RawSample s{static_cast<uint32_t>(bytes.size()), const_cast<uint8_t*>(bytes.data())};
   return dds_write(writer, &s);  // FromSample copies the bytes
 }

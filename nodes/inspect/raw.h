@@ -7,6 +7,7 @@
 #include <dds/dds.h>
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,7 @@ dds_entity_t CreateRawTopic(dds_entity_t participant, const std::string& name,
 
 // Writes `bytes` (a serialized sample, encapsulation header included, as SerializedBytes gives
 // them) with a writer on a raw topic. Returns what dds_write returns.
-dds_return_t WriteRaw(dds_entity_t writer, const std::vector<uint8_t>& bytes);
+dds_return_t WriteRaw(dds_entity_t writer, std::span<const uint8_t> bytes);
 
 // The serialized form of any sample (this sertype's or a typed one's), header included.
 std::vector<uint8_t> SerializedBytes(const ddsi_serdata* d);

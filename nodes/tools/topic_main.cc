@@ -117,13 +117,29 @@ std::string Resolve(const Options& o, const std::vector<Endpoint>& all) {
   return exact ? o.topic_arg : o.topic;
 }
 
+// The topic named on the command line and its endpoints (none: not found), discovered for the
+// whole wait, or with `writers_only` only its writers, and as soon as one is seen.
+struct TopicEndpoints {
+  std::string topic;
+  std::vector<Endpoint> endpoints;
+};
+TopicEndpoints EndpointsOf(dds::Participant& p, const Options& o, bool writers_only = false) {
+  const auto named = [&](const Endpoint& e) {
+    return (e.writer || !writers_only) && (e.topic == o.topic || e.topic == o.topic_arg);
+  };
+  const auto seen = [&named](const std::vector<Endpoint>& all) {
+    return std::any_of(all.begin(), all.end(), named);
+  };
+  TopicEndpoints out;
+  const Discovery d = writers_only ? Discover(p, o.wait, seen) : Discover(p, o.wait);
+  std::copy_if(d.endpoints.begin(), d.endpoints.end(), std::back_inserter(out.endpoints), named);
+  out.topic = Resolve(o, out.endpoints);
+  std::erase_if(out.endpoints, [&out](const Endpoint& e) { return e.topic != out.topic; });
+  return out;
+}
+
 int Info(dds::Participant& p, const Options& o) {
-  const std::vector<Endpoint> all = Discover(p, o.wait).endpoints;
-  const std::string topic = Resolve(o, all);
-  std::vector<Endpoint> found;
-  for (const Endpoint& e : all) {
-    if (e.topic == topic) found.push_back(e);
-  }
+  const auto [topic, found] = EndpointsOf(p, o);
   if (found.empty()) {
     std::fprintf(stderr, "topic %s not found in the domain (after %.1f s)\n", o.Sought().c_str(),
                  o.wait);
@@ -155,12 +171,8 @@ int Info(dds::Participant& p, const Options& o) {
 
 // `ros2 topic type`: the topic's type (each of them, if its endpoints disagree).
 int Type(dds::Participant& p, const Options& o) {
-  const std::vector<Endpoint> all = Discover(p, o.wait).endpoints;
-  const std::string topic = Resolve(o, all);
   std::set<std::string> types;
-  for (const Endpoint& e : all) {
-    if (e.topic == topic) types.insert(o.TypeName(e.type));
-  }
+  for (const Endpoint& e : EndpointsOf(p, o).endpoints) types.insert(o.TypeName(e.type));
   if (types.empty()) {
     std::fprintf(stderr, "topic %s not found in the domain (after %.1f s)\n", o.Sought().c_str(),
                  o.wait);
@@ -320,20 +332,7 @@ struct Subscription {
 // A reader on `topic` whose QoS matches what its writers offer (transient-local when they all
 // are, so `echo` of a latched topic shows its last sample).
 Subscription SubscribeTo(dds::Participant& p, const Options& o) {
-  std::vector<Endpoint> writers;
-  const auto named = [&o](const Endpoint& e) {
-    return e.writer && (e.topic == o.topic || e.topic == o.topic_arg);
-  };
-  const auto has_writer = [&named](const std::vector<Endpoint>& all) {
-    return std::any_of(all.begin(), all.end(), named);
-  };
-  for (const Endpoint& e : Discover(p, o.wait, has_writer).endpoints) {
-    if (named(e)) writers.push_back(e);
-  }
-  const std::string topic = Resolve(o, writers);
-  writers.erase(std::remove_if(writers.begin(), writers.end(),
-                               [&topic](const Endpoint& e) { return e.topic != topic; }),
-                writers.end());
+  const auto [topic, writers] = EndpointsOf(p, o, /*writers_only=*/true);
   if (writers.empty()) {
     char wait[32];
     std::snprintf(wait, sizeof(wait), "%.1f", o.wait);
@@ -371,26 +370,32 @@ bool TimeUp(const Options& o, double start) {
   return StopRequested() || (o.duration > 0 && MonotonicSeconds() - start >= o.duration);
 }
 
-// The take loop of echo, hz, bw and delay: every valid sample's serialized form, 64 at a time,
-// until the duration is up, Ctrl-C, or `each` returns false. `round` runs after every take, and at
-// least every 50 ms; between takes the loop sleeps until a sample arrives, so a sample is taken
-// as soon as it is there (delay measures its age at that moment).
+// The take loop of echo, hz, bw, delay and bag record: every valid sample's serialized form,
+// each reader's 64 at a time in turn, until the duration is up, Ctrl-C, or `each` (given the
+// reader's index in `readers`) returns false. `round` runs after every round of takes, and at
+// least every 50 ms; when every reader was empty the loop sleeps until a sample arrives, so a
+// sample is taken as soon as it is there (delay measures its age at that moment).
 template <class Each, class Round>
-void TakeSerialized(dds_entity_t reader, const Options& o, Each each, Round round) {
+void TakeSerialized(std::span<const dds_entity_t> readers, const Options& o, Each each,
+                    Round round) {
   const double start = MonotonicSeconds();
   dds::WaitSet arrivals;
-  arrivals.Attach(reader);
+  for (const dds_entity_t r : readers) arrivals.Attach(r);
   ddsi_serdata* buf[64];
   dds_sample_info_t info[64];
   bool more = true;
   while (more && !TimeUp(o, start)) {
-    const dds_return_t n = dds::Check(dds_takecdr(reader, buf, 64, info, 0), "take");
-    for (int i = 0; i < n; ++i) {
-      if (more && info[i].valid_data) more = each(info[i], buf[i]);
-      ddsi_serdata_unref(buf[i]);
+    bool any = false;
+    for (size_t k = 0; k < readers.size(); ++k) {
+      const dds_return_t n = dds::Check(dds_takecdr(readers[k], buf, 64, info, 0), "take");
+      for (int i = 0; i < n; ++i) {
+        if (more && info[i].valid_data) more = each(k, info[i], buf[i]);
+        ddsi_serdata_unref(buf[i]);
+      }
+      any = any || n > 0;
     }
     round();
-    if (n == 0) arrivals.Wait(std::chrono::milliseconds(50));
+    if (!any) arrivals.Wait(std::chrono::milliseconds(50));
   }
 }
 
@@ -449,8 +454,8 @@ int Echo(dds::Participant& p, const Options& o) {
   };
   int shown = 0;
   TakeSerialized(
-      sub.reader, o,
-      [&](const dds_sample_info_t&, const ddsi_serdata* d) {
+      {&sub.reader, 1}, o,
+      [&](size_t, const dds_sample_info_t&, const ddsi_serdata* d) {
         std::printf("%s%s", print(d).c_str(), o.csv ? "" : "---\n");
         return o.count == 0 || ++shown < o.count;
       },
@@ -476,14 +481,14 @@ int Record(dds::Participant& p, const Options& o) {
     if (names.empty()) throw std::runtime_error("bag record -a: no topic has a publisher");
   }
   std::vector<Recorded> topics;
-  dds::WaitSet arrivals;
+  std::vector<dds_entity_t> readers;
   for (const std::string& t : names) {  // every topic found before the file exists
     Options one = o;
     one.topic_arg = t;
     one.topic = DdsTopicName(t);
     one.raw = true;  // the bytes as received, whatever the type
     topics.push_back({SubscribeTo(p, one)});
-    arrivals.Attach(topics.back().sub.reader);
+    readers.push_back(topics.back().sub.reader);
   }
   McapWriter bag(o.bag);
   for (Recorded& r : topics) {
@@ -492,28 +497,17 @@ int Record(dds::Participant& p, const Options& o) {
   }
   std::printf("recording %zu topic(s) to %s (Ctrl-C to stop)\n", topics.size(), o.bag.c_str());
   std::fflush(stdout);
-  const double start = MonotonicSeconds();
   uint64_t messages = 0;
-  ddsi_serdata* buf[64];
-  dds_sample_info_t info[64];
-  while (!TimeUp(o, start)) {
-    bool any = false;
-    for (Recorded& r : topics) {
-      const dds_return_t n = dds::Check(dds_takecdr(r.sub.reader, buf, 64, info, 0), "take");
-      const auto now = static_cast<uint64_t>(dds_time());
-      for (int i = 0; i < n; ++i) {
-        if (info[i].valid_data) {
-          const std::vector<uint8_t> bytes = SerializedBytes(buf[i]);
-          bag.Write(r.channel, r.sequence++, now, static_cast<uint64_t>(info[i].source_timestamp),
-                    bytes);
-          ++messages;
-        }
-        ddsi_serdata_unref(buf[i]);
-      }
-      any = any || n > 0;
-    }
-    if (!any) arrivals.Wait(std::chrono::milliseconds(50));
-  }
+  TakeSerialized(
+      readers, o,
+      [&](size_t k, const dds_sample_info_t& info, const ddsi_serdata* d) {
+        Recorded& r = topics[k];
+        bag.Write(r.channel, r.sequence++, static_cast<uint64_t>(dds_time()),
+                  static_cast<uint64_t>(info.source_timestamp), SerializedBytes(d));
+        ++messages;
+        return true;
+      },
+      [] {});
   bag.Close();
   std::printf("recorded %llu messages on %zu topic(s) to %s\n",
               static_cast<unsigned long long>(messages), topics.size(), o.bag.c_str());
@@ -524,12 +518,17 @@ int Record(dds::Participant& p, const Options& o) {
 // spaced as their publishers wrote them (source timestamps; the receive times bunch up where a
 // take got several) or `o.rate` times faster, by raw writers that match the project's readers.
 int Play(dds::Participant& p, const Options& o) {
-  const McapInfo info = ReadMcap(o.bag);  // a bad file fails before anything is published
+  const McapFile bag = ReadMcap(o.bag);  // a bad file fails before anything is published
+  const McapInfo& info = bag.info;
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);  // also matches latched readers
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 100);
-  std::map<uint16_t, dds_entity_t> writers;
+  struct Player {
+    dds_entity_t writer;
+    std::string topic;
+  };
+  std::map<uint16_t, Player> writers;  // by channel id
   for (const McapChannelInfo& ch : info.channels) {
     if (ch.type.empty()) {
       std::fprintf(stderr, "bag play: %s has no type in the file: not played\n", ch.topic.c_str());
@@ -538,7 +537,8 @@ int Play(dds::Participant& p, const Options& o) {
     // A ROS 2 name goes back to its DDS name; a plain DDS topic was recorded as it is.
     const std::string topic = ch.topic.rfind('/', 0) == 0 ? DdsTopicName(ch.topic) : ch.topic;
     const dds_entity_t t = CreateRawTopic(p.handle(), topic, DdsTypeName(ch.type), false);
-    writers[ch.id] = dds::Check(dds_create_writer(p.handle(), t, q, nullptr), "writer on " + topic);
+    writers[ch.id] = {
+        dds::Check(dds_create_writer(p.handle(), t, q, nullptr), "writer on " + topic), topic};
   }
   dds_delete_qos(q);
   // Discovery first, so that readers already running match before the first sample.
@@ -551,30 +551,25 @@ int Play(dds::Participant& p, const Options& o) {
   std::fflush(stdout);
   const double start = MonotonicSeconds();
   uint64_t played = 0;
-  try {
-    ReadMcap(o.bag, [&](const McapChannelInfo& ch, uint64_t, uint64_t publish_time,
-                        const std::vector<uint8_t>& bytes) {
-      const auto w = writers.find(ch.id);
-      if (w == writers.end()) return;
-      const double due = start + (publish_time - info.first_publish_time) / 1e9 / o.rate;
-      while (MonotonicSeconds() < due && !StopRequested())
-        std::this_thread::sleep_for(std::chrono::microseconds(
-            std::min<int64_t>(20000, static_cast<int64_t>((due - MonotonicSeconds()) * 1e6) + 1)));
-      if (StopRequested()) throw std::runtime_error("stopped");
-      dds::Check(WriteRaw(w->second, bytes), "write " + ch.topic);
-      ++played;
-    });
-  } catch (const std::runtime_error&) {
-    if (!StopRequested()) throw;
+  for (const McapMessage& m : bag.messages) {
+    const auto w = writers.find(m.channel);
+    if (w == writers.end()) continue;
+    const double due = start + (m.publish_time - info.first_publish_time) / 1e9 / o.rate;
+    while (MonotonicSeconds() < due && !StopRequested())
+      std::this_thread::sleep_for(std::chrono::microseconds(
+          std::min<int64_t>(20000, static_cast<int64_t>((due - MonotonicSeconds()) * 1e6) + 1)));
+    if (StopRequested()) break;
+    dds::Check(WriteRaw(w->second.writer, bag.Data(m)), "write on " + w->second.topic);
+    ++played;
   }
-  for (const auto& [id, w] : writers) dds_wait_for_acks(w, DDS_SECS(2));
+  for (const auto& [id, w] : writers) dds_wait_for_acks(w.writer, DDS_SECS(2));
   std::printf("played %llu messages\n", static_cast<unsigned long long>(played));
   return 0;
 }
 
 // `ros2 bag info`: what a recording holds, topic by topic.
 int BagInfo(const Options& o) {
-  const McapInfo info = ReadMcap(o.bag);
+  const McapInfo info = ReadMcap(o.bag).info;
   const double span = (info.last_log_time - info.first_log_time) / 1e9;
   std::printf(
       "Files:             %s\nBag size:          %.1f KiB\nStorage id:        mcap\n"
@@ -608,8 +603,8 @@ int Rate(dds::Participant& p, const Options& o, Measure measure) {
   uint64_t taken = 0, taken_at_print = 0;
   bool unsorted = false;
   TakeSerialized(
-      reader, o,
-      [&](const dds_sample_info_t& info, const ddsi_serdata* d) {
+      {&reader, 1}, o,
+      [&](size_t, const dds_sample_info_t& info, const ddsi_serdata* d) {
         const double stamp = static_cast<double>(info.source_timestamp) / 1e9;
         unsorted = unsorted || (!window.empty() && stamp < window.back().stamp);
         window.push_back(

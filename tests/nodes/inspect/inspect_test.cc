@@ -302,17 +302,18 @@ std::filesystem::path TempFile(const std::string& name) {
 
 TEST(Mcap, WritesWhatItsReaderGetsBack) {
   const auto file = TempFile("a.mcap");
+  const std::vector<uint8_t> bytes = {0, 1, 0, 0, 7, 7};
+  uint16_t a = 0, c = 0;
   {
     McapWriter w(file);
-    const uint16_t a =
-        w.AddChannel("/agent_0/action", "rdhnet_msgs/msg/Action", Ros2MsgSchema("Action"));
-    const uint16_t c = w.AddChannel("/chatter", "std_msgs/msg/String", "");  // no definition
-    const std::vector<uint8_t> bytes = {0, 1, 0, 0, 7, 7};
+    a = w.AddChannel("/agent_0/action", "rdhnet_msgs/msg/Action", Ros2MsgSchema("Action"));
+    c = w.AddChannel("/chatter", "std_msgs/msg/String", "");  // no definition
     w.Write(a, 0, 2000, 1000, bytes);
     w.Write(c, 0, 5000, 4000, bytes);
     w.Write(a, 1, 3000, 2500, std::vector<uint8_t>(40, 1));
   }  // closed by the destructor
-  const McapInfo info = ReadMcap(file);
+  const McapFile read = ReadMcap(file);
+  const McapInfo& info = read.info;
   EXPECT_EQ(info.profile, "ros2");
   EXPECT_EQ(info.messages, 3u);
   EXPECT_EQ(info.first_log_time, 2000u);
@@ -329,6 +330,16 @@ TEST(Mcap, WritesWhatItsReaderGetsBack) {
   EXPECT_EQ(info.channels[1].schema_encoding, "");
   EXPECT_EQ(info.channels[1].schema, "");
   EXPECT_EQ(info.channels[1].messages, 1u);
+  // The messages in the order written, each with its times and bytes.
+  ASSERT_EQ(read.messages.size(), 3u);
+  EXPECT_EQ(read.messages[0].channel, a);
+  EXPECT_EQ(read.messages[1].channel, c);
+  EXPECT_EQ(read.messages[1].log_time, 5000u);
+  EXPECT_EQ(read.messages[1].publish_time, 4000u);
+  EXPECT_EQ(info.first_publish_time, 1000u);
+  const auto data = read.Data(read.messages[1]);
+  EXPECT_EQ(std::vector<uint8_t>(data.begin(), data.end()), bytes);
+  EXPECT_EQ(read.Data(read.messages[2]).size(), 40u);
 
   // Cut short, or not MCAP at all: refused, naming the file.
   const auto size = std::filesystem::file_size(file);
