@@ -79,9 +79,28 @@ plot 'bench/results/table1_100k/data/pp3_RDHNet.dat' using 1:($2-$3):($2+$3) wit
      'bench/results/table1_100k/data/pp3_HPN.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 8 notitle, \
      'bench/results/table1_100k/data/pp3_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN'
 unset output
-set terminal pngcairo size 2240,460 enhanced font 'sans,10'
+set output 'bench/results/table1_100k/curves_pp6.png'
+set title 'pp6 (3 seeds)'
+plot 'bench/results/table1_100k/data/pp6_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
+     'bench/results/table1_100k/data/pp6_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet', \
+     'bench/results/table1_100k/data/pp6_RDHNet (relative vel.).dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 2 notitle, \
+     'bench/results/table1_100k/data/pp6_RDHNet (relative vel.).dat' using 1:2 with lines lw 2 lc 2 title 'RDHNet (relative vel.)', \
+     'bench/results/table1_100k/data/pp6_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 3 notitle, \
+     'bench/results/table1_100k/data/pp6_COMIX.dat' using 1:2 with lines lw 2 lc 3 title 'COMIX', \
+     'bench/results/table1_100k/data/pp6_COVDN.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 4 notitle, \
+     'bench/results/table1_100k/data/pp6_COVDN.dat' using 1:2 with lines lw 2 lc 4 title 'COVDN', \
+     'bench/results/table1_100k/data/pp6_FACMAC.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 5 notitle, \
+     'bench/results/table1_100k/data/pp6_FACMAC.dat' using 1:2 with lines lw 2 lc 5 title 'FACMAC', \
+     'bench/results/table1_100k/data/pp6_MADDPG.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 6 notitle, \
+     'bench/results/table1_100k/data/pp6_MADDPG.dat' using 1:2 with lines lw 2 lc 6 title 'MADDPG', \
+     'bench/results/table1_100k/data/pp6_IDDPG.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 7 notitle, \
+     'bench/results/table1_100k/data/pp6_IDDPG.dat' using 1:2 with lines lw 2 lc 7 title 'IDDPG', \
+     'bench/results/table1_100k/data/pp6_HPN.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 8 notitle, \
+     'bench/results/table1_100k/data/pp6_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN'
+unset output
+set terminal pngcairo size 2800,460 enhanced font 'sans,10'
 set output 'bench/results/table1_100k/ablation.png'
-set multiplot layout 1,4 title 'Ablation: COMIX, COMIX+HPN (PI), RDHNet (PI+RI)'
+set multiplot layout 1,5 title 'Ablation: COMIX, COMIX+HPN (PI), RDHNet (PI+RI)'
 set title 'cn3'
 plot 'bench/results/table1_100k/data/cn3_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 3 notitle, \
      'bench/results/table1_100k/data/cn3_COMIX.dat' using 1:2 with lines lw 2 lc 3 title 'COMIX', \
@@ -110,5 +129,12 @@ plot 'bench/results/table1_100k/data/pp3_COMIX.dat' using 1:($2-$3):($2+$3) with
      'bench/results/table1_100k/data/pp3_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN', \
      'bench/results/table1_100k/data/pp3_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/pp3_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet'
+set title 'pp6'
+plot 'bench/results/table1_100k/data/pp6_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 3 notitle, \
+     'bench/results/table1_100k/data/pp6_COMIX.dat' using 1:2 with lines lw 2 lc 3 title 'COMIX', \
+     'bench/results/table1_100k/data/pp6_HPN.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 8 notitle, \
+     'bench/results/table1_100k/data/pp6_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN', \
+     'bench/results/table1_100k/data/pp6_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
+     'bench/results/table1_100k/data/pp6_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet'
 unset multiplot
 unset output
