@@ -596,28 +596,43 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
                                (o.out / "gnuplot.log").string() + ")");
     }
   }
-  // One drawn episode per task: RDHNet's lowest seed (else the first algorithm's) that has one.
+  // One drawn episode per task, of a typical run: among RDHNet's runs with one (else the first
+  // algorithm's), the median by final test return (the lower one of an even count), so neither
+  // the best seed nor one that never learnt stands for the task.
   std::vector<const RunRecord*> episodes;
   for (const auto& t : tasks) {
-    const RunRecord* pick = nullptr;
+    std::vector<const RunRecord*> drawn;
     for (const RunRecord& r : runs) {
-      if (r.task != t || r.episode_svg.empty()) continue;
-      const bool better = !pick || (r.algorithm == "RDHNet" && pick->algorithm != "RDHNet") ||
-                          (r.algorithm == pick->algorithm && r.seed < pick->seed);
-      if (better) pick = &r;
+      if (r.task == t && !r.episode_svg.empty()) drawn.push_back(&r);
     }
-    if (pick) episodes.push_back(pick);
+    if (drawn.empty()) continue;
+    const auto rdhnet = [](const RunRecord* r) { return r->algorithm == "RDHNet"; };
+    const std::string alg = std::any_of(drawn.begin(), drawn.end(), rdhnet)
+                                ? std::string("RDHNet")
+                                : drawn.front()->algorithm;
+    std::erase_if(drawn, [&alg](const RunRecord* r) { return r->algorithm != alg; });
+    std::sort(drawn.begin(), drawn.end(), [](const RunRecord* a, const RunRecord* b) {
+      return std::pair(a->final_return, a->seed) < std::pair(b->final_return, b->seed);
+    });
+    episodes.push_back(drawn[(drawn.size() - 1) / 2]);
   }
   if (!episodes.empty()) {
     fs::create_directories(o.out);
-    md << "\n## Rendered episodes (rdh_render)\n\nOne greedy evaluation episode of a trained run "
-          "per "
-          "task, as an animated SVG (open it in a browser).\n\n";
+    md << "\n## Rendered episodes (rdh_render)\n\nOne greedy evaluation episode per task of a "
+          "trained run, RDHNet's median seed by final test return, as an animated SVG (open it "
+          "in a browser).\n\n";
     for (const RunRecord* r : episodes) {
-      const std::string name = "episode_" + r->task + ".svg";
-      fs::copy_file(r->episode_svg, o.out / name, fs::copy_options::overwrite_existing);
-      md << "![" << r->task << " " << r->algorithm << " seed " << r->seed << "](" << name
-         << ")\n\n";
+      // A run folder under the report's links its own file; any other is copied beside the
+      // report, so that the report folder stands on its own.
+      const fs::path rel =
+          fs::weakly_canonical(r->episode_svg).lexically_relative(fs::weakly_canonical(o.out));
+      std::string name = rel.generic_string();
+      if (rel.empty() || *rel.begin() == "..") {
+        name = "episode_" + r->task + ".svg";
+        fs::copy_file(r->episode_svg, o.out / name, fs::copy_options::overwrite_existing);
+      }
+      md << "![" << r->task << " " << r->algorithm << " seed " << r->seed << ", final test "
+         << Fixed(r->final_return) << "](" << name << ")\n\n";
     }
   }
   const std::string text = md.str();

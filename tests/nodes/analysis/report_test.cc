@@ -113,6 +113,30 @@ TEST(ReportTest, TableOneHoldsMeanAndStdOverSeedsBesideThePaper) {
             std::string::npos);
 }
 
+TEST(ReportTest, EmbedsTheEpisodeOfRdhnetsMedianSeed) {
+  const fs::path root = Fixture();
+  nodes::Run(root / "runs", "cn3", 2, -150, -50);  // RDHNet's finals: -35, -37, -50 -> seed 1
+  for (const char* run : {"cn3_s0", "cn3_s1", "cn3_s2", "cn3_comix_s0", "pp3_facmac_s0"}) {
+    Write(root / "runs" / run / "episode.svg", std::string("<svg><!-- ") + run + " --></svg>\n");
+  }
+  ReportOptions o;
+  o.out = root / "report";
+  const std::string md = WriteReport(FindRuns({root / "runs"}), o);
+  EXPECT_NE(md.find("![cn3 RDHNet seed 1, final test -37.00](episode_cn3.svg)"), std::string::npos)
+      << md;
+  EXPECT_EQ(tests::ReadFile(o.out / "episode_cn3.svg"), "<svg><!-- cn3_s1 --></svg>\n");
+  // No RDHNet run on pp3 has one: the algorithm that does stands in.
+  EXPECT_NE(md.find("![pp3 FACMAC seed 0, final test 20.00](episode_pp3.svg)"), std::string::npos)
+      << md;
+  // A report written above its run folders links their files instead of copying them.
+  o.out = root;
+  const std::string linked = WriteReport(FindRuns({root / "runs"}), o);
+  EXPECT_NE(linked.find("![cn3 RDHNet seed 1, final test -37.00](runs/cn3_s1/episode.svg)"),
+            std::string::npos)
+      << linked;
+  EXPECT_FALSE(fs::exists(root / "episode_cn3.svg"));
+}
+
 TEST(ReportTest, AMalformedLogIsNamedWithItsLine) {
   const fs::path root = Fixture();
   const fs::path bad = root / "runs" / "cn3_s0" / "log.csv";
