@@ -619,8 +619,8 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
   if (!episodes.empty()) {
     fs::create_directories(o.out);
     md << "\n## Rendered episodes (rdh_render)\n\nOne greedy evaluation episode per task of a "
-          "trained run, RDHNet's median seed by final test return, as an animated SVG (open it "
-          "in a browser).\n\n";
+          "trained run (RDHNet's median seed by final test return, where RDHNet has one drawn), "
+          "as an animated SVG (open it in a browser).\n\n";
     for (const RunRecord* r : episodes) {
       // A run folder under the report's links its own file; any other is copied beside the
       // report, so that the report folder stands on its own.
