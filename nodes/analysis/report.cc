@@ -109,6 +109,12 @@ void PlotPanel(std::ostream& gp, const std::string& title, const std::vector<Ser
   gp << "\n";
 }
 
+// Predator-prey returns climb from 0 and navigation's from far below, so a learning curve's
+// empty corner is the top left on one and the bottom right on the other: the key goes there.
+std::string KeyWhereCurvesAreNot(const std::string& task) {
+  return task.rfind("pp", 0) == 0 ? "set key top left\n" : "set key bottom right\n";
+}
+
 }  // namespace
 
 std::string TaskLabel(const RunConfig& c) {
@@ -541,7 +547,7 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
     };
     for (const auto& t : tasks) {
       const fs::path png = o.out / ("curves_" + t + ".png");
-      gp << "set output " << Quoted(png) << "\n";
+      gp << "set output " << Quoted(png) << "\n" << KeyWhereCurvesAreNot(t);
       PlotPanel(gp, t + " (" + std::to_string(cell_runs(t, algs.front()).size()) + " seeds)",
                 series_for(t, algs));
       gp << "unset output\n";
@@ -557,8 +563,10 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
       gp << "set output " << Quoted(o.out / "ablation.png") << "\n";
       gp << "set multiplot layout 1," << ablation_tasks.size()
          << " title 'Ablation: COMIX, COMIX+HPN (PI), RDHNet (PI+RI)'\n";
-      for (const auto& t : ablation_tasks)
+      for (const auto& t : ablation_tasks) {
+        gp << KeyWhereCurvesAreNot(t);
         PlotPanel(gp, t, series_for(t, {"COMIX", "HPN", "RDHNet"}));
+      }
       gp << "unset multiplot\nunset output\n";
       md << "![ablation](ablation.png)\n";
     }
