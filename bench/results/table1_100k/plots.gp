@@ -4,6 +4,7 @@ set grid
 set xlabel 'env steps'
 set ylabel 'test return'
 set output 'bench/results/table1_100k/curves_cn3.png'
+set key bottom right
 set title 'cn3 (3 seeds)'
 plot 'bench/results/table1_100k/data/cn3_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/cn3_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet', \
@@ -23,6 +24,7 @@ plot 'bench/results/table1_100k/data/cn3_RDHNet.dat' using 1:($2-$3):($2+$3) wit
      'bench/results/table1_100k/data/cn3_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN'
 unset output
 set output 'bench/results/table1_100k/curves_cn5.png'
+set key bottom right
 set title 'cn5 (3 seeds)'
 plot 'bench/results/table1_100k/data/cn5_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/cn5_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet', \
@@ -42,6 +44,7 @@ plot 'bench/results/table1_100k/data/cn5_RDHNet.dat' using 1:($2-$3):($2+$3) wit
      'bench/results/table1_100k/data/cn5_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN'
 unset output
 set output 'bench/results/table1_100k/curves_cn7.png'
+set key bottom right
 set title 'cn7 (3 seeds)'
 plot 'bench/results/table1_100k/data/cn7_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/cn7_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet', \
@@ -61,6 +64,7 @@ plot 'bench/results/table1_100k/data/cn7_RDHNet.dat' using 1:($2-$3):($2+$3) wit
      'bench/results/table1_100k/data/cn7_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN'
 unset output
 set output 'bench/results/table1_100k/curves_pp3.png'
+set key top left
 set title 'pp3 (3 seeds)'
 plot 'bench/results/table1_100k/data/pp3_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/pp3_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet', \
@@ -80,6 +84,7 @@ plot 'bench/results/table1_100k/data/pp3_RDHNet.dat' using 1:($2-$3):($2+$3) wit
      'bench/results/table1_100k/data/pp3_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN'
 unset output
 set output 'bench/results/table1_100k/curves_pp6.png'
+set key top left
 set title 'pp6 (3 seeds)'
 plot 'bench/results/table1_100k/data/pp6_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/pp6_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet', \
@@ -101,6 +106,7 @@ unset output
 set terminal pngcairo size 2800,460 enhanced font 'sans,10'
 set output 'bench/results/table1_100k/ablation.png'
 set multiplot layout 1,5 title 'Ablation: COMIX, COMIX+HPN (PI), RDHNet (PI+RI)'
+set key bottom right
 set title 'cn3'
 plot 'bench/results/table1_100k/data/cn3_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 3 notitle, \
      'bench/results/table1_100k/data/cn3_COMIX.dat' using 1:2 with lines lw 2 lc 3 title 'COMIX', \
@@ -108,6 +114,7 @@ plot 'bench/results/table1_100k/data/cn3_COMIX.dat' using 1:($2-$3):($2+$3) with
      'bench/results/table1_100k/data/cn3_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN', \
      'bench/results/table1_100k/data/cn3_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/cn3_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet'
+set key bottom right
 set title 'cn5'
 plot 'bench/results/table1_100k/data/cn5_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 3 notitle, \
      'bench/results/table1_100k/data/cn5_COMIX.dat' using 1:2 with lines lw 2 lc 3 title 'COMIX', \
@@ -115,6 +122,7 @@ plot 'bench/results/table1_100k/data/cn5_COMIX.dat' using 1:($2-$3):($2+$3) with
      'bench/results/table1_100k/data/cn5_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN', \
      'bench/results/table1_100k/data/cn5_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/cn5_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet'
+set key bottom right
 set title 'cn7'
 plot 'bench/results/table1_100k/data/cn7_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 3 notitle, \
      'bench/results/table1_100k/data/cn7_COMIX.dat' using 1:2 with lines lw 2 lc 3 title 'COMIX', \
@@ -122,6 +130,7 @@ plot 'bench/results/table1_100k/data/cn7_COMIX.dat' using 1:($2-$3):($2+$3) with
      'bench/results/table1_100k/data/cn7_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN', \
      'bench/results/table1_100k/data/cn7_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/cn7_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet'
+set key top left
 set title 'pp3'
 plot 'bench/results/table1_100k/data/pp3_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 3 notitle, \
      'bench/results/table1_100k/data/pp3_COMIX.dat' using 1:2 with lines lw 2 lc 3 title 'COMIX', \
@@ -129,6 +138,7 @@ plot 'bench/results/table1_100k/data/pp3_COMIX.dat' using 1:($2-$3):($2+$3) with
      'bench/results/table1_100k/data/pp3_HPN.dat' using 1:2 with lines lw 2 lc 8 title 'COMIX+HPN', \
      'bench/results/table1_100k/data/pp3_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_100k/data/pp3_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet'
+set key top left
 set title 'pp6'
 plot 'bench/results/table1_100k/data/pp6_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 3 notitle, \
      'bench/results/table1_100k/data/pp6_COMIX.dat' using 1:2 with lines lw 2 lc 3 title 'COMIX', \
