@@ -4,6 +4,7 @@ set grid
 set xlabel 'env steps'
 set ylabel 'test return'
 set output 'bench/results/table1_30k/curves_cn3.png'
+set key bottom right
 set title 'cn3 (3 seeds)'
 plot 'bench/results/table1_30k/data/cn3_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_30k/data/cn3_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet', \
@@ -21,6 +22,7 @@ plot 'bench/results/table1_30k/data/cn3_RDHNet.dat' using 1:($2-$3):($2+$3) with
      'bench/results/table1_30k/data/cn3_HPN.dat' using 1:2 with lines lw 2 lc 7 title 'COMIX+HPN'
 unset output
 set output 'bench/results/table1_30k/curves_pp3.png'
+set key top left
 set title 'pp3 (3 seeds)'
 plot 'bench/results/table1_30k/data/pp3_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_30k/data/pp3_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet', \
@@ -40,6 +42,7 @@ unset output
 set terminal pngcairo size 1120,460 enhanced font 'sans,10'
 set output 'bench/results/table1_30k/ablation.png'
 set multiplot layout 1,2 title 'Ablation: COMIX, COMIX+HPN (PI), RDHNet (PI+RI)'
+set key bottom right
 set title 'cn3'
 plot 'bench/results/table1_30k/data/cn3_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 2 notitle, \
      'bench/results/table1_30k/data/cn3_COMIX.dat' using 1:2 with lines lw 2 lc 2 title 'COMIX', \
@@ -47,6 +50,7 @@ plot 'bench/results/table1_30k/data/cn3_COMIX.dat' using 1:($2-$3):($2+$3) with 
      'bench/results/table1_30k/data/cn3_HPN.dat' using 1:2 with lines lw 2 lc 7 title 'COMIX+HPN', \
      'bench/results/table1_30k/data/cn3_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
      'bench/results/table1_30k/data/cn3_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet'
+set key top left
 set title 'pp3'
 plot 'bench/results/table1_30k/data/pp3_COMIX.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 2 notitle, \
      'bench/results/table1_30k/data/pp3_COMIX.dat' using 1:2 with lines lw 2 lc 2 title 'COMIX', \
