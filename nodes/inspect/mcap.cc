@@ -80,13 +80,14 @@ McapWriter::~McapWriter() {
   }
 }
 
-void McapWriter::Record(uint8_t opcode, const std::vector<uint8_t>& content) {
+void McapWriter::Record(uint8_t opcode, std::span<const uint8_t> content,
+                        std::span<const uint8_t> tail) {
   Bytes head;
-  head.Int(opcode).Int(static_cast<uint64_t>(content.size()));
-  out_.write(reinterpret_cast<const char*>(head.b.data()),
-             static_cast<std::streamsize>(head.b.size()));
-  out_.write(reinterpret_cast<const char*>(content.data()),
-             static_cast<std::streamsize>(content.size()));
+  head.Int(opcode).Int(static_cast<uint64_t>(content.size() + tail.size()));
+  for (const std::span<const uint8_t> part : {std::span<const uint8_t>(head.b), content, tail}) {
+    out_.write(reinterpret_cast<const char*>(part.data()),
+               static_cast<std::streamsize>(part.size()));
+  }
   if (!out_) throw std::runtime_error(file_.string() + ": write failed (disk full?)");
 }
 
@@ -111,11 +112,9 @@ uint16_t McapWriter::AddChannel(const std::string& topic, const std::string& typ
 
 void McapWriter::Write(uint16_t channel, uint32_t sequence, uint64_t log_time,
                        uint64_t publish_time, std::span<const uint8_t> data) {
-  Bytes m;
-  m.b.reserve(22 + data.size());
+  Bytes m;  // the fields; the data follows them as it is, not copied
   m.Int(channel).Int(sequence).Int(log_time).Int(publish_time);
-  m.b.insert(m.b.end(), data.begin(), data.end());
-  Record(kMessage, m.b);
+  Record(kMessage, m.b, data);
 }
 
 void McapWriter::Close() {

@@ -32,7 +32,8 @@ class McapWriter {
   void Close();
 
  private:
-  void Record(uint8_t opcode, const std::vector<uint8_t>& content);
+  // One record: opcode, length, then `content` and `tail` as one body.
+  void Record(uint8_t opcode, std::span<const uint8_t> content, std::span<const uint8_t> tail = {});
 
   std::filesystem::path file_;
   std::ofstream out_;
