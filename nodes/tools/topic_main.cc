@@ -60,7 +60,7 @@ struct Options {
   std::string interface;            // interface show: Observation, rdhnet_msgs/msg/Observation, ...
   std::string type;                 // find: a DDS or ROS 2 type name
   double wait = 1.5;                // [s] discovery time
-  double duration = 0;              // [s] echo/hz/bw/delay: stop after this long (0 = until Ctrl-C)
+  double duration = 0;              // [s] echo/hz/bw/delay/bag record: how long (0: until Ctrl-C)
   int count = 0;                    // echo: stop after this many samples (0 = unlimited)
   int window = 10000;               // hz/bw/delay: samples in the window
   bool full = false;                // echo: every value of long sequences (--raw: every byte)
@@ -117,25 +117,30 @@ std::string Resolve(const Options& o, const std::vector<Endpoint>& all) {
   return exact ? o.topic_arg : o.topic;
 }
 
-// The topic named on the command line and its endpoints (none: not found), discovered for the
-// whole wait, or with `writers_only` only its writers, and as soon as one is seen.
+// The topic named on the command line and its endpoints among `all` (none: not found), or with
+// `writers_only` only its writers.
 struct TopicEndpoints {
   std::string topic;
   std::vector<Endpoint> endpoints;
 };
-TopicEndpoints EndpointsOf(dds::Participant& p, const Options& o, bool writers_only = false) {
-  const auto named = [&](const Endpoint& e) {
-    return (e.writer || !writers_only) && (e.topic == o.topic || e.topic == o.topic_arg);
-  };
-  const auto seen = [&named](const std::vector<Endpoint>& all) {
-    return std::any_of(all.begin(), all.end(), named);
-  };
+TopicEndpoints Select(const Options& o, const std::vector<Endpoint>& all, bool writers_only) {
   TopicEndpoints out;
-  const Discovery d = writers_only ? Discover(p, o.wait, seen) : Discover(p, o.wait);
-  std::copy_if(d.endpoints.begin(), d.endpoints.end(), std::back_inserter(out.endpoints), named);
+  std::copy_if(all.begin(), all.end(), std::back_inserter(out.endpoints), [&](const Endpoint& e) {
+    return (e.writer || !writers_only) && (e.topic == o.topic || e.topic == o.topic_arg);
+  });
   out.topic = Resolve(o, out.endpoints);
   std::erase_if(out.endpoints, [&out](const Endpoint& e) { return e.topic != out.topic; });
   return out;
+}
+
+// The same, discovered for the whole wait, or with `writers_only` as soon as a writer is seen.
+TopicEndpoints EndpointsOf(dds::Participant& p, const Options& o, bool writers_only = false) {
+  const auto seen = [&](const std::vector<Endpoint>& all) {
+    return !Select(o, all, writers_only).endpoints.empty();
+  };
+  return Select(o,
+                writers_only ? Discover(p, o.wait, seen).endpoints : Discover(p, o.wait).endpoints,
+                writers_only);
 }
 
 int Info(dds::Participant& p, const Options& o) {
@@ -329,10 +334,10 @@ struct Subscription {
   std::string topic, type;
 };
 
-// A reader on `topic` whose QoS matches what its writers offer (transient-local when they all
-// are, so `echo` of a latched topic shows its last sample).
-Subscription SubscribeTo(dds::Participant& p, const Options& o) {
-  const auto [topic, writers] = EndpointsOf(p, o, /*writers_only=*/true);
+// A reader on `topic` whose QoS matches what `writers`, its writers, offer (transient-local when
+// they all are, so `echo` of a latched topic shows its last sample). None: the topic is refused.
+Subscription ReaderFor(dds::Participant& p, const Options& o, const std::string& topic,
+                       const std::vector<Endpoint>& writers) {
   if (writers.empty()) {
     char wait[32];
     std::snprintf(wait, sizeof(wait), "%.1f", o.wait);
@@ -364,6 +369,12 @@ Subscription SubscribeTo(dds::Participant& p, const Options& o) {
   sub.reader = dds::Check(dds_create_reader(p.handle(), t, q, nullptr), "reader on " + topic);
   dds_delete_qos(q);
   return sub;
+}
+
+// A reader on the topic named on the command line, once a writer of it is discovered.
+Subscription SubscribeTo(dds::Participant& p, const Options& o) {
+  const auto [topic, writers] = EndpointsOf(p, o, /*writers_only=*/true);
+  return ReaderFor(p, o, topic, writers);
 }
 
 bool TimeUp(const Options& o, double start) {
@@ -471,23 +482,37 @@ int Record(dds::Participant& p, const Options& o) {
     uint16_t channel = 0;
     uint32_t sequence = 0;
   };
-  std::vector<std::string> names = o.topics;
+  // Each topic as echo would read it, the bytes as received whatever the type.
+  const auto one_topic = [&o](const std::string& name) {
+    Options one = o;
+    one.topic_arg = name;
+    one.topic = DdsTopicName(name);
+    one.raw = true;
+    return one;
+  };
+  std::vector<Options> wanted;
+  for (const std::string& t : o.topics) wanted.push_back(one_topic(t));
+  // One discovery for all of them: the whole wait for -a, else until each named one has a writer.
+  const std::vector<Endpoint> found =
+      o.all ? Discover(p, o.wait).endpoints
+            : Discover(p, o.wait, [&wanted](const std::vector<Endpoint>& all) {
+                return std::all_of(wanted.begin(), wanted.end(), [&all](const Options& one) {
+                  return !Select(one, all, /*writers_only=*/true).endpoints.empty();
+                });
+              }).endpoints;
   if (o.all) {  // every topic with a publisher now (DDS names, so each resolves exactly)
-    std::set<std::string> found;
-    for (const Endpoint& e : Discover(p, o.wait).endpoints) {
-      if (e.writer) found.insert(e.topic);
+    std::set<std::string> names;
+    for (const Endpoint& e : found) {
+      if (e.writer) names.insert(e.topic);
     }
-    names.assign(found.begin(), found.end());
-    if (names.empty()) throw std::runtime_error("bag record -a: no topic has a publisher");
+    for (const std::string& t : names) wanted.push_back(one_topic(t));
+    if (wanted.empty()) throw std::runtime_error("bag record -a: no topic has a publisher");
   }
   std::vector<Recorded> topics;
   std::vector<dds_entity_t> readers;
-  for (const std::string& t : names) {  // every topic found before the file exists
-    Options one = o;
-    one.topic_arg = t;
-    one.topic = DdsTopicName(t);
-    one.raw = true;  // the bytes as received, whatever the type
-    topics.push_back({SubscribeTo(p, one)});
+  for (const Options& one : wanted) {  // every topic found before the file exists
+    const auto [topic, writers] = Select(one, found, /*writers_only=*/true);
+    topics.push_back({ReaderFor(p, one, topic, writers)});
     readers.push_back(topics.back().sub.reader);
   }
   McapWriter bag(o.bag);
