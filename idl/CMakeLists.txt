@@ -12,6 +12,7 @@ set(RDH_IDL_FILES
   dds/NodeStatus.idl
   dds/EpisodeSummary.idl
   dds/Evaluation.idl
+  dds/ParticipantEntitiesInfo.idl  # ROS 2's graph message (rmw_dds_common), not ours
 )
 idlc_generate(TARGET rdh_idl_gen FILES ${RDH_IDL_FILES} INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/dds)
 # One static library so the generated C is compiled once.

@@ -56,6 +56,7 @@ rdh_test_binary(dds_tests
 rdh_test_binary(inspect_tests
   SOURCES
     nodes/inspect/inspect_test.cc
+    nodes/inspect/ros_graph_test.cc
   LIBS rdh_inspect)
 rdh_test_binary(run_tests TORCH
   SOURCES

@@ -20,4 +20,6 @@ std::string TopicName(const std::string& ns, const std::string& relative) {
   return name;
 }
 
+std::string NodeNamespace(const std::string& ns) { return ns.empty() ? "/rdh" : "/rdh/" + ns; }
+
 }  // namespace rdh::nodes

@@ -9,4 +9,8 @@ namespace rdh::nodes {
 // "rt/exp1/world/state". Throws std::invalid_argument on characters Cyclone rejects.
 std::string TopicName(const std::string& ns, const std::string& relative);
 
+// The ROS 2 namespace of a run's nodes (its processes in `ros2 node list`): "/rdh" for the
+// default run, "/rdh/<ns>" for runtime.namespace <ns>; the names match the DDS Security enclaves.
+std::string NodeNamespace(const std::string& ns);
+
 }  // namespace rdh::nodes

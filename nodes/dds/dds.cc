@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -61,6 +62,16 @@ Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qo
       dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 10);
       dds_qset_durability(qos_, profile == Profile::kRos2Latched ? DDS_DURABILITY_TRANSIENT_LOCAL
                                                                  : DDS_DURABILITY_VOLATILE);
+      dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
+      break;
+    case Profile::kRosGraph:
+      dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      if (endpoint == Endpoint::kWriter) {
+        dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 1);
+      } else {
+        dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, 0);
+      }
+      dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL);
       dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
       break;
     case Profile::kSensorData:
@@ -168,6 +179,57 @@ dds_entity_t Participant::Topic(const dds_topic_descriptor_t* type, const std::s
                    enclave_ + "'s permissions grant no publication or subscription of it)");
   }
   return Check(topic, "create topic " + name);
+}
+
+// The ROS 2 graph topic: rmw names it without the rt/ prefix (avoid_ros_namespace_conventions).
+
+void Participant::AnnounceNode(const std::string& ns, const std::string& name) {
+  // rmw_dds_common bounds both names to 256 characters.
+  if (ns.empty() || ns.size() > 256 || name.empty() || name.size() > 256) {
+    throw std::invalid_argument("ROS 2 node namespace and name must be 1..256 characters, got '" +
+                                ns + "' and '" + name + "'");
+  }
+  node_ns_ = ns;
+  node_name_ = name;
+  if (graph_writer_ == 0) {
+    const Qos qos(Profile::kRosGraph);
+    graph_writer_ = Check(
+        dds_create_writer(
+            handle_, Topic(MsgType<msg::ParticipantEntitiesInfo>::descriptor(), kRosDiscoveryTopic),
+            qos.get(), nullptr),
+        "create writer " + std::string(kRosDiscoveryTopic));
+  }
+  PublishGraph();
+}
+
+void Participant::AddEndpoint(dds_entity_t endpoint, bool writer) {
+  dds_guid_t guid;
+  Check(dds_get_guid(endpoint, &guid), "get endpoint GUID");
+  (writer ? writers_ : readers_).push_back(guid);
+  if (graph_writer_ != 0) PublishGraph();
+}
+
+void Participant::PublishGraph() {
+  // [n] GUIDs -> Gids (the same 16 bytes; rmw_cyclonedds copies the GUID into the Gid too).
+  const auto gids = [](const std::vector<dds_guid_t>& guids) {
+    std::vector<msg::Gid> out(guids.size());
+    for (size_t i = 0; i < guids.size(); ++i) std::memcpy(out[i].data, guids[i].v, 16);
+    return out;
+  };
+  std::vector<msg::Gid> readers = gids(readers_), writers = gids(writers_);
+  msg::NodeEntitiesInfo node{};
+  std::snprintf(node.node_namespace, sizeof node.node_namespace, "%s", node_ns_.c_str());
+  std::snprintf(node.node_name, sizeof node.node_name, "%s", node_name_.c_str());
+  Borrow(node.reader_gid_seq, readers);
+  Borrow(node.writer_gid_seq, writers);
+  msg::ParticipantEntitiesInfo info{};
+  dds_guid_t self;
+  Check(dds_get_guid(handle_, &self), "get participant GUID");
+  std::memcpy(info.gid.data, self.v, 16);
+  info.node_entities_info_seq._maximum = info.node_entities_info_seq._length = 1;
+  info.node_entities_info_seq._buffer = &node;
+  info.node_entities_info_seq._release = false;
+  Check(dds_write(graph_writer_, &info), "write " + std::string(kRosDiscoveryTopic));
 }
 
 WaitSet::WaitSet(Participant& p)

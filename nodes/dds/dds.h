@@ -41,7 +41,12 @@ enum class Profile {
   kRos2Default,  // what a ROS 2 node uses unless told otherwise: reliable, keep-last 10, volatile,
                  // infinite liveliness lease (for tools and tests that act as a ROS 2 peer)
   kRos2Latched,  // the same, transient-local (a ROS 2 subscription to a latched topic)
+  kRosGraph,     // ros_discovery_info, as rmw has it: reliable, transient-local, infinite lease;
+                 // keep-last 1 writing (each participant's newest), keep-all reading (every one's)
 };
+// The ROS 2 graph topic (rmw names it without the rt/ prefix: avoid_ros_namespace_conventions).
+inline constexpr const char* kRosDiscoveryTopic = "ros_discovery_info";
+
 // Chunks of one weights blob the weights topic's history holds: blobs up to 16 x 512 KiB.
 inline constexpr int32_t kWeightsHistory = 16;
 
@@ -82,6 +87,14 @@ class Participant {
 
   // Writes of this participant's writers that timed out and were skipped (see Writer::Write).
   uint64_t write_failures() const { return write_failures_; }
+
+  // Makes this participant ROS 2 node `ns`/`name` (ns "/rdh", name "sim") in the ROS 2 graph, as
+  // rmw does: it publishes ros_discovery_info (rmw_dds_common's ParticipantEntitiesInfo, Jazzy's
+  // layout; reliable, transient-local, keep-last 1) with its GUID and its endpoints' GUIDs, and
+  // again whenever an endpoint is added. `ros2 node list` and `ros2 node info` read it.
+  void AnnounceNode(const std::string& ns, const std::string& name);
+  // Called by Writer and Reader for every endpoint they create (the node's entities).
+  void AddEndpoint(dds_entity_t endpoint, bool writer);
   // Counts a skipped write; logs "[name] ..." on stderr at most once per 10 s.
   void WriteFailed(const std::string& topic, dds_return_t rc);
 
@@ -93,6 +106,11 @@ class Participant {
   std::string enclave_;
   uint64_t write_failures_ = 0;
   double last_log_ = -1e9;
+  // The ROS 2 graph: the node this participant is (empty until AnnounceNode) and its endpoints.
+  void PublishGraph();
+  std::string node_ns_, node_name_;
+  std::vector<dds_guid_t> readers_, writers_;
+  dds_entity_t graph_writer_ = 0;
 };
 
 template <typename T>
@@ -106,6 +124,7 @@ class Writer {
         dds_create_writer(p.handle(), p.Topic(MsgType<T>::descriptor(), topic), qos.get(), nullptr),
         "create writer " + topic);
     topic_ = topic;
+    p.AddEndpoint(handle_, true);
   }
   // Writes a sample. A reliable write blocks while a matched reader holds the writer's history
   // full (it stopped acknowledging: a suspended tool, a host asleep) for at most the QoS's max
@@ -146,6 +165,7 @@ class Reader {
         dds_create_reader(p.handle(), p.Topic(MsgType<T>::descriptor(), topic), qos.get(), nullptr),
         "create reader " + topic);
     topic_ = topic;
+    p.AddEndpoint(handle_, false);
   }
   // Takes every available sample, calling `f` on each valid one (the sample is a loan: copy what
   // you keep). Returns the number of valid samples.

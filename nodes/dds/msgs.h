@@ -8,6 +8,7 @@
 #include "Evaluation.h"
 #include "NodeStatus.h"
 #include "Observation.h"
+#include "ParticipantEntitiesInfo.h"
 #include "PolicyWeights.h"
 #include "Transition.h"
 #include "WorldState.h"
@@ -24,6 +25,10 @@ using ObservedEntity = rdhnet_msgs_msg_dds__ObservedEntity_;
 using PolicyWeights = rdhnet_msgs_msg_dds__PolicyWeights_;
 using Transition = rdhnet_msgs_msg_dds__Transition_;
 using WorldState = rdhnet_msgs_msg_dds__WorldState_;
+// ROS 2's graph message (rmw_dds_common), published by every participant (dds::Participant).
+using Gid = rmw_dds_common_msg_dds__Gid_;
+using NodeEntitiesInfo = rmw_dds_common_msg_dds__NodeEntitiesInfo_;
+using ParticipantEntitiesInfo = rmw_dds_common_msg_dds__ParticipantEntitiesInfo_;
 
 }  // namespace rdh::nodes::msg
 
@@ -45,6 +50,7 @@ RDH_MSG_TYPE(msg::Observation, rdhnet_msgs_msg_dds__Observation__desc)
 RDH_MSG_TYPE(msg::PolicyWeights, rdhnet_msgs_msg_dds__PolicyWeights__desc)
 RDH_MSG_TYPE(msg::Transition, rdhnet_msgs_msg_dds__Transition__desc)
 RDH_MSG_TYPE(msg::WorldState, rdhnet_msgs_msg_dds__WorldState__desc)
+RDH_MSG_TYPE(msg::ParticipantEntitiesInfo, rmw_dds_common_msg_dds__ParticipantEntitiesInfo__desc)
 #undef RDH_MSG_TYPE
 
 }  // namespace rdh::nodes::dds

@@ -63,9 +63,33 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   return e.reliability + ", " + e.durability + ", " + e.history;
 }
 
+// ROS 2 nodes by participant GUID, from ros_discovery_info.
+using RosGraph = std::map<std::string, std::vector<Node>>;
+
+// Takes what arrived on ros_discovery_info into `graph`: the newest sample of each participant
+// names all of its nodes (an empty list: it hosts none now).
+void TakeRosGraph(const dds::Reader<msg::ParticipantEntitiesInfo>& reader, RosGraph& graph) {
+  reader.Take([&](const msg::ParticipantEntitiesInfo& m) {
+    const auto gid = [](const msg::Gid& g) {
+      return std::string(reinterpret_cast<const char*>(g.data), sizeof g.data);
+    };
+    std::vector<Node>& nodes = graph[gid(m.gid)];
+    nodes.clear();
+    for (const msg::NodeEntitiesInfo& ni : dds::View(m.node_entities_info_seq)) {
+      Node n;
+      n.ns = ni.node_namespace;
+      n.name = ni.node_name;
+      for (const auto* seq : {&ni.reader_gid_seq, &ni.writer_gid_seq}) {
+        for (const msg::Gid& g : dds::View(*seq)) n.endpoint_keys.push_back(gid(g));
+      }
+      nodes.push_back(std::move(n));
+    }
+  });
+}
+
 // What the built-in topic readers hold now (other than this tool's own participant).
 Discovery Discovered(const dds_guid_t& self, dds_entity_t parts, dds_entity_t pubs,
-                     dds_entity_t subs) {
+                     dds_entity_t subs, const RosGraph& graph) {
   constexpr int kMax = 4096;
   std::vector<void*> buf(kMax, nullptr);
   std::vector<dds_sample_info_t> info(kMax);
@@ -86,7 +110,19 @@ Discovery Discovered(const dds_guid_t& self, dds_entity_t parts, dds_entity_t pu
     node.process = PropertyOr(s->qos, "__ProcessName", node.process);
     node.pid = PropertyOr(s->qos, "__Pid", node.pid);
     names[node.key] = node.name;
-    if (node.key != GuidKey(self)) out.nodes.push_back(node);
+    if (node.key == GuidKey(self)) continue;
+    const auto ros = graph.find(node.key);
+    if (ros == graph.end()) {
+      out.nodes.push_back(node);
+      continue;
+    }
+    for (const Node& r : ros->second) {  // the participant's ROS 2 nodes, where it runs
+      Node n = node;
+      n.name = r.name;
+      n.ns = r.ns;
+      n.endpoint_keys = r.endpoint_keys;
+      out.nodes.push_back(std::move(n));
+    }
   }
   dds_return_loan(parts, buf.data(), n);
   for (const auto& [reader, writer] : {std::pair{pubs, true}, std::pair{subs, false}}) {
@@ -98,6 +134,7 @@ Discovery Discovered(const dds_guid_t& self, dds_entity_t parts, dds_entity_t pu
       if (GuidKey(s->participant_key) == GuidKey(self)) continue;
       Endpoint e;
       e.writer = writer;
+      e.key = GuidKey(s->key);
       e.topic = s->topic_name ? s->topic_name : "";
       e.type = s->type_name ? s->type_name : "";
       e.participant_key = GuidKey(s->participant_key);
@@ -139,8 +176,14 @@ std::string DdsTypeName(const std::string& ros2) {
   return ros2.substr(0, at) + "::msg::dds_::" + ros2.substr(at + mid.size()) + "_";
 }
 
+bool Node::Owns(const Endpoint& e) const {
+  if (endpoint_keys.empty()) return e.participant_key == key;
+  return std::find(endpoint_keys.begin(), endpoint_keys.end(), e.key) != endpoint_keys.end();
+}
+
 void SetNamespaces(Discovery& d) {
   for (Node& n : d.nodes) {
+    if (!n.endpoint_keys.empty() || !n.ns.empty()) continue;  // named by ros_discovery_info
     const std::string tail = "/" + n.name + "/status";
     for (const Endpoint& e : d.endpoints) {
       if (e.participant_key != n.key || !e.writer || e.topic.rfind("rt/", 0) != 0 ||
@@ -167,13 +210,17 @@ Discovery Discover(dds::Participant& p, double wait,
   const dds_entity_t subs = dds::Check(
       dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
       "subscription reader");
+  const dds::Reader<msg::ParticipantEntitiesInfo> ros_graph(p, dds::kRosDiscoveryTopic,
+                                                            dds::Profile::kRosGraph);
+  RosGraph graph;
   const double start = MonotonicSeconds();
   Discovery out;
   while (true) {
     const double left = wait - (MonotonicSeconds() - start);
     std::this_thread::sleep_for(
         std::chrono::duration<double>(std::clamp(enough ? std::min(left, 0.1) : left, 0.0, wait)));
-    out = Discovered(self, parts, pubs, subs);
+    TakeRosGraph(ros_graph, graph);
+    out = Discovered(self, parts, pubs, subs, graph);
     if ((enough && enough(out.endpoints)) || MonotonicSeconds() - start >= wait ||
         StopRequested()) {
       break;
@@ -182,6 +229,7 @@ Discovery Discover(dds::Participant& p, double wait,
   dds_delete(parts);
   dds_delete(pubs);
   dds_delete(subs);
+  dds_delete(ros_graph.handle());
   return out;
 }
 

@@ -14,6 +14,7 @@ namespace rdh::nodes::inspect {
 // One writer (publisher) or reader (subscriber) as discovery shows it, with its QoS as text.
 struct Endpoint {
   bool writer = false;
+  std::string key;  // its GUID (16 bytes)
   std::string topic, type;
   std::string participant;      // its participant's name ("?" if not announced)
   std::string participant_key;  // its participant's GUID, as the bytes of Node::key
@@ -22,13 +23,21 @@ struct Endpoint {
   bool keyed = false;  // its topic's type has a key (the entity kind in its GUID says so)
 };
 
-// A participant as discovery shows it: its entity name and what Cyclone adds to its QoS
-// properties about where it runs (other vendors may leave them out: "?").
+// A node as discovery shows it. Where its participant publishes ros_discovery_info (every
+// process of the project, and every ROS 2 node), each node named there, with its namespace and
+// its endpoints, as `ros2 node list` shows it. Otherwise the participant itself: its entity name,
+// and a namespace from its status topic. Where it runs comes from what Cyclone adds to the
+// participant's QoS properties (other vendors may leave them out: "?").
 struct Node {
   std::string key;  // the participant's GUID (16 bytes)
   std::string name, host = "?", process = "?", pid = "?";
-  std::string ns;  // "/lab" when it publishes rt/lab/<name>/status (every node of the project)
-  std::string FullName() const { return ns + "/" + name; }
+  // "/rdh/lab" from ros_discovery_info; otherwise "/lab" when the participant publishes
+  // rt/lab/<name>/status.
+  std::string ns;
+  // The GUIDs of its endpoints from ros_discovery_info; empty: every endpoint of its participant.
+  std::vector<std::string> endpoint_keys;
+  std::string FullName() const { return (ns == "/" ? "" : ns) + "/" + name; }
+  bool Owns(const Endpoint& e) const;
 };
 
 struct Discovery {

@@ -162,6 +162,7 @@ RuntimeSection ReadRuntime(YamlSection s) {
   r.step_timeout_ms = static_cast<int>(s.Int("step_timeout_ms", r.step_timeout_ms, 1, 600000));
   r.weights_interval = static_cast<int>(s.Int("weights_interval", r.weights_interval, 1, 1000000));
   r.max_episode_lag = static_cast<int>(s.Int("max_episode_lag", r.max_episode_lag, 0, 1000000));
+  r.ros_graph = s.Bool("ros_graph", r.ros_graph);
   s.RejectUnknownKeys();
   return r;
 }
@@ -317,6 +318,7 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "step_timeout_ms" << YAML::Value << r.step_timeout_ms;
   out << YAML::Key << "weights_interval" << YAML::Value << r.weights_interval;
   out << YAML::Key << "max_episode_lag" << YAML::Value << r.max_episode_lag;
+  out << YAML::Key << "ros_graph" << YAML::Value << r.ros_graph;
   out << YAML::EndMap << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -55,6 +55,7 @@ struct RuntimeSection {
   int step_timeout_ms = 1000;  // how long the simulator waits for an agent's action
   int weights_interval = 1;    // gradient steps between weight publications
   int max_episode_lag = 1;     // training episodes the simulator may run ahead of the learner
+  bool ros_graph = true;       // publish ros_discovery_info: the processes as ROS 2 nodes
 };
 
 struct RunConfig {

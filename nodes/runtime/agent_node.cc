@@ -62,6 +62,9 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
     seeds::SeedReferences(*n, seeds::References(config.seed, options.agent));
   }
   flat_.assign(layout_.flat_dim, 0.0f);
+  if (config.runtime.ros_graph) {
+    participant_.AnnounceNode(NodeNamespace(config.runtime.ns), Topics::Agent(options.agent));
+  }
   status_.SetState("waiting_for_weights");
   if (!options.model.empty()) {
     version_ = 0;

@@ -47,6 +47,9 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
   waitset_.Attach(transitions_.handle());
   waitset_.Attach(evaluations_.handle());
   waitset_.Attach(sim_status_.handle());
+  if (config.runtime.ros_graph) {
+    participant_.AnnounceNode(NodeNamespace(config.runtime.ns), "learner");
+  }
 }
 
 void LearnerNode::TakeTransitions() {

@@ -55,6 +55,7 @@ SimNode::SimNode(const RunConfig& config, const SimNodeOptions& options)
   flat_.resize(size_t(n_) * env_.flat_obs_dim());
   slot_actions_.resize(size_t(n_) * 2);
   entities_.resize(env_.num_entities());
+  if (config.runtime.ros_graph) participant_.AnnounceNode(NodeNamespace(config.runtime.ns), "sim");
   status_.Publish();
 }
 

@@ -212,7 +212,7 @@ int NodeList(dds::Participant& p, const Options& o) {
     if (o.verbose) {
       int pubs = 0, subs = 0;
       for (const Endpoint& e : d.endpoints) {
-        if (e.participant_key == n->key) ++(e.writer ? pubs : subs);
+        if (n->Owns(e)) ++(e.writer ? pubs : subs);
       }
       line += "  host " + n->host + ", " + n->process + " (pid " + n->pid + "), " +
               std::to_string(pubs) + " publisher(s), " + std::to_string(subs) + " subscriber(s)";
@@ -237,7 +237,7 @@ int NodeInfo(dds::Participant& p, const Options& o) {
     for (bool writer : {false, true}) {
       std::set<std::string> lines;
       for (const Endpoint& e : d.endpoints) {
-        if (e.participant_key == n.key && e.writer == writer) {
+        if (n.Owns(e) && e.writer == writer) {
           lines.insert(o.TopicName(e.topic) + ": " + o.TypeName(e.type));
         }
       }
@@ -503,7 +503,8 @@ int Record(dds::Participant& p, const Options& o) {
   if (o.all) {  // every topic with a publisher now (DDS names, so each resolves exactly)
     std::set<std::string> names;
     for (const Endpoint& e : found) {
-      if (e.writer) names.insert(e.topic);
+      // ros_discovery_info is the ROS 2 graph, discovery data that ros2 bag leaves out too.
+      if (e.writer && e.topic != dds::kRosDiscoveryTopic) names.insert(e.topic);
     }
     for (const std::string& t : names) wanted.push_back(one_topic(t));
     if (wanted.empty()) throw std::runtime_error("bag record -a: no topic has a publisher");

@@ -17,14 +17,16 @@ for t in "agent_0/observation Observation_" "agent_2/action Action_" "world/stat
   set -- $t
   check "list shows rt/$NS/$1 with its type" grep -qx "rt/$NS/$1 \[rdhnet_msgs::msg::dds_::$2\]" "$WORK/list.out"
 done
+check "list shows the ROS 2 graph that every process publishes" \
+  grep -qx "ros_discovery_info \[rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_\]" "$WORK/list.out"
 "$TOPIC" node list > "$WORK/nodes.out"
-check "node list names the five processes in the run's namespace ($(tr '\n' ' ' < "$WORK/nodes.out"))" \
-  test "$(tr '\n' ' ' < "$WORK/nodes.out")" = "/$NS/agent_0 /$NS/agent_1 /$NS/agent_2 /$NS/learner /$NS/sim "
+check "node list names the five processes as ROS 2 nodes of /rdh/<run namespace> ($(tr '\n' ' ' < "$WORK/nodes.out"))" \
+  test "$(tr '\n' ' ' < "$WORK/nodes.out")" = "/rdh/$NS/agent_0 /rdh/$NS/agent_1 /rdh/$NS/agent_2 /rdh/$NS/learner /rdh/$NS/sim "
 "$TOPIC" node list -v > "$WORK/nodes_v.out"
 pid=$(pgrep -f "agent_node .*runtime.namespace=$NS.* --agent 0$")
 check "node list -v: agent_0's process, pid $pid and endpoint counts" \
-  grep -qx "/$NS/agent_0  host .*, agent_node (pid $pid), 2 publisher(s), 2 subscriber(s)" "$WORK/nodes_v.out"
-"$TOPIC" node info "/$NS/agent_0" > "$WORK/node_info.out"
+  grep -qx "/rdh/$NS/agent_0  host .*, agent_node (pid $pid), 2 publisher(s), 2 subscriber(s)" "$WORK/nodes_v.out"
+"$TOPIC" node info "/rdh/$NS/agent_0" > "$WORK/node_info.out"
 cat "$WORK/node_info.out"
 check "node info: agent_0 reads its observation and the weights, writes its action and status" \
   cmp -s <(sed 1,3d "$WORK/node_info.out") - <<EOF2
@@ -35,7 +37,7 @@ check "node info: agent_0 reads its observation and the weights, writes its acti
     rt/$NS/agent_0/action: rdhnet_msgs::msg::dds_::Action_
     rt/$NS/agent_0/status: rdhnet_msgs::msg::dds_::NodeStatus_
 EOF2
-check "node info: its full name first" test "$(head -1 "$WORK/node_info.out")" = "/$NS/agent_0"
+check "node info: its full name first" test "$(head -1 "$WORK/node_info.out")" = "/rdh/$NS/agent_0"
 check "node info --ros2: a bare name, ROS 2 names and types" \
   bash -c "'$TOPIC' node info learner --ros2 | grep -qx '    /$NS/learner/policy_weights: rdhnet_msgs/msg/PolicyWeights'"
 out=$("$TOPIC" node info /nobody --wait 0.5 2>&1); rc=$?
@@ -155,6 +157,8 @@ check "bag info reads back every message recorded ($m of ${n:-none})" test "${n:
 check "bag record -a records every topic of the run, the weights' 512 KiB chunks too" \
   test "$(grep -c "^  Topic: /$NS/" "$WORK/bag_all.out")" = 16 -a \
   -n "$(grep -E "^  Topic: /$NS/learner/policy_weights \| Type: rdhnet_msgs/msg/PolicyWeights \| Count: [1-9]" "$WORK/bag_all.out")"
+check "bag record -a leaves the ROS 2 graph (ros_discovery_info) out, as ros2 bag does" \
+  test "$(grep -c "ros_discovery_info" "$WORK/bag_all.out")" = 0
 rm -f "$WORK/all.mcap"
 out=$("$TOPIC" type "rt/$NS/nowhere" 2>&1); rc=$?
 check "type of an unknown topic exits 1 (got $rc), saying so ($out)" \
