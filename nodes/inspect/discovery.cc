@@ -48,10 +48,19 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   int32_t depth;
   if (dds_qget_history(q, &hist, &depth)) {
     e.history = hist == DDS_HISTORY_KEEP_ALL ? "keep_all" : "keep_last " + std::to_string(depth);
+    e.qos.keep_all = hist == DDS_HISTORY_KEEP_ALL;
+    e.qos.depth = e.qos.keep_all ? 0 : depth;
   }
   dds_liveliness_kind_t live = DDS_LIVELINESS_AUTOMATIC;
   dds_duration_t lease = DDS_INFINITY;
   dds_qget_liveliness(q, &live, &lease);  // absent: the defaults, automatic and infinite
+  dds_duration_t lifespan = DDS_INFINITY;
+  dds_qget_lifespan(q, &lifespan);
+  e.qos.reliable = e.reliable;
+  e.qos.transient_local = e.transient_local;
+  e.qos.manual_liveliness = live != DDS_LIVELINESS_AUTOMATIC;
+  e.qos.lease = lease == DDS_INFINITY ? OfferedQos::kInfinite : lease;
+  e.qos.lifespan = lifespan == DDS_INFINITY ? OfferedQos::kInfinite : lifespan;
   e.liveliness =
       std::string(live == DDS_LIVELINESS_AUTOMATIC               ? "automatic"
                   : live == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? "manual_by_participant"
@@ -60,6 +69,7 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   dds_duration_t deadline = DDS_INFINITY;
   dds_qget_deadline(q, &deadline);
   e.deadline = DurationText(deadline);
+  e.qos.deadline = deadline == DDS_INFINITY ? OfferedQos::kInfinite : deadline;
   return e.reliability + ", " + e.durability + ", " + e.history;
 }
 

@@ -3,6 +3,7 @@
 // QoS, and the mapping between DDS and ROS 2 names (rdh_topic's list, info and node commands).
 #include <dds/dds.h>
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -10,6 +11,17 @@
 #include "nodes/dds/dds.h"
 
 namespace rdh::nodes::inspect {
+
+// An endpoint's QoS in numbers, as ROS 2 describes a profile (rmw_qos_profile_t; durations in ns,
+// kInfinite for none). rosbag2 records the writers' ones as a channel's offered_qos_profiles.
+struct OfferedQos {
+  static constexpr int64_t kInfinite = INT64_MAX;
+  bool keep_all = false;
+  int32_t depth = 1;  // keep-last depth (0 with keep_all)
+  bool reliable = true, transient_local = false;
+  bool manual_liveliness = false;  // by topic or participant; ROS 2 knows manual_by_topic
+  int64_t deadline = kInfinite, lifespan = kInfinite, lease = kInfinite;
+};
 
 // One writer (publisher) or reader (subscriber) as discovery shows it, with its QoS as text.
 struct Endpoint {
@@ -20,6 +32,7 @@ struct Endpoint {
   std::string participant_key;  // its participant's GUID, as the bytes of Node::key
   std::string reliability, durability, history, liveliness, deadline;
   bool transient_local = false, reliable = false;
+  OfferedQos qos;
   bool keyed = false;  // its topic's type has a key (the entity kind in its GUID says so)
 };
 

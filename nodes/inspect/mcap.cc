@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 #include <iterator>
 #include <map>
 
@@ -17,6 +18,7 @@ enum Op : uint8_t {
   kSchema = 0x03,
   kChannel = 0x04,
   kMessage = 0x05,
+  kChunk = 0x06,
   kDataEnd = 0x0F,
 };
 
@@ -92,7 +94,8 @@ void McapWriter::Record(uint8_t opcode, std::span<const uint8_t> content,
 }
 
 uint16_t McapWriter::AddChannel(const std::string& topic, const std::string& type,
-                                const std::string& schema) {
+                                const std::string& schema,
+                                const std::string& offered_qos_profiles) {
   // A schema record even without a definition: an empty encoding says there is none, and its
   // name keeps the type (which bag play needs).
   const uint16_t schema_id = ++schemas_;
@@ -101,9 +104,9 @@ uint16_t McapWriter::AddChannel(const std::string& topic, const std::string& typ
   Record(kSchema, s.b);
   const uint16_t id = ++channels_;
   Bytes c;
-  // The ros2 profile asks for the offered QoS; empty lets a player use its defaults.
+  // The ros2 profile asks for the offered QoS (empty lets a player use its defaults).
   Bytes metadata;
-  metadata.Str("offered_qos_profiles").Str("");
+  metadata.Str("offered_qos_profiles").Str(offered_qos_profiles);
   c.Int(id).Int(schema_id).Str(topic).Str("cdr").Int(static_cast<uint32_t>(metadata.b.size()));
   c.b.insert(c.b.end(), metadata.b.begin(), metadata.b.end());
   Record(kChannel, c.b);
@@ -142,15 +145,10 @@ McapFile ReadMcap(const std::filesystem::path& file) {
     std::string name, encoding, data;
   };
   std::map<uint16_t, Schema> schemas;
-  Cursor c{b, sizeof(kMagic), b.size(), file};
   bool footer = false;
-  while (!footer) {
-    const size_t start = c.at;
-    const auto op = c.Int<uint8_t>();
-    const auto len = c.Int<uint64_t>();
-    c.Need(len);
-    Cursor r{b, c.at, c.at + len, file};
-    c.at += len;
+  // One record at `r` (its body), of opcode `op`, starting at byte `start`; a chunk's records
+  // are read in place (uncompressed chunks only).
+  std::function<void(uint8_t, Cursor&, size_t)> record = [&](uint8_t op, Cursor& r, size_t start) {
     switch (op) {
       case kHeader:
         info.profile = r.Str();
@@ -166,9 +164,21 @@ McapFile ReadMcap(const std::filesystem::path& file) {
       case kChannel: {
         McapChannelInfo ch;
         ch.id = r.Int<uint16_t>();
+        // A summary section repeats the channels of the data section: keep the first.
+        if (std::any_of(info.channels.begin(), info.channels.end(),
+                        [&](const McapChannelInfo& k) { return k.id == ch.id; })) {
+          break;
+        }
         const auto schema_id = r.Int<uint16_t>();
         ch.topic = r.Str();
         ch.message_encoding = r.Str();
+        // map<string, string>: its byte length, then key and value strings.
+        const auto map_end = r.at + r.Int<uint32_t>();
+        while (r.at < map_end) {
+          const std::string key = r.Str();
+          const std::string value = r.Str();
+          if (key == "offered_qos_profiles") ch.offered_qos_profiles = value;
+        }
         if (const auto s = schemas.find(schema_id); s != schemas.end()) {
           ch.type = s->second.name;
           ch.schema_encoding = s->second.encoding;
@@ -189,7 +199,7 @@ McapFile ReadMcap(const std::filesystem::path& file) {
                            " is on channel " + std::to_string(channel) + ", never declared");
         }
         ++it->messages;
-        it->bytes += len - 22;
+        it->bytes += r.end - r.at;
         out.messages.push_back({channel, log_time, publish_time, r.at, r.end - r.at});
         info.first_log_time = info.messages ? std::min(info.first_log_time, log_time) : log_time;
         info.first_publish_time =
@@ -198,15 +208,73 @@ McapFile ReadMcap(const std::filesystem::path& file) {
         ++info.messages;
         break;
       }
+      case kChunk: {  // start and end times, uncompressed size and CRC, compression, records
+        r.Int<uint64_t>();
+        r.Int<uint64_t>();
+        r.Int<uint64_t>();
+        r.Int<uint32_t>();
+        const std::string compression = r.Str();
+        const auto len = r.Int<uint64_t>();
+        r.Need(len);
+        if (!compression.empty()) {
+          throw InputError(file.string() + ": the chunk at byte " + std::to_string(start) +
+                           " is compressed (" + compression +
+                           "), which this reader does not read yet");
+        }
+        Cursor in{b, r.at, r.at + len, file};
+        while (in.at < in.end) {
+          const size_t inner = in.at;
+          const auto inner_op = in.Int<uint8_t>();
+          const auto inner_len = in.Int<uint64_t>();
+          in.Need(inner_len);
+          Cursor ir{b, in.at, in.at + inner_len, file};
+          in.at += inner_len;
+          record(inner_op, ir, inner);
+        }
+        break;
+      }
       case kFooter:
         footer = true;
         break;
-      default:  // records this reader does not need (data end, indexes, attachments, ...)
+      default:  // records this reader does not need (data end, indexes, statistics, ...)
         break;
     }
+  };
+  Cursor c{b, sizeof(kMagic), b.size(), file};
+  while (!footer) {
+    const size_t start = c.at;
+    const auto op = c.Int<uint8_t>();
+    const auto len = c.Int<uint64_t>();
+    c.Need(len);
+    Cursor r{b, c.at, c.at + len, file};
+    c.at += len;
+    record(op, r, start);
   }
   if (!magic_at(c.at)) {
     throw InputError(file.string() + ": not an MCAP file: no closing magic after the footer");
+  }
+  return out;
+}
+
+std::string Rosbag2QosProfiles(std::span<const OfferedQos> offered) {
+  const auto duration = [](const char* key, int64_t ns) {
+    const bool infinite = ns == OfferedQos::kInfinite;
+    return std::string("  ") + key +
+           ":\n    sec: " + std::to_string(infinite ? int64_t{9223372036} : ns / 1000000000) +
+           "\n    nsec: " + std::to_string(infinite ? int64_t{854775807} : ns % 1000000000) + "\n";
+  };
+  std::string out;
+  for (const OfferedQos& q : offered) {
+    out += std::string("- history: ") + (q.keep_all ? "keep_all" : "keep_last") + "\n";
+    out += "  depth: " + std::to_string(q.keep_all ? 0 : q.depth) + "\n";
+    out += std::string("  reliability: ") + (q.reliable ? "reliable" : "best_effort") + "\n";
+    out +=
+        std::string("  durability: ") + (q.transient_local ? "transient_local" : "volatile") + "\n";
+    out += duration("deadline", q.deadline) + duration("lifespan", q.lifespan);
+    out += std::string("  liveliness: ") + (q.manual_liveliness ? "manual_by_topic" : "automatic") +
+           "\n";
+    out += duration("liveliness_lease_duration", q.lease);
+    out += "  avoid_ros_namespace_conventions: false\n";
   }
   return out;
 }

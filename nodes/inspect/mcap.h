@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "nodes/inspect/discovery.h"
+
 namespace rdh::nodes::inspect {
 
 class McapWriter {
@@ -23,8 +25,11 @@ class McapWriter {
 
   // A channel for `topic` (a ROS 2 name, /world/state) of `type` (rdhnet_msgs/msg/WorldState)
   // with its ros2msg schema (empty: no definition, as for a foreign type, whose schema record
-  // then only names the type); returns its id.
-  uint16_t AddChannel(const std::string& topic, const std::string& type, const std::string& schema);
+  // then only names the type) and its writers' QoS as rosbag2 records it (Rosbag2QosProfiles;
+  // ros2 bag play replays a topic whose publishers were all transient-local as latched);
+  // returns its id.
+  uint16_t AddChannel(const std::string& topic, const std::string& type, const std::string& schema,
+                      const std::string& offered_qos_profiles);
   // One message: times in ns since the Unix epoch (when it was received, when it was written).
   void Write(uint16_t channel, uint32_t sequence, uint64_t log_time, uint64_t publish_time,
              std::span<const uint8_t> data);
@@ -45,6 +50,7 @@ class McapWriter {
 struct McapChannelInfo {
   uint16_t id = 0;
   std::string topic, type, schema_encoding, message_encoding, schema;
+  std::string offered_qos_profiles;  // the channel's metadata entry (rosbag2's YAML), or empty
   uint64_t messages = 0, bytes = 0;
 };
 struct McapInfo {
@@ -70,5 +76,10 @@ struct McapFile {
 };
 // Throws InputError naming the file and the byte offset where it is not MCAP or is cut short.
 McapFile ReadMcap(const std::filesystem::path& file);
+
+// `offered` as the YAML list rosbag2 (Jazzy, metadata version 9) writes in a channel's
+// offered_qos_profiles: policies by name, durations as sec/nsec (infinite: rmw's
+// RMW_DURATION_INFINITE, 9223372036 s 854775807 ns).
+std::string Rosbag2QosProfiles(std::span<const OfferedQos> offered);
 
 }  // namespace rdh::nodes::inspect

@@ -517,9 +517,14 @@ int Record(dds::Participant& p, const Options& o) {
     readers.push_back(topics.back().sub.reader);
   }
   McapWriter bag(o.bag);
-  for (Recorded& r : topics) {
+  for (size_t k = 0; k < topics.size(); ++k) {
+    Recorded& r = topics[k];
+    std::vector<OfferedQos> offered;
+    for (const Endpoint& e : Select(wanted[k], found, /*writers_only=*/true).endpoints) {
+      offered.push_back(e.qos);
+    }
     r.channel = bag.AddChannel(Ros2TopicName(r.sub.topic), Ros2TypeName(r.sub.type),
-                               Ros2MsgSchema(r.sub.type));
+                               Ros2MsgSchema(r.sub.type), Rosbag2QosProfiles(offered));
   }
   std::printf("recording %zu topic(s) to %s (Ctrl-C to stop)\n", topics.size(), o.bag.c_str());
   std::fflush(stdout);

@@ -306,8 +306,9 @@ TEST(Mcap, WritesWhatItsReaderGetsBack) {
   uint16_t a = 0, c = 0;
   {
     McapWriter w(file);
-    a = w.AddChannel("/agent_0/action", "rdhnet_msgs/msg/Action", Ros2MsgSchema("Action"));
-    c = w.AddChannel("/chatter", "std_msgs/msg/String", "");  // no definition
+    a = w.AddChannel("/agent_0/action", "rdhnet_msgs/msg/Action", Ros2MsgSchema("Action"),
+                     "- history: keep_last\n");
+    c = w.AddChannel("/chatter", "std_msgs/msg/String", "", "");  // no definition, no QoS
     w.Write(a, 0, 2000, 1000, bytes);
     w.Write(c, 0, 5000, 4000, bytes);
     w.Write(a, 1, 3000, 2500, std::vector<uint8_t>(40, 1));
@@ -326,6 +327,8 @@ TEST(Mcap, WritesWhatItsReaderGetsBack) {
   EXPECT_EQ(info.channels[0].message_encoding, "cdr");
   EXPECT_EQ(info.channels[0].messages, 2u);
   EXPECT_EQ(info.channels[0].bytes, 46u);
+  EXPECT_EQ(info.channels[0].offered_qos_profiles, "- history: keep_last\n");
+  EXPECT_EQ(info.channels[1].offered_qos_profiles, "");
   EXPECT_EQ(info.channels[1].type, "std_msgs/msg/String");  // named, with no definition
   EXPECT_EQ(info.channels[1].schema_encoding, "");
   EXPECT_EQ(info.channels[1].schema, "");
@@ -354,6 +357,112 @@ TEST(Mcap, WritesWhatItsReaderGetsBack) {
   std::ofstream(file) << "not mcap";
   EXPECT_THROW(ReadMcap(file), InputError);
   std::filesystem::remove(file);
+}
+
+// Little-endian MCAP fields, for files written by hand (as other writers lay them out).
+struct Le {
+  std::vector<uint8_t> b;
+  template <typename T>
+  Le& I(T v) {
+    for (size_t i = 0; i < sizeof(T); ++i) b.push_back(static_cast<uint8_t>(v >> (8 * i)));
+    return *this;
+  }
+  Le& S(const std::string& s) {
+    I(static_cast<uint32_t>(s.size()));
+    b.insert(b.end(), s.begin(), s.end());
+    return *this;
+  }
+  Le& Rec(uint8_t op, const Le& body) {
+    I(op).I(static_cast<uint64_t>(body.b.size()));
+    b.insert(b.end(), body.b.begin(), body.b.end());
+    return *this;
+  }
+};
+
+// ros2 bag record's default layout: schema, channel and messages inside an uncompressed chunk,
+// then a summary section that repeats the schema and channel. Each message is read once, the
+// channel once; a compressed chunk is refused by name rather than misread.
+TEST(Mcap, ReadsUncompressedChunksAndASummaryOnce) {
+  const auto file = TempFile("chunked.mcap");
+  const auto write = [&](const std::string& compression) {
+    Le schema, channel, metadata, inner, chunk, f;
+    schema.I(uint16_t{1}).S("rdhnet_msgs/msg/Action").S("ros2msg").S("uint32 agent\n");
+    metadata.S("offered_qos_profiles").S("- history: keep_last\n");
+    channel.I(uint16_t{1}).I(uint16_t{1}).S("/agent_0/action").S("cdr");
+    channel.I(static_cast<uint32_t>(metadata.b.size()));
+    channel.b.insert(channel.b.end(), metadata.b.begin(), metadata.b.end());
+    inner.Rec(0x03, schema).Rec(0x04, channel);
+    for (uint64_t t : {100u, 200u}) {
+      Le m;
+      m.I(uint16_t{1}).I(uint32_t{0}).I(t).I(t - 50).I(uint32_t{0x01000000}).I(uint32_t(t));
+      inner.Rec(0x05, m);
+    }
+    chunk.I(uint64_t{100}).I(uint64_t{200}).I(static_cast<uint64_t>(inner.b.size()));
+    chunk.I(uint32_t{0}).S(compression).I(static_cast<uint64_t>(inner.b.size()));
+    chunk.b.insert(chunk.b.end(), inner.b.begin(), inner.b.end());
+    const uint8_t magic[] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
+    f.b.assign(magic, magic + 8);
+    f.Rec(0x01, Le().S("ros2").S("by hand")).Rec(0x06, chunk);
+    f.Rec(0x0F, Le().I(uint32_t{0})).Rec(0x03, schema).Rec(0x04, channel);  // summary
+    f.Rec(0x02, Le().I(uint64_t{0}).I(uint64_t{0}).I(uint32_t{0}));
+    f.b.insert(f.b.end(), magic, magic + 8);
+    std::ofstream(file, std::ios::binary)
+        .write(reinterpret_cast<const char*>(f.b.data()), static_cast<std::streamsize>(f.b.size()));
+  };
+  write("");
+  const McapFile read = ReadMcap(file);
+  ASSERT_EQ(read.info.channels.size(), 1u) << "the summary's copy of the channel is not a second";
+  EXPECT_EQ(read.info.channels[0].type, "rdhnet_msgs/msg/Action");
+  EXPECT_EQ(read.info.channels[0].offered_qos_profiles, "- history: keep_last\n");
+  EXPECT_EQ(read.info.messages, 2u);
+  ASSERT_EQ(read.messages.size(), 2u);
+  EXPECT_EQ(read.messages[1].log_time, 200u);
+  EXPECT_EQ(read.messages[1].publish_time, 150u);
+  const auto data = read.Data(read.messages[1]);
+  ASSERT_EQ(data.size(), 8u);
+  EXPECT_EQ(data[4], 200u);  // the message's own bytes, read inside the chunk
+  write("zstd");
+  try {
+    ReadMcap(file);
+    FAIL() << "a compressed chunk was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is compressed (zstd)"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(file);
+}
+
+// rosbag2's offered_qos_profiles, as Jazzy's rosbag2_storage serializes a publisher's QoS
+// (metadata version 9: policies by name); one list entry per writer of the topic.
+TEST(Mcap, OfferedQosIsWrittenAsRosbag2WritesIt) {
+  OfferedQos latched;  // the learner's status: reliable, transient-local, keep-last 1, lease 1 s
+  latched.depth = 1;
+  latched.transient_local = true;
+  latched.lease = 1'000'000'000;
+  OfferedQos sensor;  // the world state: best effort, keep-last 5, infinite lease
+  sensor.depth = 5;
+  sensor.reliable = false;
+  EXPECT_EQ(Rosbag2QosProfiles(std::vector<OfferedQos>{latched}),
+            "- history: keep_last\n"
+            "  depth: 1\n"
+            "  reliability: reliable\n"
+            "  durability: transient_local\n"
+            "  deadline:\n    sec: 9223372036\n    nsec: 854775807\n"
+            "  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n"
+            "  liveliness: automatic\n"
+            "  liveliness_lease_duration:\n    sec: 1\n    nsec: 0\n"
+            "  avoid_ros_namespace_conventions: false\n");
+  OfferedQos all;  // keep-all writes depth 0, as rmw reports it
+  all.keep_all = true;
+  all.depth = 64;
+  all.deadline = 2'500'000'000;
+  const std::string two = Rosbag2QosProfiles(std::vector<OfferedQos>{sensor, all});
+  EXPECT_NE(two.find("- history: keep_last\n  depth: 5\n  reliability: best_effort\n"
+                     "  durability: volatile\n"),
+            std::string::npos)
+      << two;
+  EXPECT_NE(two.find("- history: keep_all\n  depth: 0\n"), std::string::npos) << two;
+  EXPECT_NE(two.find("  deadline:\n    sec: 2\n    nsec: 500000000\n"), std::string::npos) << two;
+  EXPECT_EQ(Rosbag2QosProfiles({}), "");
 }
 
 }  // namespace
