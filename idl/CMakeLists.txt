@@ -21,3 +21,14 @@ add_library(rdh_msgs STATIC)
 target_link_libraries(rdh_msgs PRIVATE rdh_idl_gen PUBLIC CycloneDDS::ddsc)
 target_include_directories(rdh_msgs PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 set_target_properties(rdh_msgs PROPERTIES LINKER_LANGUAGE C)
+
+# The ROS 2 type hash of every wire type (idl/type_hashes.cmake), for the endpoints' USER_DATA.
+include(${CMAKE_CURRENT_SOURCE_DIR}/type_hashes.cmake)
+rdh_type_hashes(
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/type_hashes.h
+  PACKAGE rdhnet_msgs
+  MSG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/rdhnet_msgs/msg
+  # rmw_dds_common's graph message, as dds/ParticipantEntitiesInfo.idl has it (Jazzy's layout).
+  EXTRA "rmw_dds_common/msg/Gid|char[16] data"
+        "rmw_dds_common/msg/NodeEntitiesInfo|string<=256 node_namespace|string<=256 node_name|Gid[] reader_gid_seq|Gid[] writer_gid_seq"
+        "rmw_dds_common/msg/ParticipantEntitiesInfo|Gid gid|NodeEntitiesInfo[] node_entities_info_seq")

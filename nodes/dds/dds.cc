@@ -11,6 +11,7 @@
 
 #include "nodes/base/process.h"
 #include "nodes/dds/security.h"
+#include "type_hashes.h"
 
 namespace rdh::nodes::dds {
 
@@ -100,6 +101,16 @@ Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qo
 
 Qos::~Qos() { dds_delete_qos(qos_); }
 
+void Qos::SetTypeHash(const char* dds_type_name) {
+  for (const auto& [type, hash] : msgs::kTypeHashes) {
+    if (type == dds_type_name) {
+      const std::string data = "typehash=" + std::string(hash) + ";";
+      dds_qset_userdata(qos_, data.data(), data.size());
+      return;
+    }
+  }
+}
+
 namespace {
 
 // The enclave of this process's secure participants on each domain, and how many there are.
@@ -141,6 +152,13 @@ Participant::Participant(const std::string& name, uint32_t domain, const std::st
   }
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, name.c_str());
+  // As rmw announces a participant's enclave (the DDS Security identity it would use).
+  const std::string user_data = "enclave=" +
+                                (secure            ? secure->name
+                                 : enclave.empty() ? "/rdh/" + name
+                                                   : enclave) +
+                                ";";
+  dds_qset_userdata(qos, user_data.data(), user_data.size());
   if (secure) SetSecurityProperties(*secure, qos);
   handle_ = dds_create_participant(domain, qos, nullptr);
   dds_delete_qos(qos);
@@ -192,7 +210,8 @@ void Participant::AnnounceNode(const std::string& ns, const std::string& name) {
   node_ns_ = ns;
   node_name_ = name;
   if (graph_writer_ == 0) {
-    const Qos qos(Profile::kRosGraph);
+    Qos qos(Profile::kRosGraph);
+    qos.SetTypeHash(MsgType<msg::ParticipantEntitiesInfo>::descriptor()->m_typename);
     graph_writer_ = Check(
         dds_create_writer(
             handle_, Topic(MsgType<msg::ParticipantEntitiesInfo>::descriptor(), kRosDiscoveryTopic),

@@ -61,6 +61,10 @@ class Qos {
   // `depth` > 0 overrides the profile's keep-last depth.
   explicit Qos(Profile profile, Endpoint endpoint = Endpoint::kWriter, int32_t depth = 0);
   ~Qos();
+  // Announces the ROS 2 type hash of `dds_type_name` (one of idl/'s wire types; others get none)
+  // in USER_DATA, as rmw does ("typehash=RIHS01_...;"): ROS 2 tools show it, and rmw warns for
+  // every endpoint it discovers without one.
+  void SetTypeHash(const char* dds_type_name);
   Qos(const Qos&) = delete;
   Qos& operator=(const Qos&) = delete;
   const dds_qos_t* get() const { return qos_; }
@@ -119,7 +123,8 @@ class Writer {
   Writer() = default;
   Writer(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0)
       : participant_(&p) {
-    const Qos qos(profile, Endpoint::kWriter, depth);
+    Qos qos(profile, Endpoint::kWriter, depth);
+    qos.SetTypeHash(MsgType<T>::descriptor()->m_typename);
     handle_ = Check(
         dds_create_writer(p.handle(), p.Topic(MsgType<T>::descriptor(), topic), qos.get(), nullptr),
         "create writer " + topic);
@@ -160,7 +165,8 @@ class Reader {
  public:
   Reader() = default;
   Reader(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0) {
-    const Qos qos(profile, Endpoint::kReader, depth);
+    Qos qos(profile, Endpoint::kReader, depth);
+    qos.SetTypeHash(MsgType<T>::descriptor()->m_typename);
     handle_ = Check(
         dds_create_reader(p.handle(), p.Topic(MsgType<T>::descriptor(), topic), qos.get(), nullptr),
         "create reader " + topic);
