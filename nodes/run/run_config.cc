@@ -163,6 +163,7 @@ RuntimeSection ReadRuntime(YamlSection s) {
   r.weights_interval = static_cast<int>(s.Int("weights_interval", r.weights_interval, 1, 1000000));
   r.max_episode_lag = static_cast<int>(s.Int("max_episode_lag", r.max_episode_lag, 0, 1000000));
   r.ros_graph = s.Bool("ros_graph", r.ros_graph);
+  r.step_hz = s.Real("step_hz", r.step_hz, 0.0, 100000.0);
   s.RejectUnknownKeys();
   return r;
 }
@@ -319,6 +320,7 @@ std::string ToYaml(const RunConfig& c) {
   out << YAML::Key << "weights_interval" << YAML::Value << r.weights_interval;
   out << YAML::Key << "max_episode_lag" << YAML::Value << r.max_episode_lag;
   out << YAML::Key << "ros_graph" << YAML::Value << r.ros_graph;
+  out << YAML::Key << "step_hz" << YAML::Value << r.step_hz;
   out << YAML::EndMap << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -56,6 +56,8 @@ struct RuntimeSection {
   int weights_interval = 1;    // gradient steps between weight publications
   int max_episode_lag = 1;     // training episodes the simulator may run ahead of the learner
   bool ros_graph = true;       // publish ros_discovery_info: the processes as ROS 2 nodes
+  double step_hz = 0;          // [Hz] the simulator's step rate, at most; 0: as fast as the
+                               // agents answer (10 = real time for dt 0.1 s: a robot's loop)
 };
 
 struct RunConfig {

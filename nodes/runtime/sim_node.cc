@@ -1,5 +1,7 @@
 #include "nodes/runtime/sim_node.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <thread>
@@ -293,6 +295,12 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
   uint64_t missed_before = missed_;
   const uint32_t limit = static_cast<uint32_t>(env.config().episode_limit);
   for (uint32_t t = 0; t < limit && !StopRequested(); ++t) {
+    if (config_.runtime.step_hz > 0) {  // a fixed step rate: never faster, never catching up
+      const double now = MonotonicSeconds();
+      if (now < next_step_)
+        std::this_thread::sleep_for(std::chrono::duration<double>(next_step_ - now));
+      next_step_ = std::max(next_step_, MonotonicSeconds()) + 1.0 / config_.runtime.step_hz;
+    }
     const double t0 = MonotonicSeconds();
     for (int i = 0; i < n_; ++i) Live(i);
     // Each agent is observed once: its observation message and its rows of the transition.

@@ -101,6 +101,7 @@ class SimNode {
   // Where a step's time goes (for the closed-loop benchmark): waiting for the agents' actions
   // (DDS round trip + their inference) and everything else (physics, publishing).
   double wait_seconds_ = 0, step_seconds_ = 0;
+  double next_step_ = 0;  // [s, monotonic] when runtime.step_hz lets the next step start
   int64_t timed_steps_ = 0;
 };
 
