@@ -84,7 +84,7 @@ rdh_test_binary(runtime_tests TORCH
 # unshare), else its own domain id and topic namespace.
 add_executable(rdh_fault end_to_end/fault_main.cc)
 target_link_libraries(rdh_fault PRIVATE rdh_runtime)
-foreach(t train_end_to_end topic_tools faults learning many_processes algorithms late_join
+foreach(t train_end_to_end topic_tools faults learning many_processes algorithms late_join step_rate
           stalled_reader multi_host security composed_agents)
   add_test(NAME Dds.${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
@@ -144,3 +144,13 @@ if(RDH_FASTDDS_TEST)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/fastdds.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Dds.fastdds PROPERTIES TIMEOUT 420)
 endif()
+
+# Ros2.*: ROS 2's own tools, an rclcpp node and rosidl's types against a live run (label ros2).
+# They need a ROS 2 Jazzy (tests/ros2/build_ros2.sh builds one) named by RDH_ROS2_SETUP when ctest
+# runs: `RDH_ROS2_SETUP=PREFIX/rdh_setup.bash ./launch_scripts/test.sh -L ros2`. Without it each
+# exits 77 and ctest lists it as not run.
+foreach(t idl cli rclcpp_agent bags)
+  add_test(NAME Ros2.${t}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros2/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Ros2.${t} PROPERTIES TIMEOUT 420 LABELS ros2 SKIP_RETURN_CODE 77)
+endforeach()

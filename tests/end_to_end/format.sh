@@ -1,6 +1,6 @@
 # Every C++ source follows .clang-format (Google style, 100 columns): lists each file that does
 # not, with the first lines clang-format would change. Fix with:
-#   clang-format -i $(find bench learner nodes policy sim tests -name '*.cc' -o -name '*.h')
+#   clang-format -i $(find bench learner nodes policy sim tests -name '*.cc' -o -name '*.h' -o -name '*.cpp')
 set -uo pipefail
 SRC="$2"
 cd "$SRC" || exit 1
@@ -13,6 +13,6 @@ while IFS= read -r f; do
     clang-format "$f" | diff "$f" - | head -8
     bad=$((bad + 1))
   fi
-done < <(find bench learner nodes policy sim tests -name '*.cc' -o -name '*.h' | sort)
+done < <(find bench learner nodes policy sim tests -name '*.cc' -o -name '*.h' -o -name '*.cpp' | sort)
 echo "$n files checked, $bad not formatted"
 test "$n" -gt 100 -a "$bad" = 0

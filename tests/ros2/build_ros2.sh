@@ -4,7 +4,7 @@
 # SRC_DIR holds the repositories of tests/ros2/jazzy.repos at their pinned commits (the script runs
 # `vcs import` into an empty SRC_DIR where vcstool and the network are there; otherwise check them
 # out yourself at those paths). It installs the Debian packages the build needs, builds with colcon
-# (Release, BUILD_TESTING=OFF, only what rclcpp, rclpy, ros2cli's topic/node/interface verbs,
+# (Release, BUILD_TESTING=OFF, only what rclcpp, rclpy, ros2cli's topic/node/interface/run verbs,
 # rmw_cyclonedds_cpp over Debian's Cyclone DDS, rosbag2 with MCAP storage and sros2 need), then
 # builds idl/rdhnet_msgs with rosidl, and the tests' rclcpp node, in an overlay, PREFIX/rdh_overlay.
 # Afterwards
@@ -104,7 +104,7 @@ endif()
 CMAKE
 
 targets=(
-  rclcpp rclpy ros2cli ros2topic ros2node ros2interface ros2pkg ros2bag rosbag2_storage_mcap
+  rclcpp rclpy ros2cli ros2topic ros2node ros2interface ros2pkg ros2run ros2bag rosbag2_storage_mcap
   rosbag2_transport rmw_cyclonedds_cpp sros2 rosidl_default_generators
 )
 # Packages that only the targets' own tests use (--packages-up-to follows test dependencies too).

@@ -1,0 +1,76 @@
+# Bags both ways between rdh_topic and ROS 2's rosbag2 (MCAP storage), on a live run:
+# - `ros2 bag record` (its default MCAP layout: chunked) of the run is read by `rdh_topic bag
+#   info` with every topic, type and count, and `rdh_topic bag play` publishes it again into a
+#   viewer (rdh_topic echo) after the run has stopped;
+# - `rdh_topic bag record`'s file is read by `ros2 bag info` with the same topics and counts, and
+#   `ros2 bag play` replays it: the latched learner status as latched (transient-local, from the
+#   channel's offered_qos_profiles: a subscriber that joins after it was played still gets it),
+#   the world state as volatile, and a project agent acting alone on a model answers the
+#   replayed observations.
+source "$(dirname "$0")/ros2_lib.sh"
+cd "$SRC"
+start_train "${SMALL[@]}" --set learner.t_max=2000 --set learner.eval_interval=1000 --out "$WORK/run"
+check "the system runs" wait_for 60 grep -q "running" "$WORK/run/logs/sim.log"
+topics=("/$NS/world/state" "/$NS/learner/status" "/$NS/agent_0/observation")
+ros2 bag record -s mcap -o "$WORK/ros2_bag" "${topics[@]}" > "$WORK/ros2_record.out" 2>&1 &
+RECORD=$!
+"$TOPIC" bag record "${topics[@]}" -o "$WORK/ours.mcap" --duration 6 > "$WORK/our_record.out"
+kill -INT "$RECORD"; wait "$RECORD"
+tail -3 "$WORK/ros2_record.out"
+check "the run ends (its budget, with a model to act on)" wait_for 200 grep -q "done at" "$WORK/run/logs/sim.log"
+wait "$TRAIN"
+check "... leaving its model" test -s "$WORK/run/model.rdhw"
+
+# ros2 bag -> rdh_topic
+bag=$(ls "$WORK"/ros2_bag/*.mcap)
+"$TOPIC" bag info "$bag" > "$WORK/info_theirs.out" 2>&1
+cat "$WORK/info_theirs.out"
+for t in "world/state WorldState" "learner/status NodeStatus" "agent_0/observation Observation"; do
+  set -- $t
+  check "rdh_topic bag info reads ros2 bag's /$NS/$1 as rdhnet_msgs/msg/$2 with messages" \
+    grep -Eq "^  Topic: /$NS/$1 \| Type: rdhnet_msgs/msg/$2 \| Count: [1-9][0-9]* \|" "$WORK/info_theirs.out"
+done
+"$TOPIC" echo "/$NS/world/state" -n 3 --wait 20 > "$WORK/viewer.out" 2>&1 &
+VIEWER=$!
+sleep 1
+"$TOPIC" bag play "$bag" > "$WORK/play_theirs.out" 2>&1
+wait "$VIEWER"
+check "rdh_topic bag play of ros2 bag's file drives a viewer (3 world states echoed)" \
+  test "$(grep -c '^step: ' "$WORK/viewer.out")" = 3
+
+# rdh_topic -> ros2 bag
+ros2 bag info "$WORK/ours.mcap" > "$WORK/info_ours.out" 2>&1
+cat "$WORK/info_ours.out"
+"$TOPIC" bag info "$WORK/ours.mcap" > "$WORK/info_ours_rdh.out"
+for t in "world/state WorldState" "learner/status NodeStatus" "agent_0/observation Observation"; do
+  set -- $t
+  n=$(sed -n "s|^  Topic: /$NS/$1 .* Count: \([0-9]*\) .*|\1|p" "$WORK/info_ours_rdh.out")
+  check "ros2 bag info reads our /$NS/$1: rdhnet_msgs/msg/$2, $n messages as rdh_topic counts" \
+    grep -Eq "Topic: /$NS/$1 \| Type: rdhnet_msgs/msg/$2 \| Count: ${n:-x} \| Serialization Format: cdr" \
+    "$WORK/info_ours.out"
+done
+"$NODES/agent_node" --config "$WORK/run/config.yaml" --agent 0 --model "$WORK/run/model.rdhw" \
+  > "$WORK/agent.out" 2>&1 &
+AGENT=$!
+"$TOPIC" echo "/$NS/agent_0/action" -n 20 --wait 30 --csv > "$WORK/actions.out" 2>&1 &
+ACTIONS=$!
+sleep 2
+ros2 bag play "$WORK/ours.mcap" > "$WORK/ros2_play.out" 2>&1 &
+PLAY=$!
+sleep 2
+ros2 topic info -v "/$NS/learner/status" --no-daemon > "$WORK/play_status_qos.out" 2>&1
+ros2 topic info -v "/$NS/world/state" --no-daemon > "$WORK/play_world_qos.out" 2>&1
+timeout 15 ros2 topic echo "/$NS/learner/status" --once --no-daemon \
+  --qos-durability transient_local --qos-reliability reliable > "$WORK/late_status.out" 2>&1
+wait "$PLAY"
+tail -3 "$WORK/ros2_play.out"
+cat "$WORK/play_status_qos.out"
+check "ros2 bag play publishes the status transient-local (latched, as recorded)" \
+  grep -qx "  Durability: TRANSIENT_LOCAL" "$WORK/play_status_qos.out"
+check "... and the world state volatile, as recorded" \
+  grep -qx "  Durability: VOLATILE" "$WORK/play_world_qos.out"
+check "a late transient-local subscriber gets the replayed status" grep -qx "node: learner" "$WORK/late_status.out"
+wait "$ACTIONS"
+check "the agent answered the replayed observations (20 actions)" test "$(grep -c . "$WORK/actions.out")" = 20
+kill -INT "$AGENT"; wait "$AGENT"
+echo "PASS"
