@@ -101,14 +101,17 @@ Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qo
 
 Qos::~Qos() { dds_delete_qos(qos_); }
 
-void Qos::SetTypeHash(const char* dds_type_name) {
+void Qos::SetTypeHash(const char* dds_type_name) { dds::SetTypeHash(qos_, dds_type_name); }
+
+void SetTypeHash(dds_qos_t* qos, const std::string& dds_type_name) {
   for (const auto& [type, hash] : msgs::kTypeHashes) {
     if (type == dds_type_name) {
       const std::string data = "typehash=" + std::string(hash) + ";";
-      dds_qset_userdata(qos_, data.data(), data.size());
+      dds_qset_userdata(qos, data.data(), data.size());
       return;
     }
   }
+  dds_qset_userdata(qos, nullptr, 0);
 }
 
 namespace {

@@ -208,6 +208,12 @@ class Reader {
   std::string topic_;
 };
 
+// Sets USER_DATA to the ROS 2 type hash of `dds_type_name` ("typehash=RIHS01_...;", as rmw
+// announces it) when it is one of idl/'s wire types, and clears USER_DATA otherwise (a foreign
+// type's hash is not known). Qos does it for the typed endpoints; the topic tools' raw ones call
+// it directly.
+void SetTypeHash(dds_qos_t* qos, const std::string& dds_type_name);
+
 // Blocks the calling thread until one of the attached readers has data or the timeout passes.
 class WaitSet {
  public:

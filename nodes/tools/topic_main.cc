@@ -363,6 +363,7 @@ Subscription ReaderFor(dds::Participant& p, const Options& o, const std::string&
   if (latched && reliable) dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1000);
+  dds::SetTypeHash(q, sub.type);
   const dds_entity_t t = sub.known != nullptr
                              ? p.Topic(sub.known->descriptor, topic)
                              : CreateRawTopic(p.handle(), topic, sub.type, writers[0].keyed);
@@ -568,6 +569,7 @@ int Play(dds::Participant& p, const Options& o) {
     // A ROS 2 name goes back to its DDS name; a plain DDS topic was recorded as it is.
     const std::string topic = ch.topic.rfind('/', 0) == 0 ? DdsTopicName(ch.topic) : ch.topic;
     const dds_entity_t t = CreateRawTopic(p.handle(), topic, DdsTypeName(ch.type), false);
+    dds::SetTypeHash(q, DdsTypeName(ch.type));
     writers[ch.id] = {
         dds::Check(dds_create_writer(p.handle(), t, q, nullptr), "writer on " + topic), topic};
   }
