@@ -167,10 +167,13 @@ topics() {  # topics "A B ...": split on spaces, never globbed
   read -ra list <<<"$1"
   for t in "${list[@]}"; do echo "<topic>rt/$t</topic><topic>rt/*/$t</topic>"; done
 }
+# Every identity also publishes and reads ros_discovery_info, the ROS 2 graph (as SROS2's
+# policies grant every node): each process announces its node there (docs/ros2.md).
+graph="<topic>ros_discovery_info</topic>"
 grant() {  # grant NAME "PUBLISHED..." "SUBSCRIBED..."
   local pub="" sub=""
-  [[ -z "$2" ]] || pub="<publish><topics>$(topics "$2")</topics></publish>"
-  [[ -z "$3" ]] || sub="<subscribe><topics>$(topics "$3")</topics></subscribe>"
+  pub="<publish><topics>$graph${2:+$(topics "$2")}</topics></publish>"
+  sub="<subscribe><topics>$graph${3:+$(topics "$3")}</topics></subscribe>"
   [[ "$3" != '*' ]] || sub="<subscribe><topics><topic>*</topic></topics></subscribe>"
   cat <<EOF
 <?xml version="1.0" encoding="UTF-8"?>

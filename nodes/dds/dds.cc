@@ -213,13 +213,24 @@ void Participant::AnnounceNode(const std::string& ns, const std::string& name) {
   node_ns_ = ns;
   node_name_ = name;
   if (graph_writer_ == 0) {
+    dds_entity_t topic = 0;
+    try {
+      topic = Topic(MsgType<msg::ParticipantEntitiesInfo>::descriptor(), kRosDiscoveryTopic);
+    } catch (const DdsError& e) {
+      if (enclave_.empty()) throw;
+      // A keystore made before the graph was announced grants no ros_discovery_info: run on,
+      // unannounced, and say how to get it.
+      std::fprintf(stderr,
+                   "[%s] not in the ROS 2 graph (ros2 node list): enclave %s may not publish "
+                   "%s; a keystore from launch_scripts/keystore.sh grants it (or set "
+                   "runtime.ros_graph: false)\n",
+                   name_.c_str(), enclave_.c_str(), kRosDiscoveryTopic);
+      return;
+    }
     Qos qos(Profile::kRosGraph);
     qos.SetTypeHash(MsgType<msg::ParticipantEntitiesInfo>::descriptor()->m_typename);
-    graph_writer_ = Check(
-        dds_create_writer(
-            handle_, Topic(MsgType<msg::ParticipantEntitiesInfo>::descriptor(), kRosDiscoveryTopic),
-            qos.get(), nullptr),
-        "create writer " + std::string(kRosDiscoveryTopic));
+    graph_writer_ = Check(dds_create_writer(handle_, topic, qos.get(), nullptr),
+                          "create writer " + std::string(kRosDiscoveryTopic));
   }
   PublishGraph();
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "nodes/base/process.h"
@@ -220,8 +221,13 @@ Discovery Discover(dds::Participant& p, double wait,
   const dds_entity_t subs = dds::Check(
       dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
       "subscription reader");
-  const dds::Reader<msg::ParticipantEntitiesInfo> ros_graph(p, dds::kRosDiscoveryTopic,
-                                                            dds::Profile::kRosGraph);
+  // The ROS 2 graph, where this identity may read it (an older keystore's may not: then nodes
+  // are named from discovery alone).
+  std::optional<dds::Reader<msg::ParticipantEntitiesInfo>> ros_graph;
+  try {
+    ros_graph.emplace(p, dds::kRosDiscoveryTopic, dds::Profile::kRosGraph);
+  } catch (const dds::DdsError&) {
+  }
   RosGraph graph;
   const double start = MonotonicSeconds();
   Discovery out;
@@ -229,7 +235,7 @@ Discovery Discover(dds::Participant& p, double wait,
     const double left = wait - (MonotonicSeconds() - start);
     std::this_thread::sleep_for(
         std::chrono::duration<double>(std::clamp(enough ? std::min(left, 0.1) : left, 0.0, wait)));
-    TakeRosGraph(ros_graph, graph);
+    if (ros_graph) TakeRosGraph(*ros_graph, graph);
     out = Discovered(self, parts, pubs, subs, graph);
     if ((enough && enough(out.endpoints)) || MonotonicSeconds() - start >= wait ||
         StopRequested()) {
@@ -239,7 +245,7 @@ Discovery Discover(dds::Participant& p, double wait,
   dds_delete(parts);
   dds_delete(pubs);
   dds_delete(subs);
-  dds_delete(ros_graph.handle());
+  if (ros_graph) dds_delete(ros_graph->handle());
   return out;
 }
 
