@@ -167,12 +167,14 @@ topics() {  # topics "A B ...": split on spaces, never globbed
   read -ra list <<<"$1"
   for t in "${list[@]}"; do echo "<topic>rt/$t</topic><topic>rt/*/$t</topic>"; done
 }
-# Every identity also publishes and reads ros_discovery_info, the ROS 2 graph (as SROS2's
-# policies grant every node): each process announces its node there (docs/ros2.md).
-graph="<topic>ros_discovery_info</topic>"
+# Every identity also publishes and reads ros_discovery_info, the ROS 2 graph (each process
+# announces its node there, docs/ros2.md), and the two topics every rclcpp or rclpy node uses,
+# /rosout and /parameter_events, as SROS2's policies grant every node: a ROS 2 node can then run
+# in one of these enclaves (Ros2.secure).
+graph="<topic>ros_discovery_info</topic><topic>rt/parameter_events</topic>"
 grant() {  # grant NAME "PUBLISHED..." "SUBSCRIBED..."
   local pub="" sub=""
-  pub="<publish><topics>$graph${2:+$(topics "$2")}</topics></publish>"
+  pub="<publish><topics>$graph<topic>rt/rosout</topic>${2:+$(topics "$2")}</topics></publish>"
   sub="<subscribe><topics>$graph${3:+$(topics "$3")}</topics></subscribe>"
   [[ "$3" != '*' ]] || sub="<subscribe><topics><topic>*</topic></topics></subscribe>"
   cat <<EOF

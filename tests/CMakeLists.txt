@@ -149,7 +149,7 @@ endif()
 # They need a ROS 2 Jazzy (tests/ros2/build_ros2.sh builds one) named by RDH_ROS2_SETUP when ctest
 # runs: `RDH_ROS2_SETUP=PREFIX/rdh_setup.bash ./launch_scripts/test.sh -L ros2`. Without it each
 # exits 77 and ctest lists it as not run.
-foreach(t idl cli rclcpp_agent bags)
+foreach(t idl cli rclcpp_agent bags secure)
   add_test(NAME Ros2.${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros2/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Ros2.${t} PROPERTIES TIMEOUT 420 LABELS ros2 SKIP_RETURN_CODE 77)

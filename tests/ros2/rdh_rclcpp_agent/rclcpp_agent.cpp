@@ -6,6 +6,7 @@
 // "installs" the newest one (keeps it, stamps its version on every action, and writes it to
 // --blob FILE so the test can load it as an rdhnet model). At exit it prints what it did:
 //   ros2 run rdh_rclcpp_agent rclcpp_agent --ros-args -p ns:=NS -p agent:=0 -p blob:=FILE
+//     [-p probe:=TOPIC] [--enclave /rdh/agent_0]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,10 +27,19 @@ using rdhnet_msgs::msg::PolicyWeights;
 
 class RclcppAgent : public rclcpp::Node {
  public:
-  RclcppAgent() : Node("rclcpp_agent") {
+  // With DDS Security an enclave's permissions name the topics it may use: the node keeps to its
+  // own (no parameter services, parameter events or /rosout), as a node in a restricted enclave
+  // does; run it with -p start_type_description_service:=false there too.
+  RclcppAgent()
+      : Node("rclcpp_agent", rclcpp::NodeOptions()
+                                 .start_parameter_services(false)
+                                 .start_parameter_event_publisher(false)
+                                 .enable_rosout(false)) {
     const std::string ns = declare_parameter<std::string>("ns", "");
     agent_ = static_cast<uint32_t>(declare_parameter<int>("agent", 0));
     blob_path_ = declare_parameter<std::string>("blob", "");
+    // A topic to try to read besides its own: "probe <topic>: allowed" or "... denied".
+    const std::string probe = declare_parameter<std::string>("probe", "");
     const std::string prefix = ns.empty() ? "/" : "/" + ns + "/";
     const std::string me = prefix + "agent_" + std::to_string(agent_);
     action_topic_ = me + "/action";
@@ -38,6 +48,16 @@ class RclcppAgent : public rclcpp::Node {
     weights_ = create_subscription<PolicyWeights>(prefix + "learner/policy_weights",
                                                   rclcpp::QoS(16).reliable().transient_local(),
                                                   [this](const PolicyWeights& c) { OnChunk(c); });
+    if (!probe.empty()) {
+      try {
+        probe_ =
+            create_subscription<Observation>(probe, rclcpp::QoS(10), [](const Observation&) {});
+        std::printf("probe %s: allowed\n", probe.c_str());
+      } catch (const std::exception& e) {
+        std::printf("probe %s: denied (%s)\n", probe.c_str(), e.what());
+      }
+      std::fflush(stdout);
+    }
   }
 
   ~RclcppAgent() override {
@@ -110,6 +130,7 @@ class RclcppAgent : public rclcpp::Node {
   std::string blob_path_, action_topic_;
   rclcpp::Subscription<Observation>::SharedPtr observations_;
   rclcpp::Subscription<PolicyWeights>::SharedPtr weights_;
+  rclcpp::Subscription<Observation>::SharedPtr probe_;
   rclcpp::Publisher<Action>::SharedPtr actions_;
   std::map<uint64_t, Partial> partial_;
   std::vector<uint8_t> installed_;
