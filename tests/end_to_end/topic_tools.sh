@@ -190,7 +190,10 @@ obs='{agent: 0, episode: 7, step: 3, test: true, own_velocity: [0.1, 0], others:
 check "the echo subscribes to the agent's action" wait_for 30 \
   bash -c "'$TOPIC' info 'rt/$P/agent_0/action' --wait 1 2>/dev/null | grep -qx 'Subscription count: 1'"
 "$TOPIC" pub "rt/$P/agent_0/observation" "$obs" --rate 10 --times 3 --wait 30 > "$WORK/pub.out" 2>&1
-check "pub exits 0 after a subscriber matched" test $? = 0 -a ! -s <(grep "no subscriber" "$WORK/pub.out")
+rc=$?
+# (test -s on a pipe is always false, so the count is what is checked)
+check "pub exits 0 after a subscriber matched (exit $rc, 'no subscriber' said $(grep -c "no subscriber" "$WORK/pub.out") times)" \
+  test "$rc" = 0 -a "$(grep -c "no subscriber" "$WORK/pub.out")" = 0
 check "pub says what it published (3 samples)" test "$(grep -c "^publishing #" "$WORK/pub.out")" = 3
 wait "$ECHO"
 cat "$WORK/pub_action.out"
