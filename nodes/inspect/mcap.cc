@@ -146,9 +146,12 @@ McapFile ReadMcap(const std::filesystem::path& file) {
   };
   std::map<uint16_t, Schema> schemas;
   bool footer = false;
+  // The records of `c` in order: up to the footer at the top level (`to_footer`), to its end
+  // in a chunk.
+  std::function<void(Cursor&, bool)> records;
   // One record at `r` (its body), of opcode `op`, starting at byte `start`; a chunk's records
   // are read in place (uncompressed chunks only).
-  std::function<void(uint8_t, Cursor&, size_t)> record = [&](uint8_t op, Cursor& r, size_t start) {
+  const auto record = [&](uint8_t op, Cursor& r, size_t start) {
     switch (op) {
       case kHeader:
         info.profile = r.Str();
@@ -222,15 +225,7 @@ McapFile ReadMcap(const std::filesystem::path& file) {
                            "), which this reader does not read yet");
         }
         Cursor in{b, r.at, r.at + len, file};
-        while (in.at < in.end) {
-          const size_t inner = in.at;
-          const auto inner_op = in.Int<uint8_t>();
-          const auto inner_len = in.Int<uint64_t>();
-          in.Need(inner_len);
-          Cursor ir{b, in.at, in.at + inner_len, file};
-          in.at += inner_len;
-          record(inner_op, ir, inner);
-        }
+        records(in, false);
         break;
       }
       case kFooter:
@@ -240,16 +235,19 @@ McapFile ReadMcap(const std::filesystem::path& file) {
         break;
     }
   };
+  records = [&](Cursor& c, bool to_footer) {
+    while (to_footer ? !footer : c.at < c.end) {
+      const size_t start = c.at;
+      const auto op = c.Int<uint8_t>();
+      const auto len = c.Int<uint64_t>();
+      c.Need(len);
+      Cursor r{b, c.at, c.at + len, file};
+      c.at += len;
+      record(op, r, start);
+    }
+  };
   Cursor c{b, sizeof(kMagic), b.size(), file};
-  while (!footer) {
-    const size_t start = c.at;
-    const auto op = c.Int<uint8_t>();
-    const auto len = c.Int<uint64_t>();
-    c.Need(len);
-    Cursor r{b, c.at, c.at + len, file};
-    c.at += len;
-    record(op, r, start);
-  }
+  records(c, true);
   if (!magic_at(c.at)) {
     throw InputError(file.string() + ": not an MCAP file: no closing magic after the footer");
   }

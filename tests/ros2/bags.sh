@@ -55,11 +55,15 @@ AGENT=$!
 "$TOPIC" echo "/$NS/agent_0/action" -n 20 --wait 30 --csv > "$WORK/actions.out" 2>&1 &
 ACTIONS=$!
 sleep 2
-ros2 bag play "$WORK/ours.mcap" > "$WORK/ros2_play.out" 2>&1 &
+# At half speed: 12 s in which to discover the player's publishers, also on a loaded machine.
+ros2 bag play "$WORK/ours.mcap" --rate 0.5 > "$WORK/ros2_play.out" 2>&1 &
 PLAY=$!
-sleep 2
-ros2 topic info -v "/$NS/learner/status" --no-daemon > "$WORK/play_status_qos.out" 2>&1
-ros2 topic info -v "/$NS/world/state" --no-daemon > "$WORK/play_world_qos.out" 2>&1
+player_info() {  # TOPIC FILE: ros2 topic info -v of TOPIC into FILE, once it has a publisher
+  ros2 topic info -v "$1" --no-daemon > "$2" 2>&1 && grep -q "^Publisher count: [1-9]" "$2"
+}
+check "ros2 bag play's publishers are discovered" \
+  wait_for 10 player_info "/$NS/learner/status" "$WORK/play_status_qos.out"
+wait_for 5 player_info "/$NS/world/state" "$WORK/play_world_qos.out"
 timeout 15 ros2 topic echo "/$NS/learner/status" --once --no-daemon \
   --qos-durability transient_local --qos-reliability reliable > "$WORK/late_status.out" 2>&1
 wait "$PLAY"

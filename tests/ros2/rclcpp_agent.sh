@@ -6,8 +6,6 @@
 # loads as an rdhnet model.
 source "$(dirname "$0")/ros2_lib.sh"
 cd "$SRC"
-L="$WORK/run/logs"
-mkdir -p "$L"
 run=("${SMALL[@]}" --config config/cn3.yaml --set learner.t_max=500 --set learner.eval_interval=250)
 # Its own process group with default SIGINT handling (job control), so that Ctrl-C's signal
 # reaches ros2 run and the node it starts.
@@ -16,10 +14,7 @@ ros2 run rdh_rclcpp_agent rclcpp_agent --ros-args -p ns:="$NS" -p agent:=0 \
   -p blob:="$WORK/agent0.rdhw" > "$WORK/rclcpp.out" 2> "$WORK/rclcpp.err" &
 NODE=$!
 set +m
-"$NODES/learner_node" "${run[@]}" --out "$WORK/run" 2> "$L/learner.log" &
-LEARNER=$!
-for i in 1 2; do "$NODES/agent_node" "${run[@]}" --agent "$i" > "$L/agent_$i.log" 2>&1 & done
-"$NODES/sim_node" "${run[@]}" > "$L/sim.log" 2>&1 &
+start_without_agent0 "${run[@]}"
 check "the simulator accepts the rclcpp node as agent_0" wait_for 90 grep -q "agent_0 joined" "$L/sim.log"
 check "the run finishes" wait_for 200 grep -q "done at" "$L/sim.log"
 wait "$LEARNER"

@@ -23,5 +23,15 @@ ros2 interface show rdhnet_msgs/msg/Action >/dev/null 2>&1 ||
   fail "rdhnet_msgs is not built in the ROS 2 setup $RDH_ROS2_SETUP (tests/ros2/build_ros2.sh)"
 # The ros2 commands run with --no-daemon where they take it; a daemon that another one starts
 # (topic hz, bag) is stopped with the test's processes.
+# start_without_agent0 RUN_OPTIONS...: a run's learner (its folder $WORK/run), agents 1 and 2 and
+# simulator, their logs in $L ($WORK/run/logs); agent 0 is the test's ROS 2 node. Sets LEARNER.
+L="$WORK/run/logs"
+start_without_agent0() {
+  mkdir -p "$L"
+  "$NODES/learner_node" "$@" --out "$WORK/run" 2> "$L/learner.log" &
+  LEARNER=$!
+  for i in 1 2; do "$NODES/agent_node" "$@" --agent "$i" > "$L/agent_$i.log" 2>&1 & done
+  "$NODES/sim_node" "$@" > "$L/sim.log" 2>&1 &
+}
 ros2_cleanup() { ros2 daemon stop > /dev/null 2>&1; cleanup; }
 trap ros2_cleanup EXIT

@@ -10,8 +10,6 @@ cd "$SRC"
 KS="$WORK/keystore"
 check "keystore.sh creates a keystore for 3 agents" "$SRC/launch_scripts/keystore.sh" "$KS" --agents 3
 export ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$KS" ROS_SECURITY_STRATEGY=Enforce
-L="$WORK/run/logs"
-mkdir -p "$L"
 run=("${SMALL[@]}" --config config/cn3.yaml --set learner.t_max=500 --set learner.eval_interval=250)
 node=(ros2 run rdh_rclcpp_agent rclcpp_agent --ros-args -p ns:="$NS" -p agent:=0
       -p start_type_description_service:=false)
@@ -22,10 +20,7 @@ NODE=$!
 ( unset ROS_SECURITY_ENABLE; exec "${node[@]}" ) > "$WORK/outsider.out" 2> "$WORK/outsider.err" &
 OUTSIDER=$!
 set +m
-"$NODES/learner_node" "${run[@]}" --out "$WORK/run" 2> "$L/learner.log" &
-LEARNER=$!
-for i in 1 2; do "$NODES/agent_node" "${run[@]}" --agent "$i" > "$L/agent_$i.log" 2>&1 & done
-"$NODES/sim_node" "${run[@]}" > "$L/sim.log" 2>&1 &
+start_without_agent0 "${run[@]}"
 check "the ROS 2 node authenticates as /rdh/agent_0 and joins as agent_0" \
   wait_for 90 grep -q "agent_0 joined" "$L/sim.log"
 check "the run finishes" wait_for 200 grep -q "done at" "$L/sim.log"
