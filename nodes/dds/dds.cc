@@ -202,8 +202,6 @@ dds_entity_t Participant::Topic(const dds_topic_descriptor_t* type, const std::s
   return Check(topic, "create topic " + name);
 }
 
-// The ROS 2 graph topic: rmw names it without the rt/ prefix (avoid_ros_namespace_conventions).
-
 void Participant::AnnounceNode(const std::string& ns, const std::string& name) {
   // rmw_dds_common bounds both names to 256 characters.
   if (ns.empty() || ns.size() > 256 || name.empty() || name.size() > 256) {
@@ -216,7 +214,7 @@ void Participant::AnnounceNode(const std::string& ns, const std::string& name) {
     dds_entity_t topic = 0;
     try {
       topic = Topic(MsgType<msg::ParticipantEntitiesInfo>::descriptor(), kRosDiscoveryTopic);
-    } catch (const DdsError& e) {
+    } catch (const DdsError&) {
       if (enclave_.empty()) throw;
       // A keystore made before the graph was announced grants no ros_discovery_info: run on,
       // unannounced, and say how to get it.

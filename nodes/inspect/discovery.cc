@@ -88,6 +88,7 @@ void TakeRosGraph(const dds::Reader<msg::ParticipantEntitiesInfo>& reader, RosGr
     nodes.clear();
     for (const msg::NodeEntitiesInfo& ni : dds::View(m.node_entities_info_seq)) {
       Node n;
+      n.announced = true;
       n.ns = ni.node_namespace;
       n.name = ni.node_name;
       for (const auto* seq : {&ni.reader_gid_seq, &ni.writer_gid_seq}) {
@@ -131,6 +132,7 @@ Discovery Discovered(const dds_guid_t& self, dds_entity_t parts, dds_entity_t pu
       Node n = node;
       n.name = r.name;
       n.ns = r.ns;
+      n.announced = true;
       n.endpoint_keys = r.endpoint_keys;
       out.nodes.push_back(std::move(n));
     }
@@ -188,13 +190,13 @@ std::string DdsTypeName(const std::string& ros2) {
 }
 
 bool Node::Owns(const Endpoint& e) const {
-  if (endpoint_keys.empty()) return e.participant_key == key;
+  if (!announced) return e.participant_key == key;
   return std::find(endpoint_keys.begin(), endpoint_keys.end(), e.key) != endpoint_keys.end();
 }
 
 void SetNamespaces(Discovery& d) {
   for (Node& n : d.nodes) {
-    if (!n.endpoint_keys.empty() || !n.ns.empty()) continue;  // named by ros_discovery_info
+    if (n.announced) continue;  // named by ros_discovery_info
     const std::string tail = "/" + n.name + "/status";
     for (const Endpoint& e : d.endpoints) {
       if (e.participant_key != n.key || !e.writer || e.topic.rfind("rt/", 0) != 0 ||

@@ -47,7 +47,8 @@ struct Node {
   // "/rdh/lab" from ros_discovery_info; otherwise "/lab" when the participant publishes
   // rt/lab/<name>/status.
   std::string ns;
-  // The GUIDs of its endpoints from ros_discovery_info; empty: every endpoint of its participant.
+  bool announced = false;  // named by ros_discovery_info (else: the participant itself)
+  // The GUIDs of its endpoints, when announced (otherwise it owns every one of its participant).
   std::vector<std::string> endpoint_keys;
   std::string FullName() const { return (ns == "/" ? "" : ns) + "/" + name; }
   bool Owns(const Endpoint& e) const;

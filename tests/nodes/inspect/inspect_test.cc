@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -241,14 +242,19 @@ std::vector<std::string> IdlMembers(const std::filesystem::path& idl) {
   return members;
 }
 
-// The ROS 2 interface package (not built here) and the IDL the runtime is built from must say the
-// same: a ROS 2 node built from the .msg files reads the same bytes only if every field's rosidl
-// IDL is the member the project's IDL declares, in the same order.
+// The ROS 2 interface package (built by rosidl in the ros2 tests, Ros2.idl) and the IDL the
+// runtime is built from must say the same: a ROS 2 node built from the .msg files reads the same
+// bytes only if every field's rosidl IDL is the member the project's IDL declares, in the same
+// order. (idl/dds/ also holds rmw_dds_common's graph message, which has no .msg here.)
 TEST(Interfaces, EveryMsgMatchesItsIdl) {
   const std::filesystem::path dds = std::filesystem::path(RDH_SOURCE_DIR) / "idl" / "dds";
   size_t idl_files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dds))
-    idl_files += e.path().extension() == ".idl";
+  for (const auto& e : std::filesystem::directory_iterator(dds)) {
+    if (e.path().extension() != ".idl") continue;
+    std::ifstream in(e.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    idl_files += text.find("module rdhnet_msgs") != std::string::npos;
+  }
   EXPECT_EQ(Interfaces().size(), idl_files) << "a .msg for every idl/dds file and back";
   for (const auto& [name, text] : Interfaces()) {
     const std::filesystem::path idl = dds / (name + ".idl");

@@ -80,6 +80,7 @@ TEST(RosGraphTest, AnnouncedNodeListsItsEndpointsAsRmwDoes) {
   const auto it = std::find_if(d.nodes.begin(), d.nodes.end(),
                                [](const Node& n) { return n.name == "agent_7"; });
   ASSERT_NE(it, d.nodes.end()) << "discovery shows no node agent_7";
+  EXPECT_TRUE(it->announced);
   EXPECT_EQ(it->FullName(), "/rdh/graph_test/agent_7");
   int owned = 0;
   for (const Endpoint& e : d.endpoints) {
@@ -100,7 +101,7 @@ TEST(RosGraphTest, ParticipantWithoutAnnouncementStaysAParticipantNode) {
   const auto it = std::find_if(d.nodes.begin(), d.nodes.end(),
                                [](const Node& n) { return n.name == "graph_test_plain"; });
   ASSERT_NE(it, d.nodes.end());
-  EXPECT_TRUE(it->endpoint_keys.empty());
+  EXPECT_FALSE(it->announced);
   EXPECT_EQ(it->FullName(), "/lab_" + std::to_string(getpid()) + "/graph_test_plain")
       << "named from its status topic, as before";
 }
