@@ -83,8 +83,8 @@ if ((${#wrong[@]})); then
 fi
 touch "$SRC/vendor/COLCON_IGNORE"  # the vendor sources are not colcon packages
 
-# Two vendor packages download at build time; point them at SRC_DIR/vendor instead (idempotent
-# edits of the checkout's work tree; the pinned commit stays what git reports):
+# Three vendor packages would download at build time; point them at SRC_DIR/vendor or at Debian
+# instead (idempotent edits of the checkout's work tree; HEAD stays the pinned commit):
 # - shared_queues_vendor fetches readerwriterqueue as a zip: a local directory URL instead.
 # - mcap_vendor's FetchContent takes FETCHCONTENT_SOURCE_DIR_MCAP (below), no edit needed.
 # - yaml_cpp_vendor asks for yaml-cpp 0.8 and otherwise clones it; Debian bookworm has 0.7.0,
