@@ -480,6 +480,7 @@ int Echo(dds::Participant& p, const Options& o) {
 int Record(dds::Participant& p, const Options& o) {
   struct Recorded {
     Subscription sub;
+    std::vector<OfferedQos> offered;  // its writers' QoS, for the channel's metadata
     uint16_t channel = 0;
     uint32_t sequence = 0;
   };
@@ -514,18 +515,14 @@ int Record(dds::Participant& p, const Options& o) {
   std::vector<dds_entity_t> readers;
   for (const Options& one : wanted) {  // every topic found before the file exists
     const auto [topic, writers] = Select(one, found, /*writers_only=*/true);
-    topics.push_back({ReaderFor(p, one, topic, writers)});
-    readers.push_back(topics.back().sub.reader);
+    Recorded& r = topics.emplace_back(Recorded{ReaderFor(p, one, topic, writers)});
+    for (const Endpoint& e : writers) r.offered.push_back(e.qos);
+    readers.push_back(r.sub.reader);
   }
   McapWriter bag(o.bag);
-  for (size_t k = 0; k < topics.size(); ++k) {
-    Recorded& r = topics[k];
-    std::vector<OfferedQos> offered;
-    for (const Endpoint& e : Select(wanted[k], found, /*writers_only=*/true).endpoints) {
-      offered.push_back(e.qos);
-    }
+  for (Recorded& r : topics) {
     r.channel = bag.AddChannel(Ros2TopicName(r.sub.topic), Ros2TypeName(r.sub.type),
-                               Ros2MsgSchema(r.sub.type), Rosbag2QosProfiles(offered));
+                               Ros2MsgSchema(r.sub.type), Rosbag2QosProfiles(r.offered));
   }
   std::printf("recording %zu topic(s) to %s (Ctrl-C to stop)\n", topics.size(), o.bag.c_str());
   std::fflush(stdout);
