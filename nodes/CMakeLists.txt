@@ -83,6 +83,10 @@ add_library(rdh_inspect STATIC
   inspect/mcap.cc
   inspect/raw.cc
   inspect/samples.cc
+  inspect/select.cc
+  inspect/subscribe.cc
+  inspect/text.cc
+  inspect/window.cc
 )
 target_link_libraries(rdh_inspect PUBLIC rdh_dds yaml-cpp)
 
@@ -101,4 +105,8 @@ rdh_tool(sim_node sim_node_main.cc rdh_runtime)
 rdh_tool(agent_node agent_node_main.cc rdh_runtime)
 rdh_tool(learner_node learner_node_main.cc rdh_runtime)
 rdh_tool(rdh_topic topic_main.cc rdh_inspect)
+target_sources(rdh_topic PRIVATE  # one file per verb (or family), over inspect/
+  tools/topic/bag.cc tools/topic/echo.cc tools/topic/info.cc tools/topic/interface.cc
+  tools/topic/list.cc tools/topic/node.cc tools/topic/pub.cc tools/topic/rate.cc
+  tools/topic/verb.cc)
 rdh_tool(rdh_security security_main.cc rdh_dds)

@@ -35,14 +35,14 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   dds_reliability_kind_t rel;
   dds_duration_t blocking;
   if (dds_qget_reliability(q, &rel, &blocking)) {
-    e.reliable = rel == DDS_RELIABILITY_RELIABLE;
-    e.reliability = e.reliable ? "reliable" : "best_effort";
+    e.qos.reliable = rel == DDS_RELIABILITY_RELIABLE;
+    e.reliability = e.qos.reliable ? "reliable" : "best_effort";
   }
   dds_durability_kind_t dur;
   if (dds_qget_durability(q, &dur)) {
-    e.transient_local = dur == DDS_DURABILITY_TRANSIENT_LOCAL;
+    e.qos.transient_local = dur == DDS_DURABILITY_TRANSIENT_LOCAL;
     e.durability = dur == DDS_DURABILITY_VOLATILE ? "volatile"
-                   : e.transient_local            ? "transient_local"
+                   : e.qos.transient_local        ? "transient_local"
                                                   : "transient/persistent";
   }
   dds_history_kind_t hist;
@@ -57,8 +57,6 @@ std::string QosText(const dds_qos_t* q, Endpoint& e) {
   dds_qget_liveliness(q, &live, &lease);  // absent: the defaults, automatic and infinite
   dds_duration_t lifespan = DDS_INFINITY;
   dds_qget_lifespan(q, &lifespan);
-  e.qos.reliable = e.reliable;
-  e.qos.transient_local = e.transient_local;
   e.qos.manual_liveliness = live != DDS_LIVELINESS_AUTOMATIC;
   e.qos.lease = lease == DDS_INFINITY ? OfferedQos::kInfinite : lease;
   e.qos.lifespan = lifespan == DDS_INFINITY ? OfferedQos::kInfinite : lifespan;

@@ -30,8 +30,7 @@ struct Endpoint {
   std::string topic, type;
   std::string participant;      // its participant's name ("?" if not announced)
   std::string participant_key;  // its participant's GUID, as the bytes of Node::key
-  std::string reliability, durability, history, liveliness, deadline;
-  bool transient_local = false, reliable = false;
+  std::string reliability, durability, history, liveliness, deadline;  // as `info -v` prints them
   OfferedQos qos;
   bool keyed = false;  // its topic's type has a key (the entity kind in its GUID says so)
 };

@@ -41,7 +41,7 @@ check "node info: its full name first" test "$(head -1 "$WORK/node_info.out")" =
 check "node info --ros2: a bare name, ROS 2 names and types" \
   bash -c "'$TOPIC' node info learner --ros2 | grep -qx '    /$NS/learner/policy_weights: rdhnet_msgs/msg/PolicyWeights'"
 out=$("$TOPIC" node info /nobody --wait 0.5 2>&1); rc=$?
-check "node info of an unknown node exits 1 (got $rc)" test "$rc" = 1
+check "node info of an unknown node exits 2 (got $rc)" test "$rc" = 2
 check "saying so ($out)" grep -q "node '/nobody' not found in the domain" <<<"$out"
 "$TOPIC" list -t --ros2 > "$WORK/list2.out"
 check "list --ros2 shows ROS 2 names and types" grep -qx "/$NS/agent_0/observation \[rdhnet_msgs/msg/Observation\]" "$WORK/list2.out"
@@ -100,11 +100,11 @@ check "hz reads ddsperf's DDSPerfRDataKS, a keyed type it does not know, at 20 H
 "$TOPIC" echo DDSPerfRDataKS -n 1 > "$WORK/echo_dds.out" 2>&1
 check "echo prints its bytes" grep -qx "type: KeyedSeq" "$WORK/echo_dds.out"
 out=$("$TOPIC" echo DDSPerfRDataKS -n 1 --field seq 2>&1); rc=$?
-check "echo --field on raw bytes exits 1 (got $rc), saying why ($out)" \
-  test "$rc" = 1 -a -n "$(grep "which have no fields" <<<"$out")"
+check "echo --field on raw bytes exits 2 (got $rc), saying why ($out)" \
+  test "$rc" = 2 -a -n "$(grep "which have no fields" <<<"$out")"
 out=$("$TOPIC" echo DDSPerfRDataKS -n 1 --csv 2>&1); rc=$?
-check "echo --csv on raw bytes exits 1 (got $rc), saying why ($out)" \
-  test "$rc" = 1 -a -n "$(grep "which have no values to list" <<<"$out")"
+check "echo --csv on raw bytes exits 2 (got $rc), saying why ($out)" \
+  test "$rc" = 2 -a -n "$(grep "which have no values to list" <<<"$out")"
 "$FAULT" world "rt/$NS/probe" --rate 50 --duration 6 &
 # The probe process may take a few seconds to start under load: hz waits up to 10 s for it.
 "$TOPIC" hz "rt/$NS/probe" --wait 10 --duration 10 > "$WORK/hz.out"
@@ -161,8 +161,8 @@ check "bag record -a leaves the ROS 2 graph (ros_discovery_info) out, as ros2 ba
   test "$(grep -c "ros_discovery_info" "$WORK/bag_all.out")" = 0
 rm -f "$WORK/all.mcap"
 out=$("$TOPIC" type "rt/$NS/nowhere" 2>&1); rc=$?
-check "type of an unknown topic exits 1 (got $rc), saying so ($out)" \
-  test "$rc" = 1 -a -n "$(grep "not found in the domain" <<<"$out")"
+check "type of an unknown topic exits 2 (got $rc), saying so ($out)" \
+  test "$rc" = 2 -a -n "$(grep "not found in the domain" <<<"$out")"
 kill -INT "$TRAIN"; wait "$TRAIN"
 
 # bag play, the run gone: the recording's world states come again on their topic, and echo

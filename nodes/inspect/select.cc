@@ -1,0 +1,49 @@
+#include "nodes/inspect/select.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <iterator>
+
+#include "nodes/base/input_error.h"
+
+namespace rdh::nodes::inspect {
+
+TopicArg::TopicArg(std::string name) : given(std::move(name)) {
+  if (!given.empty()) dds = DdsTopicName(given);
+}
+
+std::string TopicArg::Sought() const {
+  return given == dds || given.rfind('/', 0) == 0 ? "'" + dds + "'"
+                                                  : "'" + given + "' or '" + dds + "'";
+}
+
+TopicEndpoints Select(const TopicArg& arg, const std::vector<Endpoint>& all, bool writers_only) {
+  TopicEndpoints out;
+  std::copy_if(all.begin(), all.end(), std::back_inserter(out.endpoints), [&](const Endpoint& e) {
+    return (e.writer || !writers_only) && (e.topic == arg.dds || e.topic == arg.given);
+  });
+  // The name as given when a topic of exactly that name exists, else its DDS form.
+  const bool exact = std::any_of(out.endpoints.begin(), out.endpoints.end(),
+                                 [&arg](const Endpoint& e) { return e.topic == arg.given; });
+  out.topic = exact ? arg.given : arg.dds;
+  std::erase_if(out.endpoints, [&out](const Endpoint& e) { return e.topic != out.topic; });
+  return out;
+}
+
+TopicEndpoints EndpointsOf(dds::Participant& p, const TopicArg& arg, double wait,
+                           bool writers_only) {
+  if (!writers_only) return Select(arg, Discover(p, wait).endpoints, false);
+  const auto seen = [&](const std::vector<Endpoint>& all) {
+    return !Select(arg, all, true).endpoints.empty();
+  };
+  return Select(arg, Discover(p, wait, seen).endpoints, true);
+}
+
+void ThrowNotFound(const TopicArg& arg, double wait, const std::string& what) {
+  char after[32];
+  std::snprintf(after, sizeof after, "%.1f", wait);
+  throw InputError("topic " + arg.Sought() + " " + what + " the domain (after " + after +
+                   " s); see `rdh_topic list`");
+}
+
+}  // namespace rdh::nodes::inspect
