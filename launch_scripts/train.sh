@@ -45,6 +45,8 @@ if [[ -n "$resume" ]]; then
 else
   config="${config:-config/cn3.yaml}"
   out="${out:-runs/$(basename "$config" .yaml)-$(date +%Y%m%d-%H%M%S)}"
+  # As the learner refuses it, but before any process starts.
+  [[ ! -e "$out/log.csv" ]] || { echo "train.sh: --out $out: already holds a run (log.csv); use --resume $out to continue it or another --out" >&2; exit 2; }
   learner_args=(--config "$config" --out "$out" "${common[@]}")
 fi
 resume_args=(--resume "$out")  # a restarted learner continues from its checkpoint

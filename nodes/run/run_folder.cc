@@ -6,15 +6,17 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "nodes/base/input_error.h"
+
 namespace rdh::nodes {
 
 RunFolder::RunFolder(std::filesystem::path dir, bool resume) : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_);
   const bool had_log = std::filesystem::exists(log());
   if (!resume && had_log) {
-    throw std::runtime_error(dir_.string() +
-                             " already holds a run (log.csv); use --resume to continue it or "
-                             "another --out");
+    throw RunFolderError("--out " + dir_.string() +
+                         ": already holds a run (log.csv); use --resume to continue it or "
+                         "another --out");
   }
   log_.open(log(), std::ios::app);
   if (!log_) throw std::runtime_error(log().string() + ": cannot open for writing");

@@ -56,6 +56,8 @@ expect2 "learner_node --config with a key twice" "key sim.num_agents appears twi
 expect2 "rdh_rollout --config a directory" "config" "$N/rdh_rollout" --config "$WORK/dir.yaml"
 expect2 "--out a file" "config error: --out $WORK/empty.yaml: is a file, not a folder" \
   "$N/rdh_train" --config "$SRC/config/cn3_comix.yaml" --out "$WORK/empty.yaml"
+expect2 "--out already holding a run" "error: --out $WORK/comix: already holds a run \\(log.csv\\); use --resume" \
+  "$N/rdh_train" --config "$SRC/config/cn3_comix.yaml" --out "$WORK/comix"
 check_nothing_created() { test ! -e "$WORK/x1" -a ! -e "$WORK/x3" -a ! -e "$WORK/x4"; }
 if check_nothing_created; then echo "ok: no run folder was created"; passed=$((passed + 1)); else echo "FAIL: a run folder was created"; failures=$((failures + 1)); fi
 

@@ -12,6 +12,10 @@ check "train.sh exits 0 (got $rc)" test "$rc" = 0
 check_trained "$WORK/run" 500 4
 rows=$(cut -d, -f1 "$WORK/run/log.csv" | tail -n +2 | paste -sd' ')
 check "evaluations at 0, 200, 400 and the final test at 500 (got $rows)" test "$rows" = "0 200 400 500"
+out=$("$SRC/launch_scripts/train.sh" "${SMALL[@]}" --out "$WORK/run" 2>&1); rc=$?
+check "train.sh --out a folder holding a run: exit 2 (got $rc), one line saying so ($out)" \
+  test "$rc" = 2 -a "$(grep -c "already holds a run (log.csv); use --resume" <<<"$out")" = 1
+check "... before any process started" none_left
 wall() { tail -n1 "$WORK/run/log.csv" | awk -F, '{print $NF}'; }  # the last row's wall_time
 before=$(wall)
 train_within 150 "${SMALL[@]}" --resume "$WORK/run" > "$WORK/resume.out" 2>&1
