@@ -32,6 +32,7 @@ add_library(rdh_run STATIC
   run/network_main.cc
   run/policy_input.cc
   run/progress.cc
+  run/config_keys.cc
   run/run_config.cc
   run/run_folder.cc
   run/seeds.cc

@@ -128,9 +128,9 @@ std::string TaskLabel(const RunConfig& c) {
 }
 
 std::string AlgorithmLabel(const RunConfig& c) {
-  const std::string& a = c.learner.algorithm;
+  const Algorithm a = c.learner.algorithm;
   const NetworkKind net = c.policy.network;
-  if (a == "comix" && net == NetworkKind::kRdhNet) {
+  if (a == Algorithm::kComix && net == NetworkKind::kRdhNet) {
     // The input other than the default is a row of its own (reproduce.sh rdhnet_<input>).
     const PolicySection defaults;
     if (c.policy.static_velocity == defaults.static_velocity &&
@@ -143,13 +143,13 @@ std::string AlgorithmLabel(const RunConfig& c) {
     label << " vel.)";
     return label.str();
   }
-  if (a == "comix" && net == NetworkKind::kMlp) return "COMIX";
-  if (a == "covdn" && net == NetworkKind::kMlp) return "COVDN";
-  if (a == "comix" && net == NetworkKind::kHpn) return "HPN";
-  if (a == "facmac") return "FACMAC";
-  if (a == "maddpg") return "MADDPG";
-  if (a == "iddpg") return "IDDPG";
-  return a + "+" + std::string(NetworkKindName(net));
+  if (a == Algorithm::kComix && net == NetworkKind::kMlp) return "COMIX";
+  if (a == Algorithm::kCovdn && net == NetworkKind::kMlp) return "COVDN";
+  if (a == Algorithm::kComix && net == NetworkKind::kHpn) return "HPN";
+  if (a == Algorithm::kFacmac) return "FACMAC";
+  if (a == Algorithm::kMaddpg) return "MADDPG";
+  if (a == Algorithm::kIddpg) return "IDDPG";
+  return AlgorithmName(a) + "+" + std::string(NetworkKindName(net));
 }
 
 const std::map<std::string, std::map<std::string, PaperCell>>& PaperTable1() {

@@ -1,7 +1,9 @@
 #pragma once
 // The configuration of a run, read strictly from a YAML preset (config/*.yaml) plus --set
-// overrides. Sections: `seed`, `sim`, `policy`, `learner`.
+// overrides. Sections: `seed`, `sim`, `policy`, `learner`, `runtime`; every key is declared once
+// in nodes/run/config_keys.cc (docs/configuration.md lists them).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "learner/actor_critic.h"
@@ -15,6 +17,14 @@ namespace rdh::nodes {
 
 enum class NetworkKind { kRdhNet, kMlp, kHpn };
 std::string_view NetworkKindName(NetworkKind k);
+
+// comix (QMIX mixer) | covdn (sum mixer): a utility maximised by CEM (policy.network any);
+// facmac | maddpg | iddpg: a deterministic actor (policy.network: mlp).
+enum class Algorithm { kComix, kCovdn, kFacmac, kMaddpg, kIddpg };
+// Each algorithm with its name in configurations (learner.algorithm), in this order.
+const std::vector<std::pair<Algorithm, std::string>>& AlgorithmNames();
+std::string AlgorithmName(Algorithm a);
+bool IsActorCritic(Algorithm a);
 
 // The agent network and how it acts.
 struct PolicySection {
@@ -34,12 +44,10 @@ struct PolicySection {
 
 // The training algorithm, its schedule and its outputs.
 struct LearnerSection {
-  // comix (QMIX mixer) | covdn (sum mixer): a utility maximised by CEM (policy.network any);
-  // facmac | maddpg | iddpg: a deterministic actor (policy.network: mlp).
-  std::string algorithm = "comix";
+  Algorithm algorithm = Algorithm::kComix;
   learner::ComixConfig comix;  // optimiser, gamma, targets (mixer set by the algorithm)
   learner::ActorCriticConfig actor_critic;  // the same shared keys, plus critic_lr and action_reg
-  bool actor_critic_algorithm() const;
+  bool actor_critic_algorithm() const { return IsActorCritic(algorithm); }
   int batch_size = 32;                  // episodes per gradient step
   int buffer_size = 5000;               // episodes kept
   int64_t t_max = 500000;               // env steps of training

@@ -183,12 +183,15 @@ std::string YamlSection::String(const std::string& key, const std::string& fallb
 
 std::string YamlSection::Choice(const std::string& key, const std::string& fallback,
                                 std::initializer_list<const char*> choices) {
+  return Choice(key, fallback, std::vector<std::string>(choices.begin(), choices.end()));
+}
+
+std::string YamlSection::Choice(const std::string& key, const std::string& fallback,
+                                const std::vector<std::string>& choices) {
   const std::string v = String(key, fallback);
-  for (const char* c : choices) {
-    if (v == c) return v;
-  }
+  if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
   std::string list;
-  for (const char* c : choices) list += (list.empty() ? "" : ", ") + std::string(c);
+  for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
   Fail(key, "must be one of {" + list + "}", "'" + v + "'");
 }
 

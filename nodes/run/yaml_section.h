@@ -33,6 +33,8 @@ class YamlSection {
   // One of `choices`; the error lists them.
   std::string Choice(const std::string& key, const std::string& fallback,
                      std::initializer_list<const char*> choices);
+  std::string Choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices);
   YamlSection Child(const std::string& key);
 
   // Throws ConfigError for every key that was not read (or `also_valid`), listing the valid ones.

@@ -13,9 +13,9 @@ int main(int argc, char** argv) {
       /*run_folder=*/true, {}, [](const nodes::RunConfig& config, const nodes::RunArgs& args) {
         nodes::LearnerNode node(config, args.out, !args.resume.empty());
         std::printf("%s: %s on %s, %lld env steps -> %s\n",
-                    args.resume.empty() ? "learning" : "resuming", config.learner.algorithm.c_str(),
-                    config.env.scenario.c_str(), static_cast<long long>(config.learner.t_max),
-                    args.out.c_str());
+                    args.resume.empty() ? "learning" : "resuming",
+                    AlgorithmName(config.learner.algorithm).c_str(), config.env.scenario.c_str(),
+                    static_cast<long long>(config.learner.t_max), args.out.c_str());
         std::fflush(stdout);
         node.Run();
         return 0;

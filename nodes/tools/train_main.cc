@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
         const bool resume = !args.resume.empty();
         nodes::Trainer trainer(config, args.out, resume);
         std::printf("%s: %s %s on %s with %d agents, %lld env steps -> %s\n",
-                    resume ? "resuming" : "training", config.learner.algorithm.c_str(),
+                    resume ? "resuming" : "training",
+                    AlgorithmName(config.learner.algorithm).c_str(),
                     std::string(nodes::NetworkKindName(config.policy.network)).c_str(),
                     config.env.scenario.c_str(), config.env.params.num_agents,
                     static_cast<long long>(config.learner.t_max), args.out.c_str());

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
+
+#include "nodes/run/config_keys.h"
 
 namespace rdh::nodes {
 namespace {
@@ -217,7 +221,7 @@ TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
   EXPECT_EQ(
       ErrorOf("learner:\n  algorithm: facmac\n"),
       "test.yaml: policy.network must be mlp for learner.algorithm facmac (its actor is an MLP, "
-      "README \"Algorithms and presets\"), got rdhnet");
+      "docs/configuration.md), got rdhnet");
   EXPECT_EQ(ErrorOf("policy:\n  network: mlp\nlearner:\n  algorithm: iddpg\n  critic_lr: 0\n"),
             "test.yaml: learner.critic_lr must be in [1e-12, 10], got '0'");
 }
@@ -234,6 +238,68 @@ TEST(RunConfigTest, AlgorithmChoosesTheMixer) {
   EXPECT_DOUBLE_EQ(m.learner.actor_critic.actor_lr, 0.005);
   EXPECT_DOUBLE_EQ(m.learner.actor_critic.critic_lr, 0.02);
   EXPECT_FALSE(ParseRunConfig("{}", "t").learner.actor_critic_algorithm());
+}
+
+}  // namespace
+}  // namespace rdh::nodes
+
+namespace rdh::nodes {
+namespace {
+
+// Every scalar of a YAML document by its dotted key.
+std::map<std::string, std::string> Flatten(const YAML::Node& n, const std::string& prefix = "") {
+  std::map<std::string, std::string> out;
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      for (auto& [k, v] : Flatten(kv.second, prefix.empty() ? key : prefix + "." + key)) out[k] = v;
+    }
+  } else if (n.IsScalar()) {
+    out[prefix] = n.Scalar();
+  } else if (n.IsNull()) {
+    out[prefix] = "";
+  }
+  return out;
+}
+
+// The configurations of the recorded runs (written by ToYaml at the time) load, and mean what
+// they meant: every key they hold reads back to the same value, and every key added since holds
+// its default.
+TEST(RunConfigTest, EveryRecordedConfigLoadsAndMeansTheSame) {
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(RDH_SOURCE_DIR "/bench/results")) {
+    if (entry.path().filename() != "config.yaml") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    const RunConfig c = LoadRunConfig(path);
+    const auto recorded = Flatten(YAML::LoadFile(path));
+    const auto now = Flatten(YAML::Load(ToYaml(c)));
+    const auto defaults =
+        Flatten(YAML::Load(ToYaml(ParseRunConfig("sim:\n  scenario: " + c.env.scenario, "d"))));
+    for (const auto& [key, value] : recorded) {
+      ASSERT_TRUE(now.count(key)) << path << ": " << key << " is no longer written";
+      EXPECT_EQ(now.at(key), value) << path << ": " << key;
+    }
+    for (const auto& [key, value] : now) {
+      if (!recorded.count(key)) EXPECT_EQ(value, defaults.at(key)) << path << ": new key " << key;
+    }
+  }
+  EXPECT_GE(files, 200);  // the recorded runs are there to be checked
+}
+
+// docs/configuration.md's key table is the one the key declarations give (nodes/run/
+// config_keys.cc): every key, its default, its values. On a change, paste the table printed here.
+TEST(RunConfigTest, TheDocumentedKeyTableIsTheDeclaredOne) {
+  std::ifstream in(RDH_SOURCE_DIR "/docs/configuration.md");
+  ASSERT_TRUE(in) << "docs/configuration.md";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string table = ConfigReference();
+  EXPECT_NE(doc.find(table), std::string::npos)
+      << "docs/configuration.md does not hold the key table; it should read:\n"
+      << table;
+  for (const ConfigKey& k : ConfigKeys())
+    EXPECT_NE(table.find("| `" + k.FullName() + "` |"), std::string::npos) << k.FullName();
 }
 
 }  // namespace
