@@ -1,8 +1,8 @@
 # Sourced by the DDS scripts as `source dds_env.sh "$@"; set -- "${ARGS[@]}"`: where the binaries
 # are, the project's Cyclone DDS configuration (loopback) unless CYCLONEDDS_URI is already set
 # (several hosts: see config/cyclonedds_hosts.xml), and the option every DDS script takes:
-#   --secure KEYSTORE   DDS Security with a keystore from launch_scripts/keystore.sh (README
-#                       "Security"), set the way ROS 2 sets it (ROS_SECURITY_ENABLE=true,
+#   --secure KEYSTORE   DDS Security with a keystore from launch_scripts/keystore.sh
+#                       (docs/security.md), set the way ROS 2 sets it (ROS_SECURITY_ENABLE=true,
 #                       ROS_SECURITY_KEYSTORE, ROS_SECURITY_STRATEGY=Enforce); every process then
 #                       authenticates as its own enclave, /rdh/<role>.
 # ARGS holds the script's arguments without --secure. The domain is $ROS_DOMAIN_ID (default 0),

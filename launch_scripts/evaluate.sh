@@ -6,7 +6,7 @@
 # --agents-per-process K composes K agents in each agent process (as in train.sh; auto: one
 # process per core): the returns are the same as with one process per agent.
 # --set changes the evaluation world, e.g. --set sim.frame=body (no compass); --secure runs with
-# DDS Security (README "Security").
+# DDS Security (docs/security.md).
 set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 run="${1:-}"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Creates a DDS Security keystore for a run (README "Security"): an identity CA and a permissions
+# Creates a DDS Security keystore for a run (docs/security.md): an identity CA and a permissions
 # CA, one certificate and key per identity, the governance document and one permissions document
 # per identity, each signed by the permissions CA. The layout is SROS2's, so ROS 2 nodes can be
 # enrolled with the same CAs (`ros2 security create_enclave KEYSTORE /my_node`).

@@ -6,18 +6,16 @@
 #                             [--set key=value ...] [--resume RUN_DIR] [--no-respawn]
 #                             [--agents-per-process K] [--secure KEYSTORE]
 # --agents-per-process K composes K agents in each agent process (each still its own DDS
-# participant and topics; fewer processes and wake-ups on a small machine; README "Several
-# terminals or machines"); auto: one agent process per core.
+# participant and topics; fewer processes and wake-ups on a small machine; docs/runtime.md);
+# auto: one agent process per core.
 # The run folder (default runs/<preset>-<time>) gets config.yaml, log.csv, checkpoint.pt,
 # model.rdhw and logs/ (one log per process). A process that dies is restarted (the learner with
 # --resume from its checkpoint) unless --no-respawn. Ctrl-C stops every process within a few
 # seconds and leaves a checkpoint to --resume from. --secure KEYSTORE runs with DDS Security
-# (a keystore from launch_scripts/keystore.sh; README "Security").
+# (a keystore from launch_scripts/keystore.sh; docs/security.md).
 # RDH_SKIP_SETUP=1 skips the set-up and build step. For the fastest single-machine training without DDS: ./launch_scripts/train_local.sh.
 set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
-[[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
-cd "$ROOT"
 
 config="" out="" resume="" respawn=1 per_process=1
 common=()   # options every process takes (--seed, --set)
@@ -33,6 +31,9 @@ while (($#)); do
     *) echo "train.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+# After the arguments, so that --help and a mistake answer at once, before any build.
+[[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
+cd "$ROOT"
 if [[ -n "$resume" ]]; then
   [[ -z "$config$out" ]] || { echo "train.sh: --resume takes the run's own config: drop --config and --out" >&2; exit 2; }
   out="$resume"

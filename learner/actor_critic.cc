@@ -58,7 +58,7 @@ ActorCritic::ActorCritic(const ActorCriticConfig& config, int num_agents, int ob
   } else {
     policy::MlpUtilityConfig c;
     c.obs_dim = obs_dim;
-    c.num_agents = 0;  // Q_i(o_i, a_i): [obs, action] (README "Algorithms and presets")
+    c.num_agents = 0;  // Q_i(o_i, a_i): [obs, action] (docs/configuration.md)
     c.action_dim = action_dim;
     c.hidden = config_.hidden;
     critic_ = std::make_shared<policy::MlpUtilityImpl>(c);

@@ -1,5 +1,5 @@
 #pragma once
-// The actor-critic baselines of the paper (paper section 5.1; README "Algorithms and presets"), all
+// The actor-critic baselines of the paper (paper section 5.1; docs/configuration.md), all
 // with one deterministic actor mu(o_i) shared by the agents (tanh output, one-hot agent id) and
 // Gaussian exploration:
 //   FACMAC: per-agent critics Q_i(o_i, a_i) mixed by QMIX with one-layer hypernetworks; the actor

@@ -100,7 +100,7 @@ set_tests_properties(Dds.stalled_reader PROPERTIES RUN_SERIAL TRUE)
 find_package(PNG REQUIRED)
 add_executable(png_probe end_to_end/png_probe.cc)
 target_link_libraries(png_probe PRIVATE PNG::PNG)
-foreach(t reproduce bad_input render format)
+foreach(t reproduce bad_input render format docs)
   add_test(NAME Scripts.${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Scripts.${t} PROPERTIES TIMEOUT 300)

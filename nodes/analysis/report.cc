@@ -399,6 +399,47 @@ std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions&
     md << "\n";
   }
 
+  // table1.md: the same final tests as the README shows them, one decimal, the best mean of each
+  // task in bold and the paper's row under it (rounded once, from the unrounded mean and std).
+  std::ostringstream compact;
+  compact << "| task |";
+  for (const auto& a : algs) compact << " " << a << " |";
+  compact << "\n|---|";
+  for (size_t i = 0; i < algs.size(); ++i) compact << "---|";
+  compact << "\n";
+  for (const auto& t : tasks) {
+    std::string best;
+    double best_mean = -1e300;
+    for (const auto& a : algs) {
+      const std::vector<double> v = finals(cell_runs(t, a));
+      if (!v.empty() && MeanAndStd(v).mean > best_mean) best_mean = MeanAndStd(v).mean, best = a;
+    }
+    compact << "| " << t << " |";
+    for (const auto& a : algs) {
+      const std::vector<double> v = finals(cell_runs(t, a));
+      std::string cell;
+      if (!v.empty()) {
+        const MeanStd m = MeanAndStd(v);
+        cell = Fixed(m.mean, 1) + (v.size() > 1 ? " ± " + Fixed(m.std, 1) : "");
+        if (a == best) cell = "**" + cell + "**";
+      }
+      compact << " " << cell << " |";
+    }
+    compact << "\n| " << t << ", paper |";
+    for (const auto& a : algs) {
+      const auto task = PaperTable1().find(t);
+      const PaperCell* c = nullptr;
+      if (task != PaperTable1().end() && task->second.count(a)) c = &task->second.at(a);
+      compact << " "
+              << (c == nullptr  ? std::string()
+                  : c->std >= 0 ? Fixed(c->mean) + " ± " + Fixed(c->std)
+                                : Fixed(c->mean))
+              << " |";
+    }
+    compact << "\n";
+  }
+  WriteFileAtomically(o.out / "table1.md", compact.str());
+
   md << "\n## Ablation (paper Fig. 5): permutation invariance, then rotation invariance\n\n";
   md << "| task | COMIX | COMIX + HPN (PI only) | RDHNet (PI and RI) |\n|---|---|---|---|\n";
   for (const auto& t : tasks) {

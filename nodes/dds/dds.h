@@ -30,7 +30,7 @@ dds_entity_t Check(dds_entity_t rc, const std::string& what);
 // The domain every process joins: $ROS_DOMAIN_ID (as in ROS 2) or 0. Throws on a bad value.
 uint32_t DomainFromEnvironment();
 
-// The QoS of each stream (README "Topics and QoS" explains each choice).
+// The QoS of each stream (docs/runtime.md explains each choice).
 enum class Profile {
   kLockstep,     // observations, actions: reliable, keep-last 8, volatile, liveliness 1 s
   kLossless,     // transitions, evaluations: reliable, keep-all (the writer blocks, never drops)

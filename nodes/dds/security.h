@@ -1,9 +1,9 @@
 #pragma once
-// DDS Security for the project's participants, selected the way ROS 2 selects it (README
-// "Security"): ROS_SECURITY_ENABLE=true turns it on, ROS_SECURITY_KEYSTORE names an SROS2-style
-// keystore (launch_scripts/keystore.sh makes one), and each process uses its own enclave in it,
-// ROS_SECURITY_ENCLAVE_OVERRIDE or its role's, /rdh/<role>. The enclave's files go to Cyclone's
-// standard authentication, access control and cryptography plugins as participant QoS
+// DDS Security for the project's participants, selected the way ROS 2 selects it
+// (docs/security.md): ROS_SECURITY_ENABLE=true turns it on, ROS_SECURITY_KEYSTORE names an
+// SROS2-style keystore (launch_scripts/keystore.sh makes one), and each process uses its own
+// enclave in it, ROS_SECURITY_ENCLAVE_OVERRIDE or its role's, /rdh/<role>. The enclave's files go
+// to Cyclone's standard authentication, access control and cryptography plugins as participant QoS
 // properties; before that they are checked here, so that a bad certificate is refused with a
 // message naming the file instead of Cyclone's bare "not allowed by security".
 #include <dds/dds.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Every topic of a run under one ROS 2 namespace (README "Topics and QoS").
+// Every topic of a run under one ROS 2 namespace (docs/runtime.md).
 #include <string>
 
 #include "nodes/base/ros_names.h"

@@ -33,7 +33,7 @@ struct PolicySection {
   int num_references = 3;  // K for nearest / random (RDHNet)
   // RDHNet: velocity of landmarks and obstacles in the pair features, 0, relative to the agent
   // (-own_vel, the authors' input) or only that direction, times static_velocity_scale. See the
-  // README, "RDHNet's input".
+  // docs/reproducing.md, "RDHNet's input".
   policy::StaticVelocity static_velocity = policy::StaticVelocity::kZero;
   double static_velocity_scale = 1.0;
   bool authors_compat = false;  // RDHNet: the authors' raw relative velocity and action ReLU

@@ -13,7 +13,7 @@
 #include "nodes/dds/security.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Check DDS Security enclaves (README \"Security\")."};
+  CLI::App app{"Check DDS Security enclaves (docs/security.md)."};
   app.require_subcommand(1);
   std::vector<std::string> enclaves;
   auto* check =

@@ -1,4 +1,4 @@
-# DDS Security with real processes (README "Security"): a keystore from keystore.sh; a secure
+# DDS Security with real processes (docs/security.md): a keystore from keystore.sh; a secure
 # train.sh run that ends as an open one does, while outsiders and insiders try what they must
 # not: a participant without certificates and one from another keystore read and write nothing;
 # agent 1's identity cannot read agent 0's observation, act for agent 0 or publish weights; a
