@@ -9,8 +9,8 @@
 #                                 [--no-report]
 # Defaults: cn3 and pp3, all seven algorithms (rdhnet comix covdn facmac maddpg iddpg hpn), seeds
 # 0 1 2, 10000 env steps per run, two runs at a time, results/reproduce. --paper trains 500000 env
-# steps per run (the authors' usual budget). rdhnet_zero, rdhnet_relative and rdhnet_direction
-# are RDHNet with the given policy.static_velocity input. Resumable: a run that reached the budget is not redone, a
+# steps per run (the authors' usual budget). rdhnet_relative and rdhnet_direction are RDHNet
+# with that policy.static_velocity input (rdhnet has the default, zero). Resumable: a run that reached the budget is not redone, a
 # stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C stops every run with
 # a checkpoint. --list prints one self-contained command per run (to spread them over machines;
 # run them from the repository root, then rerun without --list, or rdh_report, on the collected
@@ -51,13 +51,12 @@ done
 
 preset() {  # task alg -> the preset file (rdhnet and its input variants: the task's own preset)
   case "$2" in
-    rdhnet|rdhnet_zero|rdhnet_relative|rdhnet_direction) echo "$ROOT/config/$1.yaml" ;;
+    rdhnet|rdhnet_relative|rdhnet_direction) echo "$ROOT/config/$1.yaml" ;;
     *) echo "$ROOT/config/$1_$2.yaml" ;;
   esac
 }
 variant() {  # alg -> the --set arguments that make the variant (none for a preset of its own)
   case "$1" in
-    rdhnet_zero) echo "--set policy.static_velocity=zero" ;;
     rdhnet_relative) echo "--set policy.static_velocity=relative" ;;
     rdhnet_direction) echo "--set policy.static_velocity=direction" ;;
   esac

@@ -48,6 +48,7 @@ add_library(rdh_analysis STATIC
   analysis/latent.cc
   analysis/render.cc
   analysis/report.cc
+  analysis/report_plots.cc
 )
 target_link_libraries(rdh_analysis PUBLIC rdh_run)
 target_precompile_headers(rdh_analysis REUSE_FROM rdh_policy)

@@ -8,7 +8,9 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
+#include "nodes/analysis/report_plots.h"
 #include "nodes/base/stats.h"
 #include "nodes/run/run_config.h"
 #include "nodes/run/run_folder.h"
@@ -50,72 +52,331 @@ std::string MeanStdText(const std::vector<double>& v) {
   return v.size() > 1 ? Fixed(m) + " ± " + Fixed(s) : Fixed(m);
 }
 
-std::string PaperText(const std::string& task, const std::string& alg) {
+// The paper's cell for a task and row, if it has one.
+const PaperCell* PaperCellOf(const std::string& task, const ReportRow& row) {
   const auto& t = PaperTable1();
-  const auto row = t.find(task);
-  if (row == t.end()) return "";
-  const auto cell = row->second.find(alg);
-  if (cell == row->second.end()) return "";
-  return cell->second.std >= 0 ? Fixed(cell->second.mean) + " ± " + Fixed(cell->second.std)
-                               : Fixed(cell->second.mean);
+  const auto r = t.find(task);
+  if (r == t.end() || row.paper.empty()) return nullptr;
+  const auto cell = r->second.find(row.paper);
+  return cell == r->second.end() ? nullptr : &cell->second;
 }
 
-// Curves averaged over seeds at the evaluation points every seed has: steps, mean, std.
-struct MeanCurve {
-  std::vector<int64_t> steps;
-  std::vector<double> mean, std;
+std::string PaperText(const PaperCell& c) {
+  return c.std >= 0 ? Fixed(c.mean) + " ± " + Fixed(c.std) : Fixed(c.mean);
+}
+
+std::vector<double> Finals(const std::vector<const RunRecord*>& rs) {
+  std::vector<double> v;
+  for (const RunRecord* r : rs) v.push_back(r->final_return);
+  return v;
+}
+
+std::vector<double> Last5s(const std::vector<const RunRecord*>& rs) {
+  std::vector<double> v;
+  for (const RunRecord* r : rs) v.push_back(r->last5_return);
+  return v;
+}
+
+// The rows every report knows, by (algorithm, network); RDHNet's other inputs are rows of their
+// own (ReportRowOf). Colours follow this order, so a row keeps its colour in every report.
+struct FixedRow {
+  Algorithm algorithm;
+  NetworkKind network;  // ignored for the actor-critic algorithms (their actor is an MLP)
+  ReportRow row;
 };
-
-MeanCurve AverageCurves(const std::vector<const RunRecord*>& runs) {
-  std::map<int64_t, std::vector<double>> at;
-  for (const RunRecord* r : runs) {
-    for (const auto& [s, v] : r->curve) at[s].push_back(v);
-  }
-  MeanCurve c;
-  for (const auto& [s, v] : at) {
-    if (v.size() != runs.size()) continue;
-    const auto [m, sd] = MeanAndStd(v);
-    c.steps.push_back(s);
-    c.mean.push_back(m);
-    c.std.push_back(sd);
-  }
-  return c;
+const std::vector<FixedRow>& FixedRows() {
+  using A = ReportRow::Ablation;
+  static const std::vector<FixedRow> rows = {
+      {Algorithm::kComix,
+       NetworkKind::kRdhNet,
+       {"RDHNet", "RDHNet", "RDHNet", 0, 1, A::kRdhNet, true}},
+      {Algorithm::kComix, NetworkKind::kMlp, {"COMIX", "COMIX", "COMIX", 10, 3, A::kComix, false}},
+      {Algorithm::kCovdn, NetworkKind::kMlp, {"COVDN", "COVDN", "COVDN", 11, 4, A::kNone, false}},
+      {Algorithm::kFacmac,
+       NetworkKind::kMlp,
+       {"FACMAC", "FACMAC", "FACMAC", 12, 5, A::kNone, false}},
+      {Algorithm::kMaddpg,
+       NetworkKind::kMlp,
+       {"MADDPG", "MADDPG", "MADDPG", 13, 6, A::kNone, false}},
+      {Algorithm::kIddpg, NetworkKind::kMlp, {"IDDPG", "IDDPG", "IDDPG", 14, 7, A::kNone, false}},
+      {Algorithm::kComix, NetworkKind::kHpn, {"HPN", "COMIX+HPN", "", 15, 8, A::kHpn, false}},
+  };
+  return rows;
 }
 
-std::string Quoted(const fs::path& p) {
-  std::string s = p.string(), out = "'";
-  for (char ch : s) out += ch == '\'' ? std::string("''") : std::string(1, ch);
-  return out + "'";
+// ---- the sections of report.md, each from the model
+// ----------------------------------------------
+
+void WriteHeader(std::ostream& md, const ReportModel& m) {
+  md << "# Table 1, reproduced\n\n";
+  md << m.run_count << " runs, " << m.budget << " env steps each (the paper: 300k-2M per run); "
+     << "total training wall time " << Fixed(m.wall_time / 60.0, 1) << " min (sum over runs).\n\n";
 }
 
-struct Series {
-  std::string label;
-  fs::path data;
-  int color = 1;  // gnuplot line colour index, fixed per algorithm across plots
-};
+void TableHead(std::ostream& md, const ReportModel& m) {
+  md << "| task |";
+  for (const ReportRow& row : m.rows) md << " " << row.label << " |";
+  md << "\n|---|";
+  for (size_t i = 0; i < m.rows.size(); ++i) md << "---|";
+  md << "\n";
+}
 
-// One panel: a line per algorithm with a +-1 std band over seeds.
-void PlotPanel(std::ostream& gp, const std::string& title, const std::vector<Series>& series) {
-  gp << "set title '" << title << "'\n";
-  gp << "plot ";
-  for (size_t i = 0; i < series.size(); ++i) {
-    const std::string lc = " lc " + std::to_string(series[i].color);
-    if (i) gp << ", \\\n     ";
-    gp << Quoted(series[i].data)
-       << " using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder" << lc
-       << " notitle, \\\n     " << Quoted(series[i].data) << " using 1:2 with lines lw 2" << lc
-       << " title '" << series[i].label << "'";
+void WriteTable1(std::ostream& md, const ReportModel& m) {
+  md << "Final test return (the last evaluation of each run), mean ± std over seeds (divisor n, as "
+        "np.std), "
+        "beside the paper's Table 1 in parentheses.\n\n";
+  TableHead(md, m);
+  for (const std::string& t : m.tasks) {
+    md << "| " << t << " |";
+    for (const ReportRow& row : m.rows) {
+      const auto& rs = m.Runs(t, row.label);
+      std::string cell = MeanStdText(Finals(rs));
+      if (!rs.empty()) cell += " (n=" + std::to_string(rs.size()) + ")";
+      if (const PaperCell* p = PaperCellOf(t, row))
+        cell += (cell.empty() ? "" : "<br>") + std::string("(paper ") + PaperText(*p) + ")";
+      md << " " << cell << " |";
+    }
+    md << "\n";
   }
-  gp << "\n";
 }
 
-// Predator-prey returns climb from 0 and navigation's from far below, so a learning curve's
-// empty corner is the top left on one and the bottom right on the other: the key goes there.
-std::string KeyWhereCurvesAreNot(const std::string& task) {
-  return task.rfind("pp", 0) == 0 ? "set key top left\n" : "set key bottom right\n";
+void WriteLast5(std::ostream& md, const ReportModel& m) {
+  md << "\nMean of the last 5 tests of each run (the running mean the authors' learning curves "
+        "plot; less noisy than one test of 10 episodes), mean ± std over seeds.\n\n";
+  TableHead(md, m);
+  for (const std::string& t : m.tasks) {
+    md << "| " << t << " |";
+    for (const ReportRow& row : m.rows)
+      md << " " << MeanStdText(Last5s(m.Runs(t, row.label))) << " |";
+    md << "\n";
+  }
+}
+
+// table1.md: the final tests as the README shows them, one decimal (one rounding, from the mean
+// and std themselves), the best mean of each task in bold, the paper's row under it as printed.
+std::string CompactTable1(const ReportModel& m) {
+  std::ostringstream out;
+  TableHead(out, m);
+  for (const std::string& t : m.tasks) {
+    std::string best;
+    double best_mean = -1e300;
+    for (const ReportRow& row : m.rows) {
+      const std::vector<double> v = Finals(m.Runs(t, row.label));
+      if (!v.empty() && MeanAndStd(v).mean > best_mean) {
+        best_mean = MeanAndStd(v).mean;
+        best = row.label;
+      }
+    }
+    out << "| " << t << " |";
+    for (const ReportRow& row : m.rows) {
+      const std::vector<double> v = Finals(m.Runs(t, row.label));
+      std::string cell;
+      if (!v.empty()) {
+        const MeanStd s = MeanAndStd(v);
+        cell = Fixed(s.mean, 1) + (v.size() > 1 ? " ± " + Fixed(s.std, 1) : "");
+        if (row.label == best) cell = "**" + cell + "**";
+      }
+      out << " " << cell << " |";
+    }
+    out << "\n| " << t << ", paper |";
+    for (const ReportRow& row : m.rows) {
+      const PaperCell* p = PaperCellOf(t, row);
+      out << " " << (p != nullptr ? PaperText(*p) : "") << " |";
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+void WriteAblation(std::ostream& md, const ReportModel& m) {
+  md << "\n## Ablation (paper Fig. 5): permutation invariance, then rotation invariance\n\n";
+  md << "| task | COMIX | COMIX + HPN (PI only) | RDHNet (PI and RI) |\n|---|---|---|---|\n";
+  for (const std::string& t : m.tasks) {
+    md << "| " << t << " |";
+    for (const auto role :
+         {ReportRow::Ablation::kComix, ReportRow::Ablation::kHpn, ReportRow::Ablation::kRdhNet}) {
+      const ReportRow* row = m.RowFor(role);
+      md << " " << (row != nullptr ? MeanStdText(Finals(m.Runs(t, row->label))) : "") << " |";
+    }
+    md << "\n";
+  }
+}
+
+void WriteRotation(std::ostream& md, const ReportModel& m) {
+  md << "\n## Rotation generalisation (rdh_evaluate)\n\n"
+        "Mean greedy return over the same evaluation episodes: as trained (world), on worlds "
+        "turned by a random angle (rotated), with body-frame observations and a random heading "
+        "per agent (body: no compass), and both; mean ± std over seeds. The last column is the "
+        "change from world to rotated + body.\n\n";
+  md << "| task | algorithm | world | rotated | body | rotated + body | change |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const std::string& t : m.tasks) {
+    for (const ReportRow& row : m.rows) {
+      std::map<std::string, std::vector<double>> by;
+      std::vector<double> change;
+      for (const RunRecord* r : m.Runs(t, row.label)) {
+        if (r->rotation.empty()) continue;
+        for (const auto& [k, v] : r->rotation) by[k].push_back(v);
+        if (r->rotation.count("world") && r->rotation.count("rotated_body"))
+          change.push_back(r->rotation.at("rotated_body") - r->rotation.at("world"));
+      }
+      if (by.empty()) continue;
+      md << "| " << t << " | " << row.label << " |";
+      for (const char* k : {"world", "rotated", "body", "rotated_body"})
+        md << " " << MeanStdText(by[k]) << " |";
+      md << " " << MeanStdText(change) << " |\n";
+    }
+  }
+}
+
+void WriteTransfer(std::ostream& md, const ReportModel& m) {
+  md << "\n## Zero-shot transfer (rdh_evaluate --task)\n\n"
+        "Greedy return of a network trained on one task acting, unchanged, in another (the same "
+        "evaluation episodes for each column), mean ± std over seeds: the trained network, the "
+        "same network untrained, and a run of the same algorithm trained on the target itself "
+        "(its rotation evaluation's as-trained condition; the mean of its last 5 tests where "
+        "that is missing).\n\n";
+  md << "| trained on | algorithm | acting in | transferred | untrained | trained on the target "
+        "|\n"
+        "|---|---|---|---|---|---|\n";
+  for (const std::string& t : m.tasks) {
+    for (const ReportRow& row : m.rows) {
+      std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> by_target;
+      for (const RunRecord* r : m.Runs(t, row.label)) {
+        for (const auto& [target, v] : r->transfer) {
+          by_target[target].first.push_back(v.first);
+          by_target[target].second.push_back(v.second);
+        }
+      }
+      for (const auto& [target, v] : by_target) {
+        std::vector<double> native;
+        for (const RunRecord* r : m.Runs(target, row.label))
+          native.push_back(r->rotation.count("world") ? r->rotation.at("world") : r->last5_return);
+        md << "| " << t << " | " << row.label << " | " << target << " | " << MeanStdText(v.first)
+           << " | " << MeanStdText(v.second) << " | " << MeanStdText(native) << " |\n";
+      }
+    }
+  }
+}
+
+void WriteLatent(std::ostream& md, const ReportModel& m) {
+  md << "\n## Latent compactness (rdh_evaluate --latent; the paper's appendix C)\n\n"
+        "The representation the utility's head reads, for agent 0's observations of greedy "
+        "episodes, each turned by 36 angles about the origin: the ratio of its spread over one "
+        "observation's turns to its spread between the observations at one angle (root of the "
+        "mean squared distances to the mean), mean ± std over seeds. 0 is a representation the "
+        "turn does not move; about 1, one the turn moves as much as another observation "
+        "would.\n\n"
+        "| task | algorithm | ratio | seeds |\n|---|---|---|---|\n";
+  for (const std::string& t : m.tasks) {
+    for (const ReportRow& row : m.rows) {
+      std::vector<double> v;
+      for (const RunRecord* r : m.Runs(t, row.label)) {
+        if (r->latent_ratio >= 0) v.push_back(r->latent_ratio);
+      }
+      if (v.empty()) continue;
+      const auto [mean, sd] = MeanAndStd(v);
+      char cell[96];
+      std::snprintf(cell, sizeof cell, v.size() > 1 ? "%.3g ± %.2g" : "%.3g", mean, sd);
+      md << "| " << t << " | " << row.label << " | " << cell << " | " << v.size() << " |\n";
+    }
+  }
+}
+
+void WriteEveryRun(std::ostream& md, const ReportModel& m) {
+  md << "\n## Every run\n\n| task | algorithm | seed | final test return | mean of last 5 tests | "
+        "env steps | wall time [s] | folder |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& t : m.tasks) {
+    for (const ReportRow& row : m.rows) {
+      for (const RunRecord* r : m.Runs(t, row.label)) {
+        md << "| " << t << " | " << row.label << " | " << r->seed << " | " << Fixed(r->final_return)
+           << " | " << Fixed(r->last5_return) << " | " << r->env_steps << " | "
+           << Fixed(r->wall_time, 0) << " | "
+           << (r->dir.parent_path().filename() / r->dir.filename()).string() << " |\n";
+      }
+    }
+  }
+}
+
+// One drawn episode per task, of a typical run: among RDHNet's runs with one (else the first
+// row's), the median by final test return (the lower one of an even count), so neither the best
+// seed nor one that never learnt stands for the task. A run folder under the report's links its
+// own file; any other is copied beside the report, so that the report folder stands on its own.
+void WriteEpisodes(std::ostream& md, const ReportModel& m, const fs::path& out) {
+  std::vector<const RunRecord*> episodes;
+  for (const std::string& t : m.tasks) {
+    std::vector<const RunRecord*> drawn;
+    for (const ReportRow& row : m.rows) {
+      for (const RunRecord* r : m.Runs(t, row.label)) {
+        if (!r->episode_svg.empty()) drawn.push_back(r);
+      }
+    }
+    if (drawn.empty()) continue;
+    std::sort(drawn.begin(), drawn.end(),
+              [](const RunRecord* a, const RunRecord* b) { return a->dir < b->dir; });
+    const auto rdhnet = [](const RunRecord* r) { return r->row.rdhnet; };
+    const std::string label = std::any_of(drawn.begin(), drawn.end(), rdhnet)
+                                  ? (*std::find_if(drawn.begin(), drawn.end(), rdhnet))->row.label
+                                  : drawn.front()->row.label;
+    std::erase_if(drawn, [&label](const RunRecord* r) { return r->row.label != label; });
+    std::sort(drawn.begin(), drawn.end(), [](const RunRecord* a, const RunRecord* b) {
+      return std::pair(a->final_return, a->seed) < std::pair(b->final_return, b->seed);
+    });
+    episodes.push_back(drawn[(drawn.size() - 1) / 2]);
+  }
+  if (episodes.empty()) return;
+  md << "\n## Rendered episodes (rdh_render)\n\nOne greedy evaluation episode per task of a "
+        "trained run (RDHNet's median seed by final test return, where RDHNet has one drawn), "
+        "as an animated SVG (open it in a browser).\n\n";
+  for (const RunRecord* r : episodes) {
+    const fs::path rel =
+        fs::weakly_canonical(r->episode_svg).lexically_relative(fs::weakly_canonical(out));
+    std::string name = rel.generic_string();
+    if (rel.empty() || *rel.begin() == "..") {
+      name = "episode_" + r->task + ".svg";
+      fs::copy_file(r->episode_svg, out / name, fs::copy_options::overwrite_existing);
+    }
+    md << "![" << r->task << " " << r->row.label << " seed " << r->seed << ", final test "
+       << Fixed(r->final_return) << "](" << name << ")\n\n";
+  }
+}
+
+bool Any(const std::vector<RunRecord>& runs, bool (*has)(const RunRecord&)) {
+  return std::any_of(runs.begin(), runs.end(), has);
 }
 
 }  // namespace
+
+ReportRow ReportRowOf(const RunConfig& c) {
+  const Algorithm a = c.learner.algorithm;
+  const NetworkKind net = c.policy.network;
+  for (const FixedRow& f : FixedRows()) {
+    if (f.algorithm != a || (!IsActorCritic(a) && f.network != net)) continue;
+    if (!f.row.rdhnet) return f.row;
+    // RDHNet with an input other than the default is a row of its own (reproduce.sh
+    // rdhnet_<input>).
+    const PolicySection defaults;
+    if (c.policy.static_velocity == defaults.static_velocity &&
+        c.policy.static_velocity_scale == defaults.static_velocity_scale) {
+      return f.row;
+    }
+    std::ostringstream label;
+    label << "RDHNet (" << policy::StaticVelocityName(c.policy.static_velocity);
+    if (c.policy.static_velocity_scale != 1.0) label << " x" << c.policy.static_velocity_scale;
+    label << " vel.)";
+    // The authors' input and the direction-only one keep a colour; other inputs get theirs in
+    // the report (BuildModel).
+    const bool unscaled = c.policy.static_velocity_scale == 1.0;
+    const int color = !unscaled                                                        ? 0
+                      : c.policy.static_velocity == policy::StaticVelocity::kRelative  ? 2
+                      : c.policy.static_velocity == policy::StaticVelocity::kDirection ? 9
+                                                                                       : 0;
+    return {label.str(), label.str(), "", 1, color, ReportRow::Ablation::kNone, false};
+  }
+  const std::string label = AlgorithmName(a) + "+" + std::string(NetworkKindName(net));
+  return {label, label, "", 100, 0, ReportRow::Ablation::kNone, false};
+}
 
 std::string TaskLabel(const RunConfig& c) {
   std::string t =
@@ -127,30 +388,7 @@ std::string TaskLabel(const RunConfig& c) {
   return t;
 }
 
-std::string AlgorithmLabel(const RunConfig& c) {
-  const Algorithm a = c.learner.algorithm;
-  const NetworkKind net = c.policy.network;
-  if (a == Algorithm::kComix && net == NetworkKind::kRdhNet) {
-    // The input other than the default is a row of its own (reproduce.sh rdhnet_<input>).
-    const PolicySection defaults;
-    if (c.policy.static_velocity == defaults.static_velocity &&
-        c.policy.static_velocity_scale == defaults.static_velocity_scale) {
-      return "RDHNet";
-    }
-    std::ostringstream label;
-    label << "RDHNet (" << policy::StaticVelocityName(c.policy.static_velocity);
-    if (c.policy.static_velocity_scale != 1.0) label << " x" << c.policy.static_velocity_scale;
-    label << " vel.)";
-    return label.str();
-  }
-  if (a == Algorithm::kComix && net == NetworkKind::kMlp) return "COMIX";
-  if (a == Algorithm::kCovdn && net == NetworkKind::kMlp) return "COVDN";
-  if (a == Algorithm::kComix && net == NetworkKind::kHpn) return "HPN";
-  if (a == Algorithm::kFacmac) return "FACMAC";
-  if (a == Algorithm::kMaddpg) return "MADDPG";
-  if (a == Algorithm::kIddpg) return "IDDPG";
-  return AlgorithmName(a) + "+" + std::string(NetworkKindName(net));
-}
+std::string AlgorithmLabel(const RunConfig& c) { return ReportRowOf(c).label; }
 
 const std::map<std::string, std::map<std::string, PaperCell>>& PaperTable1() {
   static const std::map<std::string, std::map<std::string, PaperCell>> table = {
@@ -198,7 +436,12 @@ RunRecord ReadRun(const fs::path& dir) {
   r.dir = dir;
   const RunConfig c = LoadRunConfig((dir / "config.yaml").string());
   r.task = TaskLabel(c);
-  r.algorithm = AlgorithmLabel(c);
+  r.row = ReportRowOf(c);
+  r.num_agents = c.env.params.num_agents;
+  const auto& scenarios = sim::RegisteredScenarios();
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    if (scenarios[i].name == c.env.scenario) r.scenario_index = static_cast<int>(i);
+  }
   r.seed = c.seed;
   r.t_max = c.learner.t_max;
   const fs::path log = dir / "log.csv";
@@ -298,392 +541,70 @@ std::vector<RunRecord> FindRuns(const std::vector<fs::path>& paths) {
   return runs;
 }
 
-std::vector<std::string> AlgorithmOrder(const std::vector<RunRecord>& runs) {
-  const std::vector<std::string> known = {"RDHNet",
-                                          "RDHNet (zero vel.)",
-                                          "RDHNet (relative vel.)",
-                                          "COMIX",
-                                          "COVDN",
-                                          "FACMAC",
-                                          "MADDPG",
-                                          "IDDPG",
-                                          "HPN"};
-  std::set<std::string> present;
-  for (const RunRecord& r : runs) present.insert(r.algorithm);
-  std::vector<std::string> out;
-  for (const std::string& a : known) {
-    if (present.count(a)) out.push_back(a);
+const std::vector<const RunRecord*>& ReportModel::Runs(const std::string& task,
+                                                       const std::string& label) const {
+  static const std::vector<const RunRecord*> none;
+  const auto it = cells.find({task, label});
+  return it == cells.end() ? none : it->second;
+}
+
+const ReportRow* ReportModel::RowFor(ReportRow::Ablation a) const {
+  for (const ReportRow& row : rows) {
+    if (row.ablation == a) return &row;
   }
-  for (const std::string& a : present) {
-    if (std::find(known.begin(), known.end(), a) == known.end()) out.push_back(a);
+  return nullptr;
+}
+
+ReportModel BuildModel(const std::vector<RunRecord>& runs, int64_t budget) {
+  ReportModel m;
+  m.run_count = runs.size();
+  std::vector<const RunRecord*> by_task;
+  int64_t max_steps = 0;
+  for (const RunRecord& r : runs) {
+    m.cells[{r.task, r.row.label}].push_back(&r);
+    if (std::none_of(m.rows.begin(), m.rows.end(),
+                     [&r](const ReportRow& row) { return row.label == r.row.label; })) {
+      m.rows.push_back(r.row);
+    }
+    if (std::none_of(by_task.begin(), by_task.end(),
+                     [&r](const RunRecord* o) { return o->task == r.task; })) {
+      by_task.push_back(&r);
+    }
+    max_steps = std::max(max_steps, r.env_steps);
+    m.wall_time += r.wall_time;
   }
-  return out;
+  std::sort(m.rows.begin(), m.rows.end(), [](const ReportRow& a, const ReportRow& b) {
+    return std::tie(a.order, a.label) < std::tie(b.order, b.label);
+  });
+  // Tasks by scenario (as registered: navigation, then predator-prey), team size, then label.
+  std::sort(by_task.begin(), by_task.end(), [](const RunRecord* a, const RunRecord* b) {
+    return std::tie(a->scenario_index, a->num_agents, a->task) <
+           std::tie(b->scenario_index, b->num_agents, b->task);
+  });
+  for (const RunRecord* r : by_task) m.tasks.push_back(r->task);
+  int next_color = 10;  // after the fixed rows' colours (FixedRows, ReportRowOf)
+  for (ReportRow& row : m.rows) {
+    if (row.color == 0) row.color = next_color++;
+  }
+  m.budget = budget > 0 ? budget : max_steps;
+  return m;
 }
 
 std::string WriteReport(const std::vector<RunRecord>& runs, const ReportOptions& o) {
   fs::create_directories(o.out);
-  std::vector<std::string> tasks;
-  for (const char* t : {"cn3", "cn5", "cn7", "pp3", "pp6"}) {
-    for (const RunRecord& r : runs) {
-      if (r.task == t) {
-        tasks.push_back(t);
-        break;
-      }
-    }
-  }
-  for (const RunRecord& r : runs) {
-    if (std::find(tasks.begin(), tasks.end(), r.task) == tasks.end()) tasks.push_back(r.task);
-  }
-  const std::vector<std::string> algs = AlgorithmOrder(runs);
-  auto cell_runs = [&](const std::string& t, const std::string& a) {
-    std::vector<const RunRecord*> out;
-    for (const RunRecord& r : runs) {
-      if (r.task == t && r.algorithm == a) out.push_back(&r);
-    }
-    return out;
-  };
-  auto finals = [](const std::vector<const RunRecord*>& rs) {
-    std::vector<double> v;
-    for (const RunRecord* r : rs) v.push_back(r->final_return);
-    return v;
-  };
-  auto last5s = [](const std::vector<const RunRecord*>& rs) {
-    std::vector<double> v;
-    for (const RunRecord* r : rs) v.push_back(r->last5_return);
-    return v;
-  };
-
+  const ReportModel m = BuildModel(runs, o.budget);
   std::ostringstream md;
-  md << "# Table 1, reproduced\n\n";
-  int64_t max_steps = 0;
-  double wall = 0;
-  for (const RunRecord& r : runs) {
-    max_steps = std::max(max_steps, r.env_steps);
-    wall += r.wall_time;
-  }
-  const int64_t budget = o.budget > 0 ? o.budget : max_steps;
-  md << runs.size() << " runs, " << budget << " env steps each (the paper: 300k-2M per run); "
-     << "total training wall time " << Fixed(wall / 60.0, 1) << " min (sum over runs).\n\n";
-  md << "Final test return (the last evaluation of each run), mean ± std over seeds (divisor n, as "
-        "np.std), "
-        "beside the paper's Table 1 in parentheses.\n\n";
-  md << "| task |";
-  for (const auto& a : algs) md << " " << a << " |";
-  md << "\n|---|";
-  for (size_t i = 0; i < algs.size(); ++i) md << "---|";
-  md << "\n";
-  for (const auto& t : tasks) {
-    md << "| " << t << " |";
-    for (const auto& a : algs) {
-      const auto rs = cell_runs(t, a);
-      std::string cell = MeanStdText(finals(rs));
-      if (!rs.empty()) cell += " (n=" + std::to_string(rs.size()) + ")";
-      const std::string paper = PaperText(t, a);
-      if (!paper.empty())
-        cell += (cell.empty() ? "" : "<br>") + std::string("(paper ") + paper + ")";
-      md << " " << cell << " |";
-    }
-    md << "\n";
-  }
-
-  md << "\nMean of the last 5 tests of each run (the running mean the authors' learning curves "
-        "plot; less noisy than one test of 10 episodes), mean ± std over seeds.\n\n";
-  md << "| task |";
-  for (const auto& a : algs) md << " " << a << " |";
-  md << "\n|---|";
-  for (size_t i = 0; i < algs.size(); ++i) md << "---|";
-  md << "\n";
-  for (const auto& t : tasks) {
-    md << "| " << t << " |";
-    for (const auto& a : algs) md << " " << MeanStdText(last5s(cell_runs(t, a))) << " |";
-    md << "\n";
-  }
-
-  // table1.md: the same final tests as the README shows them, one decimal, the best mean of each
-  // task in bold and the paper's row under it (rounded once, from the unrounded mean and std).
-  std::ostringstream compact;
-  compact << "| task |";
-  for (const auto& a : algs) compact << " " << a << " |";
-  compact << "\n|---|";
-  for (size_t i = 0; i < algs.size(); ++i) compact << "---|";
-  compact << "\n";
-  for (const auto& t : tasks) {
-    std::string best;
-    double best_mean = -1e300;
-    for (const auto& a : algs) {
-      const std::vector<double> v = finals(cell_runs(t, a));
-      if (!v.empty() && MeanAndStd(v).mean > best_mean) best_mean = MeanAndStd(v).mean, best = a;
-    }
-    compact << "| " << t << " |";
-    for (const auto& a : algs) {
-      const std::vector<double> v = finals(cell_runs(t, a));
-      std::string cell;
-      if (!v.empty()) {
-        const MeanStd m = MeanAndStd(v);
-        cell = Fixed(m.mean, 1) + (v.size() > 1 ? " ± " + Fixed(m.std, 1) : "");
-        if (a == best) cell = "**" + cell + "**";
-      }
-      compact << " " << cell << " |";
-    }
-    compact << "\n| " << t << ", paper |";
-    for (const auto& a : algs) {
-      const auto task = PaperTable1().find(t);
-      const PaperCell* c = nullptr;
-      if (task != PaperTable1().end() && task->second.count(a)) c = &task->second.at(a);
-      compact << " "
-              << (c == nullptr  ? std::string()
-                  : c->std >= 0 ? Fixed(c->mean) + " ± " + Fixed(c->std)
-                                : Fixed(c->mean))
-              << " |";
-    }
-    compact << "\n";
-  }
-  WriteFileAtomically(o.out / "table1.md", compact.str());
-
-  md << "\n## Ablation (paper Fig. 5): permutation invariance, then rotation invariance\n\n";
-  md << "| task | COMIX | COMIX + HPN (PI only) | RDHNet (PI and RI) |\n|---|---|---|---|\n";
-  for (const auto& t : tasks) {
-    md << "| " << t << " |";
-    for (const char* a : {"COMIX", "HPN", "RDHNet"})
-      md << " " << MeanStdText(finals(cell_runs(t, a))) << " |";
-    md << "\n";
-  }
-
-  bool any_rotation = false;
-  for (const RunRecord& r : runs) any_rotation |= !r.rotation.empty();
-  if (any_rotation) {
-    md << "\n## Rotation generalisation (rdh_evaluate)\n\n"
-          "Mean greedy return over the same evaluation episodes: as trained (world), on worlds "
-          "turned by a random angle (rotated), with body-frame observations and a random heading "
-          "per agent (body: no compass), and both; mean ± std over seeds. The last column is the "
-          "change from world to rotated + body.\n\n";
-    md << "| task | algorithm | world | rotated | body | rotated + body | change |\n"
-          "|---|---|---|---|---|---|---|\n";
-    for (const auto& t : tasks) {
-      for (const auto& a : algs) {
-        const auto rs = cell_runs(t, a);
-        std::map<std::string, std::vector<double>> by;
-        std::vector<double> change;
-        for (const RunRecord* r : rs) {
-          if (r->rotation.empty()) continue;
-          for (const auto& [k, v] : r->rotation) by[k].push_back(v);
-          if (r->rotation.count("world") && r->rotation.count("rotated_body")) {
-            change.push_back(r->rotation.at("rotated_body") - r->rotation.at("world"));
-          }
-        }
-        if (by.empty()) continue;
-        md << "| " << t << " | " << a << " |";
-        for (const char* k : {"world", "rotated", "body", "rotated_body"})
-          md << " " << MeanStdText(by[k]) << " |";
-        md << " " << MeanStdText(change) << " |\n";
-      }
-    }
-  }
-
-  bool any_transfer = false;
-  for (const RunRecord& r : runs) any_transfer |= !r.transfer.empty();
-  if (any_transfer) {
-    md << "\n## Zero-shot transfer (rdh_evaluate --task)\n\n"
-          "Greedy return of a network trained on one task acting, unchanged, in another (the same "
-          "evaluation episodes for each column), mean ± std over seeds: the trained network, the "
-          "same network untrained, and a run of the same algorithm trained on the target itself "
-          "(its rotation evaluation's as-trained condition; the mean of its last 5 tests where "
-          "that is missing).\n\n";
-    md << "| trained on | algorithm | acting in | transferred | untrained | trained on the target "
-          "|\n"
-          "|---|---|---|---|---|---|\n";
-    for (const auto& t : tasks) {
-      for (const auto& a : algs) {
-        std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> by_target;
-        for (const RunRecord* r : cell_runs(t, a)) {
-          for (const auto& [target, v] : r->transfer) {
-            by_target[target].first.push_back(v.first);
-            by_target[target].second.push_back(v.second);
-          }
-        }
-        for (const auto& [target, v] : by_target) {
-          std::vector<double> native;
-          for (const RunRecord* r : cell_runs(target, a)) {
-            native.push_back(r->rotation.count("world") ? r->rotation.at("world")
-                                                        : r->last5_return);
-          }
-          md << "| " << t << " | " << a << " | " << target << " | " << MeanStdText(v.first) << " | "
-             << MeanStdText(v.second) << " | " << MeanStdText(native) << " |\n";
-        }
-      }
-    }
-  }
-
-  std::vector<std::string> latent_tasks;
-  for (const auto& t : tasks) {
-    for (const RunRecord& r : runs) {
-      if (r.task == t && r.latent_ratio >= 0) {
-        latent_tasks.push_back(t);
-        break;
-      }
-    }
-  }
-  if (!latent_tasks.empty()) {
-    md << "\n## Latent compactness (rdh_evaluate --latent; the paper's appendix C)\n\n"
-          "The representation the utility's head reads, for agent 0's observations of greedy "
-          "episodes, each turned by 36 angles about the origin: the ratio of its spread over one "
-          "observation's turns to its spread between the observations at one angle (root of the "
-          "mean squared distances to the mean), mean ± std over seeds. 0 is a representation the "
-          "turn does not move; about 1, one the turn moves as much as another observation "
-          "would.\n\n"
-          "| task | algorithm | ratio | seeds |\n|---|---|---|---|\n";
-    for (const auto& t : latent_tasks) {
-      for (const auto& a : algs) {
-        std::vector<double> v;
-        for (const RunRecord* r : cell_runs(t, a)) {
-          if (r->latent_ratio >= 0) v.push_back(r->latent_ratio);
-        }
-        if (v.empty()) continue;
-        const auto [m, sd] = MeanAndStd(v);
-        char cell[96];
-        std::snprintf(cell, sizeof cell, v.size() > 1 ? "%.3g ± %.2g" : "%.3g", m, sd);
-        md << "| " << t << " | " << a << " | " << cell << " | " << v.size() << " |\n";
-      }
-    }
-  }
-
-  md << "\n## Every run\n\n| task | algorithm | seed | final test return | mean of last 5 tests | "
-        "env steps | wall time [s] | folder |\n"
-        "|---|---|---|---|---|---|---|---|\n";
-  for (const auto& t : tasks) {
-    for (const auto& a : algs) {
-      for (const RunRecord* r : cell_runs(t, a)) {
-        md << "| " << t << " | " << a << " | " << r->seed << " | " << Fixed(r->final_return)
-           << " | " << Fixed(r->last5_return) << " | " << r->env_steps << " | "
-           << Fixed(r->wall_time, 0) << " | "
-           << (r->dir.parent_path().filename() / r->dir.filename()).string() << " |\n";
-      }
-    }
-  }
-
-  if (o.plots) {
-    md << "\n## Learning curves\n\nMean test return over seeds, band ±1 std.\n\n";
-    const fs::path data = o.out / "data";
-    fs::create_directories(data);
-    std::ostringstream gp;
-    gp << "set terminal pngcairo size 900,560 enhanced font 'sans,10'\n"
-          "set key bottom right\nset grid\nset xlabel 'env steps'\nset ylabel 'test return'\n";
-    auto series_for = [&](const std::string& t, const std::vector<std::string>& which) {
-      std::vector<Series> series;
-      for (const auto& a : which) {
-        const auto rs = cell_runs(t, a);
-        if (rs.empty()) continue;
-        const MeanCurve c = AverageCurves(rs);
-        const fs::path f = data / (t + "_" + a + ".dat");
-        std::ostringstream d;
-        d << "# env_steps mean std (" << rs.size() << " seeds)\n";
-        for (size_t i = 0; i < c.steps.size(); ++i)
-          d << c.steps[i] << " " << c.mean[i] << " " << c.std[i] << "\n";
-        WriteFileAtomically(f, d.str());
-        const int color =
-            static_cast<int>(std::find(algs.begin(), algs.end(), a) - algs.begin()) + 1;
-        series.push_back({a == "HPN" ? "COMIX+HPN" : a, f, color});
-      }
-      return series;
-    };
-    for (const auto& t : tasks) {
-      const fs::path png = o.out / ("curves_" + t + ".png");
-      gp << "set output " << Quoted(png) << "\n" << KeyWhereCurvesAreNot(t);
-      PlotPanel(gp, t + " (" + std::to_string(cell_runs(t, algs.front()).size()) + " seeds)",
-                series_for(t, algs));
-      gp << "unset output\n";
-      md << "![" << t << "](curves_" << t << ".png)\n\n";
-    }
-    std::vector<std::string> ablation_tasks;
-    for (const auto& t : tasks) {
-      if (!cell_runs(t, "HPN").empty()) ablation_tasks.push_back(t);
-    }
-    if (!ablation_tasks.empty()) {
-      gp << "set terminal pngcairo size " << 560 * ablation_tasks.size()
-         << ",460 enhanced font 'sans,10'\n";
-      gp << "set output " << Quoted(o.out / "ablation.png") << "\n";
-      gp << "set multiplot layout 1," << ablation_tasks.size()
-         << " title 'Ablation: COMIX, COMIX+HPN (PI), RDHNet (PI+RI)'\n";
-      for (const auto& t : ablation_tasks) {
-        gp << KeyWhereCurvesAreNot(t);
-        PlotPanel(gp, t, series_for(t, {"COMIX", "HPN", "RDHNet"}));
-      }
-      gp << "unset multiplot\nunset output\n";
-      md << "![ablation](ablation.png)\n";
-    }
-    for (const auto& t : latent_tasks) {
-      std::vector<std::pair<std::string, fs::path>> panels;  // the first seed of each algorithm
-      for (const auto& a : algs) {
-        for (const RunRecord* r : cell_runs(t, a)) {
-          if (!r->latent_points.empty()) {
-            panels.emplace_back(a == "HPN" ? "COMIX+HPN" : a, r->latent_points);
-            break;
-          }
-        }
-      }
-      if (panels.empty()) continue;
-      gp << "set terminal pngcairo size " << 420 * panels.size() << ",440 enhanced font 'sans,10'\n"
-         << "set output " << Quoted(o.out / ("latent_" + t + ".png")) << "\n"
-         << "set multiplot layout 1," << panels.size() << " title '" << t
-         << ": input of the head for 20 observations x 36 turns of the world, first two principal "
-            "components (colour: observation)'\n"
-         << "unset key\nset palette rgbformulae 33,13,10\nunset colorbox\n"
-            "set xlabel 'PC 1'\nset ylabel 'PC 2'\n";
-      for (const auto& [label, file] : panels) {
-        gp << "set title " << Quoted(label) << "\nplot " << Quoted(file)
-           << " using 3:4:1 with points pt 7 ps 0.7 lc palette\n";
-      }
-      gp << "unset multiplot\nunset output\nset key bottom right\nunset title\n"
-            "set xlabel 'env steps'\nset ylabel 'test return'\n";
-      md << "\n![latent " << t << "](latent_" << t << ".png)\n";
-    }
-    const fs::path script = o.out / "plots.gp";
-    WriteFileAtomically(script, gp.str());
-    const std::string cmd = "gnuplot " + Quoted(script) + " 2>" + Quoted(o.out / "gnuplot.log");
-    if (std::system(cmd.c_str()) != 0) {
-      throw std::runtime_error("gnuplot failed on " + script.string() + " (see " +
-                               (o.out / "gnuplot.log").string() + ")");
-    }
-  }
-  // One drawn episode per task, of a typical run: among RDHNet's runs with one (else the first
-  // algorithm's), the median by final test return (the lower one of an even count), so neither
-  // the best seed nor one that never learnt stands for the task.
-  std::vector<const RunRecord*> episodes;
-  for (const auto& t : tasks) {
-    std::vector<const RunRecord*> drawn;
-    for (const RunRecord& r : runs) {
-      if (r.task == t && !r.episode_svg.empty()) drawn.push_back(&r);
-    }
-    if (drawn.empty()) continue;
-    const auto rdhnet = [](const RunRecord* r) { return r->algorithm == "RDHNet"; };
-    const std::string alg = std::any_of(drawn.begin(), drawn.end(), rdhnet)
-                                ? std::string("RDHNet")
-                                : drawn.front()->algorithm;
-    std::erase_if(drawn, [&alg](const RunRecord* r) { return r->algorithm != alg; });
-    std::sort(drawn.begin(), drawn.end(), [](const RunRecord* a, const RunRecord* b) {
-      return std::pair(a->final_return, a->seed) < std::pair(b->final_return, b->seed);
-    });
-    episodes.push_back(drawn[(drawn.size() - 1) / 2]);
-  }
-  if (!episodes.empty()) {
-    fs::create_directories(o.out);
-    md << "\n## Rendered episodes (rdh_render)\n\nOne greedy evaluation episode per task of a "
-          "trained run (RDHNet's median seed by final test return, where RDHNet has one drawn), "
-          "as an animated SVG (open it in a browser).\n\n";
-    for (const RunRecord* r : episodes) {
-      // A run folder under the report's links its own file; any other is copied beside the
-      // report, so that the report folder stands on its own.
-      const fs::path rel =
-          fs::weakly_canonical(r->episode_svg).lexically_relative(fs::weakly_canonical(o.out));
-      std::string name = rel.generic_string();
-      if (rel.empty() || *rel.begin() == "..") {
-        name = "episode_" + r->task + ".svg";
-        fs::copy_file(r->episode_svg, o.out / name, fs::copy_options::overwrite_existing);
-      }
-      md << "![" << r->task << " " << r->algorithm << " seed " << r->seed << ", final test "
-         << Fixed(r->final_return) << "](" << name << ")\n\n";
-    }
-  }
+  WriteHeader(md, m);
+  WriteTable1(md, m);
+  WriteLast5(md, m);
+  WriteFileAtomically(o.out / "table1.md", CompactTable1(m));
+  WriteAblation(md, m);
+  if (Any(runs, [](const RunRecord& r) { return !r.rotation.empty(); })) WriteRotation(md, m);
+  if (Any(runs, [](const RunRecord& r) { return !r.transfer.empty(); })) WriteTransfer(md, m);
+  if (Any(runs, [](const RunRecord& r) { return r.latent_ratio >= 0; })) WriteLatent(md, m);
+  WriteEveryRun(md, m);
+  if (o.plots) md << WritePlots(m, o.out);
+  WriteEpisodes(md, m, o.out);
   const std::string text = md.str();
   WriteFileAtomically(o.out / "report.md", text);
   return text;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "nodes/run/run_config.h"
@@ -150,6 +151,79 @@ TEST(ReportTest, AMalformedLogIsNamedWithItsLine) {
     EXPECT_NE(std::string(e.what()).find("cn3_s0/log.csv:3"), std::string::npos) << e.what();
   }
   EXPECT_THROW(FindRuns({root / "nothing_here"}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace rdh::nodes
+
+namespace rdh::nodes {
+namespace {
+
+// Run's helper, out of reach of testing::Test::Run inside a TEST.
+fs::path MakeRun(const fs::path& root, const std::string& preset, int seed, double first,
+                 double last) {
+  return Run(root, preset, seed, first, last);
+}
+
+RunConfig Config(const std::string& preset, const std::vector<std::string>& sets = {}) {
+  return LoadRunConfig(RDH_SOURCE_DIR "/config/" + preset + ".yaml", sets);
+}
+
+// The row table: each preset's row, its paper key and its place in the ablation; RDHNet's other
+// inputs are rows of their own; colours differ.
+TEST(ReportRowTest, EachPresetHasItsRow) {
+  EXPECT_EQ(ReportRowOf(Config("cn3")).label, "RDHNet");
+  EXPECT_TRUE(ReportRowOf(Config("cn3")).rdhnet);
+  EXPECT_EQ(ReportRowOf(Config("cn3")).ablation, ReportRow::Ablation::kRdhNet);
+  EXPECT_EQ(ReportRowOf(Config("cn3_comix")).ablation, ReportRow::Ablation::kComix);
+  const ReportRow hpn = ReportRowOf(Config("pp3_hpn"));
+  EXPECT_EQ(hpn.label, "HPN");
+  EXPECT_EQ(hpn.plot_label, "COMIX+HPN");
+  EXPECT_EQ(hpn.paper, "");  // the paper's Table 1 has no HPN row
+  EXPECT_EQ(hpn.ablation, ReportRow::Ablation::kHpn);
+  for (const char* a : {"covdn", "facmac", "maddpg", "iddpg"}) {
+    const ReportRow row = ReportRowOf(Config(std::string("cn5_") + a));
+    EXPECT_EQ(row.paper, row.label) << a;
+    EXPECT_FALSE(row.rdhnet) << a;
+  }
+  const ReportRow relative = ReportRowOf(Config("cn3", {"policy.static_velocity=relative"}));
+  EXPECT_EQ(relative.label, "RDHNet (relative vel.)");
+  EXPECT_FALSE(relative.rdhnet);
+  EXPECT_EQ(relative.ablation, ReportRow::Ablation::kNone);
+  EXPECT_EQ(ReportRowOf(Config("cn3", {"policy.static_velocity=direction",
+                                       "policy.static_velocity_scale=0.5"}))
+                .label,
+            "RDHNet (direction x0.5 vel.)");
+  EXPECT_EQ(ReportRowOf(Config("cn3", {"learner.algorithm=covdn"})).label, "covdn+rdhnet");
+}
+
+TEST(ReportModelTest, TasksByScenarioAndTeamRowsByOrderColoursDistinct) {
+  const fs::path root = tests::ScratchDir("report_model_test");
+  MakeRun(root, "pp3", 0, 0, 10);
+  MakeRun(root, "cn5_covdn", 0, -90, -80);
+  MakeRun(root, "cn3_obstacles", 0, -90, -80);
+  MakeRun(root, "cn3", 0, -90, -40);
+  MakeRun(root, "cn3_hpn", 0, -90, -60);
+  const fs::path variant = root / "cn3_direction_s0";
+  fs::copy(MakeRun(root, "cn3", 1, -90, -50), variant);
+  Write(variant / "config.yaml", ToYaml(Config("cn3", {"policy.static_velocity=direction",
+                                                       "policy.static_velocity_scale=2"})));
+  Write(root / "x" / "config.yaml", ToYaml(Config("cn3", {"learner.algorithm=covdn"})));
+  fs::copy(variant / "log.csv", root / "x" / "log.csv");
+  const std::vector<RunRecord> runs = FindRuns({root});
+  const ReportModel m = BuildModel(runs);
+  EXPECT_EQ(m.tasks, (std::vector<std::string>{"cn3", "cn3_obst2", "cn5", "pp3"}));
+  std::vector<std::string> labels;
+  std::set<int> colors;
+  for (const ReportRow& row : m.rows) labels.push_back(row.label), colors.insert(row.color);
+  EXPECT_EQ(labels, (std::vector<std::string>{"RDHNet", "RDHNet (direction x2 vel.)", "COVDN",
+                                              "HPN", "covdn+rdhnet"}));
+  EXPECT_EQ(colors.size(), labels.size());
+  EXPECT_EQ(m.Runs("cn3", "RDHNet").size(), 2u);  // cn3 seeds 0 and 1 (its copy is the variant)
+  EXPECT_EQ(m.Runs("cn3", "COMIX").size(), 0u);
+  EXPECT_EQ(m.RowFor(ReportRow::Ablation::kComix), nullptr);
+  ASSERT_NE(m.RowFor(ReportRow::Ablation::kHpn), nullptr);
+  EXPECT_EQ(m.budget, 2000);
 }
 
 }  // namespace
