@@ -26,6 +26,8 @@ inline uint64_t Acting(uint64_t seed) { return seed + 3; }
 inline uint64_t AgentActing(uint64_t seed, int agent) { return seed * 1000003 + 17 + agent; }
 // RDHNet's random reference draws when acting (in process: agent 0's stream).
 inline uint64_t References(uint64_t seed, int agent = 0) { return seed * 7919 + agent; }
+// rdh_rollout's random actions (--policy random).
+inline uint64_t RandomActions(uint64_t seed) { return seed ^ 0x5eed; }
 
 // Seeds `policy`'s reference stream (a no-op for networks that draw none).
 void SeedReferences(policy::AgentPolicy& policy, uint64_t seed);

@@ -69,7 +69,7 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
   if (!options.model.empty()) {
     version_ = 0;
     actions_.emplace(participant_, topics_.Action(options_.agent), dds::Profile::kLockstep);
-    status_.SetState("ready");
+    status_.SetState(node_state::kReady);
   }
 }
 
@@ -114,7 +114,7 @@ void AgentNode::TakeWeights() {
     NodeLog(Topics::Agent(options_.agent), "ready with weights v%llu",
             static_cast<unsigned long long>(*version_));
   }
-  status_.SetState("ready");
+  status_.SetState(node_state::kReady);
   UpdateStatus();
 }
 
@@ -234,7 +234,7 @@ void AgentNode::Poll() {
 }
 
 void AgentNode::Finish() {
-  status_.SetState("stopping");
+  status_.SetState(node_state::kStopping);
   NodeLog(Topics::Agent(options_.agent),
           "stopped: %llu actions, weights v%llu, %llu messages rejected, %.3f ms per action",
           static_cast<unsigned long long>(acted_),

@@ -126,14 +126,14 @@ void LearnerNode::Finish() {
           static_cast<unsigned long long>(assembler_.rejected()),
           static_cast<unsigned long long>(assembler_.dropped()));
   UpdateStatus();
-  status_.SetState(StopRequested() ? "stopping" : "done");
+  status_.SetState(StopRequested() ? node_state::kStopping : node_state::kDone);
 }
 
 void LearnerNode::Run() {
   loop_.BeginSession();
   Publish();  // the initial (or resumed) weights, latched for agents that join later
   UpdateStatus();
-  status_.SetState("ready");
+  status_.SetState(node_state::kReady);
   NodeLog("learner", "ready: %s, %lld env steps so far, weights v%lld on %s",
           loop_.algorithm().policy().Architecture().c_str(),
           static_cast<long long>(loop_.env_steps()),
@@ -144,7 +144,7 @@ void LearnerNode::Run() {
     TakeTransitions();
     TakeEvaluations();
     sim_status_.Take([&](const msg::NodeStatus& s) { sim_state_ = s.state ? s.state : ""; });
-    if (sim_state_ == "done" && done_at < 0) done_at = MonotonicSeconds();
+    if (sim_state_ == node_state::kDone && done_at < 0) done_at = MonotonicSeconds();
     // The simulator is done: take what is still in flight, then finish.
     if (done_at >= 0 && MonotonicSeconds() - done_at > 0.5) break;
     status_.Tick();

@@ -101,8 +101,9 @@ bool SimNode::WaitForLearner(bool at_start) {
       learner_.node = learner_.state = nullptr;  // the loan's strings are gone after Take
       learner_seen_ = true;
     });
-    const bool alive = learner_seen_ && learner_status_.AliveWriters() > 0 &&
-                       (learner_state_ == "ready" || learner_state_ == "running");
+    const bool alive =
+        learner_seen_ && learner_status_.AliveWriters() > 0 &&
+        (learner_state_ == node_state::kReady || learner_state_ == node_state::kRunning);
     // A learner that (re)started reports episode -1: it has nothing of ours to catch up on.
     const bool caught_up =
         learner_.episode < 0 ||
@@ -392,7 +393,7 @@ double SimNode::Run() {
     }
     next_eval_ = FirstEvaluationFrom(env_steps_, config_.learner.eval_interval);
   }
-  status_.SetState("running");
+  status_.SetState(node_state::kRunning);
   NodeLog("sim", "running: %d agents, %s", n_, train ? "training" : "evaluation");
   if (!train) {
     wait_seconds_ = step_seconds_ = 0;
@@ -419,14 +420,14 @@ double SimNode::Run() {
     if (env_steps_ >= l.t_max && evaluated_at_ != env_steps_ && !StopRequested()) Evaluate();
   }
   UpdateStatus();
-  status_.SetState(StopRequested() ? "stopping" : "done");
+  status_.SetState(StopRequested() ? node_state::kStopping : node_state::kDone);
   if (train && !StopRequested()) {
     // Stay until the learner has taken everything (it reports done), at most 60 s.
     const double until = MonotonicSeconds() + 60.0;
     while (MonotonicSeconds() < until && !StopRequested()) {
       learner_status_.Take(
           [&](const msg::NodeStatus& s) { learner_state_ = s.state ? s.state : ""; });
-      if (learner_state_ == "done" || learner_status_.AliveWriters() == 0) break;
+      if (learner_state_ == node_state::kDone || learner_status_.AliveWriters() == 0) break;
       std::this_thread::sleep_for(kSlice);
     }
   }

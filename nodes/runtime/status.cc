@@ -8,7 +8,7 @@ StatusPublisher::StatusPublisher(dds::Participant& p, const Topics& topics, cons
     : participant_(&p),
       writer_(p, topics.Status(node), dds::Profile::kLatched),
       node_(node),
-      state_("starting"),
+      state_(node_state::kStarting),
       start_(MonotonicSeconds()) {
   status_.episode = -1;
 }

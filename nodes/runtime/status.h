@@ -8,6 +8,16 @@
 
 namespace rdh::nodes {
 
+// NodeStatus.state's values (the message's STATE_ constants): starting until set up, then ready,
+// running while stepping or training (the simulator), stopping on a signal, done at the budget.
+namespace node_state {
+inline constexpr const char* kStarting = rdhnet_msgs_msg_NodeStatus_Constants_STATE_STARTING;
+inline constexpr const char* kReady = rdhnet_msgs_msg_NodeStatus_Constants_STATE_READY;
+inline constexpr const char* kRunning = rdhnet_msgs_msg_NodeStatus_Constants_STATE_RUNNING;
+inline constexpr const char* kStopping = rdhnet_msgs_msg_NodeStatus_Constants_STATE_STOPPING;
+inline constexpr const char* kDone = rdhnet_msgs_msg_NodeStatus_Constants_STATE_DONE;
+}  // namespace node_state
+
 // Publish() on every change, Tick() at most 1 Hz.
 class StatusPublisher {
  public:

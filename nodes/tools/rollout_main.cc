@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
       act = nodes::GreedyActor(*net, cem, builder);
       policy = net->fused(cem) ? "greedy model (fused)" : "greedy model (LibTorch)";
     } else {
-      act = [scripted = policy == "scripted", rng = rdh::sim::Rng(config.seed ^ 0x5eed),
+      act = [scripted = policy == "scripted",
+             rng = rdh::sim::Rng(nodes::seeds::RandomActions(config.seed)),
              obs = rdh::sim::Observation()](const rdh::sim::Env& e,
                                             std::span<rdh::sim::Vec2> actions) mutable {
         for (int i = 0; i < e.num_agents(); ++i) {

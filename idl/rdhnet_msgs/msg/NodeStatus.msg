@@ -1,4 +1,12 @@
 # A node's heartbeat.
+
+# The states a node goes through (state).
+string STATE_STARTING="starting"
+string STATE_READY="ready"
+string STATE_RUNNING="running"
+string STATE_STOPPING="stopping"
+string STATE_DONE="done"
+
 string node
 string state
 uint64 policy_version
