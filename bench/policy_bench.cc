@@ -1,5 +1,5 @@
 // Per-agent greedy action latency of RDHNet with CEM (64 samples x 2 iterations), one agent, one
-// step, one thread: the fused path the agents act with (policy/fast_rdhnet.h), the LibTorch split
+// step, one thread: the fused path the agents act with (policy/fused_rdhnet.h), the LibTorch split
 // evaluation (encode once, score candidates on the encoding) and the authors' way (the whole
 // network, hypernet weights built per pair, for every candidate).
 #include <benchmark/benchmark.h>
@@ -7,7 +7,7 @@
 
 #include "nodes/run/policy_input.h"
 #include "policy/cem.h"
-#include "policy/fast_rdhnet.h"
+#include "policy/fused_rdhnet.h"
 #include "policy/rdhnet.h"
 
 namespace {
@@ -47,7 +47,7 @@ void BM_GreedySplit(benchmark::State& state, const char* scenario, int agents, i
 void BM_GreedyFused(benchmark::State& state, const char* scenario, int agents, int refs) {
   Setup s = Make(scenario, agents, refs);
   policy::Cem cem(policy::CemConfig{}, 1);
-  policy::FastRdhNet fast(*s.net);
+  policy::FusedRdhNet fast(*s.net);
   for (auto _ : state) benchmark::DoNotOptimize(fast.Greedy(s.obs, cem).actions);
 }
 

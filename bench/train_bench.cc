@@ -52,7 +52,7 @@ void BM_GradientStep(benchmark::State& state, const char* preset) {
 }
 
 // The same step on state.range(0) torch threads (learner.threads), in wall time.
-// Args: intra-op threads, the fast learner arithmetic (learner.fused_targets, and RDHNet's
+// Args: intra-op threads, the fused learner arithmetic (learner.fused_targets, and RDHNet's
 // policy.fold_head).
 void BM_GradientStepThreads(benchmark::State& state, const char* preset) {
   Setup s = Make(preset);

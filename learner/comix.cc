@@ -52,25 +52,25 @@ std::unique_ptr<Comix::FusedTargets> Comix::BeginFusedTargets(const policy::ObsB
       (next.entity_pos.defined() && next.entity_pos.scalar_type() != torch::kFloat32)) {
     return nullptr;
   }
-  if (policy::FastRdhNet::Supports(*target_utility_, config_.cem)) {
-    if (!fast_rdhnet_) {
-      fast_rdhnet_ =
-          std::make_unique<policy::FastRdhNet>(static_cast<policy::RdhNetImpl&>(*target_utility_));
+  if (policy::FusedRdhNet::Supports(*target_utility_, config_.cem)) {
+    if (!fused_rdhnet_) {
+      fused_rdhnet_ =
+          std::make_unique<policy::FusedRdhNet>(static_cast<policy::RdhNetImpl&>(*target_utility_));
     }
-    return BeginFusedTargets(*fast_rdhnet_, next);
+    return BeginFusedTargets(*fused_rdhnet_, next);
   }
-  if (policy::FastMlp::Supports(*target_utility_, config_.cem)) {
-    if (!fast_mlp_) {
-      fast_mlp_ =
-          std::make_unique<policy::FastMlp>(static_cast<policy::MlpUtilityImpl&>(*target_utility_));
+  if (policy::FusedMlp::Supports(*target_utility_, config_.cem)) {
+    if (!fused_mlp_) {
+      fused_mlp_ = std::make_unique<policy::FusedMlp>(
+          static_cast<policy::MlpUtilityImpl&>(*target_utility_));
     }
-    return BeginFusedTargets(*fast_mlp_, next);
+    return BeginFusedTargets(*fused_mlp_, next);
   }
   return nullptr;
 }
 
-template <class Fast>
-std::unique_ptr<Comix::FusedTargets> Comix::BeginFusedTargets(Fast& fast,
+template <class Packed>
+std::unique_ptr<Comix::FusedTargets> Comix::BeginFusedTargets(Packed& fast,
                                                               const policy::ObsBatch& next) {
   torch::NoGradGuard no_grad;
   if (!fast.Current()) fast.Pack();  // after every soft update

@@ -12,8 +12,8 @@
 #include "learner/mixer.h"
 #include "learner/replay_buffer.h"
 #include "policy/cem.h"
-#include "policy/fast_mlp.h"
-#include "policy/fast_rdhnet.h"
+#include "policy/fused_mlp.h"
+#include "policy/fused_rdhnet.h"
 #include "policy/utility.h"
 
 namespace rdh::learner {
@@ -30,7 +30,7 @@ struct ComixConfig {
   int mixer_embed = 64;
   policy::CemConfig cem;       // the target's maximisation (no exploration noise)
   bool nearest_frame = false;  // draw CEM candidates in the nearest entity's frame
-  // The targets' CEM on the fused paths (policy/fast_rdhnet.h, policy/fast_mlp.h) where they
+  // The targets' CEM on the fused paths (policy/fused_rdhnet.h, policy/fused_mlp.h) where they
   // apply: the same draws, equal within float rounding. false: LibTorch, which replays runs
   // recorded before them.
   bool fused_targets = true;
@@ -78,8 +78,8 @@ class Comix : public Algorithm {
   // The fused target CEM over these rows, or null where no fused path applies (fused_targets
   // off, HPN, weights or rows not float32).
   std::unique_ptr<FusedTargets> BeginFusedTargets(const policy::ObsBatch& next);
-  template <class Fast>
-  std::unique_ptr<FusedTargets> BeginFusedTargets(Fast& fast, const policy::ObsBatch& next);
+  template <class Packed>
+  std::unique_ptr<FusedTargets> BeginFusedTargets(Packed& fast, const policy::ObsBatch& next);
   // y from the target utility's Q of every (b, t + 1, agent) row [B * T * n].
   torch::Tensor TargetsFromQ(const EpisodeBatch& batch, const torch::Tensor& q_next);
   ComixConfig config_;
@@ -91,8 +91,8 @@ class Comix : public Algorithm {
   policy::Cem cem_;
   policy::AgentPolicy policy_;
   // The packed target utility, if fused: RDHNet's or the MLP's.
-  std::unique_ptr<policy::FastRdhNet> fast_rdhnet_;
-  std::unique_ptr<policy::FastMlp> fast_mlp_;
+  std::unique_ptr<policy::FusedRdhNet> fused_rdhnet_;
+  std::unique_ptr<policy::FusedMlp> fused_mlp_;
   int64_t steps_ = 0;
 };
 

@@ -3,10 +3,10 @@ add_library(rdh_policy STATIC
   agent_policy.cc
   allocator.cc
   cem.cc
-  fast_cem.cc
-  fast_kernels.cc
-  fast_mlp.cc
-  fast_rdhnet.cc
+  fused_cem.cc
+  fused_kernels.cc
+  fused_mlp.cc
+  fused_rdhnet.cc
   hpn.cc
   hypernet.cc
   mlp.cc
@@ -21,5 +21,5 @@ target_precompile_headers(rdh_policy PRIVATE <torch/torch.h>)
 # The fused path's loops include no LibTorch header (and are built once per x86-64 ISA level);
 # -ffp-contract=fast lets a multiply and an add become one FMA (ISO C++ mode forbids it by
 # default), twice the arithmetic per cycle.
-set_source_files_properties(fast_kernels.cc PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+set_source_files_properties(fused_kernels.cc PROPERTIES SKIP_PRECOMPILE_HEADERS ON
                             COMPILE_OPTIONS -ffp-contract=fast)

@@ -16,19 +16,22 @@ AgentPolicy::AgentPolicy(Actor actor) : actor_(std::move(actor)) {
 bool AgentPolicy::fused(const Cem& cem) {
   if (!fused_allowed_ || !utility_ || cem.config().action_dim != 2) return false;
   // The common case: a few version counters read.
-  if ((fast_ && fast_->Current()) || (fast_mlp_ && fast_mlp_->Current())) return true;
-  if (FastRdhNet::Supports(*utility_, cem.config())) {
-    if (!fast_) fast_ = std::make_unique<FastRdhNet>(static_cast<RdhNetImpl&>(*utility_));
-    fast_->Pack();
+  if ((fused_rdhnet_ && fused_rdhnet_->Current()) || (fused_mlp_ && fused_mlp_->Current()))
+    return true;
+  if (FusedRdhNet::Supports(*utility_, cem.config())) {
+    if (!fused_rdhnet_)
+      fused_rdhnet_ = std::make_unique<FusedRdhNet>(static_cast<RdhNetImpl&>(*utility_));
+    fused_rdhnet_->Pack();
     return true;
   }
-  if (FastMlp::Supports(*utility_, cem.config())) {
-    if (!fast_mlp_) fast_mlp_ = std::make_unique<FastMlp>(static_cast<MlpUtilityImpl&>(*utility_));
-    fast_mlp_->Pack();
+  if (FusedMlp::Supports(*utility_, cem.config())) {
+    if (!fused_mlp_)
+      fused_mlp_ = std::make_unique<FusedMlp>(static_cast<MlpUtilityImpl&>(*utility_));
+    fused_mlp_->Pack();
     return true;
   }
-  fast_.reset();
-  fast_mlp_.reset();
+  fused_rdhnet_.reset();
+  fused_mlp_.reset();
   return false;
 }
 
@@ -37,8 +40,8 @@ torch::Tensor AgentPolicy::Greedy(const ObsBatch& obs, Cem& cem) {
   const torch::Tensor& input = obs.entity_pos.defined() ? obs.entity_pos : obs.flat;
   if (utility_ && input.scalar_type() == torch::kFloat32 && fused(cem)) {
     const torch::Tensor frame = nearest_frame_ ? NearestEntityFrame(obs) : torch::Tensor();
-    return fast_ ? fast_->Greedy(obs, cem, frame).actions
-                 : fast_mlp_->Greedy(obs, cem, frame).actions;
+    return fused_rdhnet_ ? fused_rdhnet_->Greedy(obs, cem, frame).actions
+                         : fused_mlp_->Greedy(obs, cem, frame).actions;
   }
   return GreedyLibTorch(obs, cem);
 }

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "policy/cem.h"
-#include "policy/fast_mlp.h"
-#include "policy/fast_rdhnet.h"
+#include "policy/fused_mlp.h"
+#include "policy/fused_rdhnet.h"
 #include "policy/mlp.h"
 #include "policy/utility.h"
 
@@ -21,7 +21,7 @@ class AgentPolicy {
 
   // Greedy actions [B, action_dim] for B observations, without gradients. `cem` maximises a
   // utility (an actor ignores it). An RDHNet or MLP utility of float weights takes the fused
-  // path (policy/fast_rdhnet.h, policy/fast_mlp.h, repacked whenever the weights change), unless
+  // path (policy/fused_rdhnet.h, policy/fused_mlp.h, repacked whenever the weights change), unless
   // it is switched off.
   torch::Tensor Greedy(const ObsBatch& obs, Cem& cem);
   // The same through LibTorch's Encode/Evaluate always: the reference the fused path is tested
@@ -43,8 +43,8 @@ class AgentPolicy {
   Actor actor_{nullptr};
   bool nearest_frame_ = false;
   bool fused_allowed_ = true;
-  std::unique_ptr<FastRdhNet> fast_;   // packed on first use (RDHNet)
-  std::unique_ptr<FastMlp> fast_mlp_;  // packed on first use (the MLP utility)
+  std::unique_ptr<FusedRdhNet> fused_rdhnet_;  // packed on first use (RDHNet)
+  std::unique_ptr<FusedMlp> fused_mlp_;        // packed on first use (the MLP utility)
 };
 
 // Each call returns a freshly initialised policy (weights from torch's global generator).

@@ -201,10 +201,15 @@ RdhNetImpl::Geometry RdhNetImpl::Prepare(const ObsBatch& obs, const torch::Tenso
   const torch::Tensor rbf =
       torch::exp(-config_.rbf_gamma * (dist.unsqueeze(-1) - centres).pow(2));  // [B, E, R]
   const int64_t k = refs.size(1);
-  g.pair = torch::cat(
-      {rbf.unsqueeze(1).expand({-1, k, -1, -1}), sin_jt.unsqueeze(-1), cos_jt.unsqueeze(-1),
-       sin_ja.unsqueeze(-1), cos_ja.unsqueeze(-1), rel_x.unsqueeze(-1), rel_y.unsqueeze(-1)},
-      -1);  // [B, K, E, F]
+  std::vector<torch::Tensor> parts(1 + RdhNetConfig::kPairTail);  // the RBFs, then the tail
+  parts[0] = rbf.unsqueeze(1).expand({-1, k, -1, -1});
+  parts[1 + RdhNetConfig::kSinBearing] = sin_jt.unsqueeze(-1);
+  parts[1 + RdhNetConfig::kCosBearing] = cos_jt.unsqueeze(-1);
+  parts[1 + RdhNetConfig::kSinVelocity] = sin_ja.unsqueeze(-1);
+  parts[1 + RdhNetConfig::kCosVelocity] = cos_ja.unsqueeze(-1);
+  parts[1 + RdhNetConfig::kRelVelX] = rel_x.unsqueeze(-1);
+  parts[1 + RdhNetConfig::kRelVelY] = rel_y.unsqueeze(-1);
+  g.pair = torch::cat(parts, -1);  // [B, K, E, F]
   g.mask = obs.entity_mask;
   if (g.mask.defined()) {
     const torch::Tensor valid = g.mask.gather(1, refs);  // [B, K]

@@ -52,8 +52,19 @@ struct RdhNetConfig {
   double eps = 1e-6;  // [m] added to norms before dividing (zero vectors -> 0)
   uint64_t seed = 0;  // generator of the random references
 
-  // RBFs + sin/cos of two angles + the relative velocity: 9 with the default 3 RBFs.
-  int pair_features() const { return rbf_count + 6; }
+  // A pair feature vector f(k, j) of reference k and entity j: rbf_count Gaussian RBFs of their
+  // distance, then these, in this order (both paths, RdhNetImpl::PairFeatures and FusedRdhNet,
+  // index by them): 9 features with the default 3 RBFs.
+  enum PairFeature : int {
+    kSinBearing = 0,  // sin, cos of j's bearing minus k's
+    kCosBearing,
+    kSinVelocity,  // sin, cos of j's velocity direction minus k's bearing
+    kCosVelocity,
+    kRelVelX,  // v_j - v_k in k's frame (raw with authors_compat)
+    kRelVelY,
+    kPairTail,  // how many follow the RBFs
+  };
+  int pair_features() const { return rbf_count + kPairTail; }
   int num_classes() const;
   void Validate() const;  // throws std::invalid_argument
 };

@@ -30,9 +30,9 @@ rdh_test_binary(sim_tests
 rdh_test_binary(policy_tests TORCH
   SOURCES
     policy/cem_test.cc
-    policy/fast_kernels_test.cc
-    policy/fast_mlp_test.cc
-    policy/fast_rdhnet_test.cc
+    policy/fused_kernels_test.cc
+    policy/fused_mlp_test.cc
+    policy/fused_rdhnet_test.cc
     policy/rdhnet_test.cc
     policy/weights_test.cc
   LIBS rdh_policy rdh_run)

@@ -1,5 +1,5 @@
 #pragma once
-// What the fused greedy paths (policy/fast_rdhnet.h, policy/fast_mlp.h) share: Cem::Maximize for
+// What the fused greedy paths (policy/fused_rdhnet.h, policy/fused_mlp.h) share: Cem::Maximize for
 // one observation row on float arrays, packing helpers, and the record of which weights a pack
 // was made from.
 #include <torch/types.h>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "policy/cem.h"
-#include "policy/fast_kernels.h"
+#include "policy/fused_kernels.h"
 
 namespace rdh::policy {
 
@@ -35,7 +35,7 @@ std::vector<float> PaddedMatrix(const torch::Tensor& t, int64_t padded_rows, int
 // Whether every one of `params` is float32 on the CPU: what the fused paths can read.
 bool FloatCpuParameters(const std::vector<torch::Tensor>& params);
 
-// Greedy of a fused path (FastRdhNet, FastMlp) through its Begin and Finish, every row here.
+// Greedy of a fused path (FusedRdhNet, FusedMlp) through its Begin and Finish, every row here.
 template <class Fused>
 CemResult FusedGreedy(Fused& fused, const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
   const auto call = fused.Begin(obs, cem, frame);

@@ -3,7 +3,7 @@
 // autograd and without LibTorch's per-operation cost (~60 small operations per action), for the
 // agent processes and evaluation. The LibTorch path (RdhNetImpl::Encode/Evaluate and
 // Cem::Greedy) stays the reference the learner trains with; this one is equal to it within float
-// rounding (tests/policy/fast_rdhnet_test.cc), drawing the same random numbers from the same
+// rounding (tests/policy/fused_rdhnet_test.cc), drawing the same random numbers from the same
 // generators.
 //
 // Packing folds everything linear after the pair-embedding sum into one matrix per class: the
@@ -19,18 +19,18 @@
 #include <vector>
 
 #include "policy/cem.h"
-#include "policy/fast_cem.h"
+#include "policy/fused_cem.h"
 #include "policy/rdhnet.h"
 
 namespace rdh::policy {
 
-class FastRdhNet {
+class FusedRdhNet {
  public:
   // Whether `net` can take the fused path: an RDHNet with float32 weights, maximised by a CEM
   // over 2-D actions.
   static bool Supports(UtilityNet& net, const CemConfig& cem);
 
-  explicit FastRdhNet(RdhNetImpl& net);  // packs the current weights
+  explicit FusedRdhNet(RdhNetImpl& net);  // packs the current weights
 
   // True while the network's weights are the packed ones (no parameter written or replaced).
   bool Current() const;

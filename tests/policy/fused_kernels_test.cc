@@ -1,4 +1,4 @@
-#include "policy/fast_kernels.h"
+#include "policy/fused_kernels.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@ namespace {
 // Every float from -12 to 12 in steps of 2^-12 (both branches, their boundary at 0.625 and the
 // clamp at 10), plus tiny values and 0: within 2 ulps of libm's tanh (relative 2.4e-7 of the
 // value, where |tanh| > 2^-126).
-TEST(FastKernelsTest, TanhIsLibmsWithinTwoUlps) {
+TEST(FusedKernelsTest, TanhIsLibmsWithinTwoUlps) {
   std::vector<float> x;
   for (int i = -12 * 4096; i <= 12 * 4096; ++i) x.push_back(static_cast<float>(i) / 4096.0f);
   for (float v : {1e-30f, -1e-30f, 1e-7f, -3e-5f, 0.6249999f, 0.625f, 0.6250001f, 9.99f, 10.5f,

@@ -1,4 +1,4 @@
-#include "policy/fast_cem.h"
+#include "policy/fused_cem.h"
 
 #include <algorithm>
 

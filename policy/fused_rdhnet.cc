@@ -1,4 +1,4 @@
-#include "policy/fast_rdhnet.h"
+#include "policy/fused_rdhnet.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <ATen/core/DistributionsHelper.h>
@@ -10,7 +10,7 @@
 #include <numeric>
 
 #include "policy/check.h"
-#include "policy/fast_kernels.h"
+#include "policy/fused_kernels.h"
 #include "policy/hypernet.h"
 
 namespace rdh::policy {
@@ -26,34 +26,34 @@ const float* FloatData(const torch::Tensor& t, const char* what) {
 
 }  // namespace
 
-struct FastRdhNet::Row {
+struct FusedRdhNet::Row {
   int k = 0;
   std::vector<float> hidden;  // [k, padded_hidden_]: head1's observation part per reference
   std::vector<float> ref_cos, ref_sin, weight;  // [k]
 };
 
 // Working arrays, reused from row to row and call to call of one Finish or Q.
-struct FastRdhNet::Scratch {
+struct FusedRdhNet::Scratch {
   std::vector<float> outer, h, embed, merged;
   std::vector<float> vel, cos_t, sin_t, cos_a, sin_a, rbf, f;  // EncodeRow, per entity
   std::vector<float> norm, ux, uy, sn, cs;                     // Score, per candidate
 };
 
-bool FastRdhNet::Supports(UtilityNet& net, const CemConfig& cem) {
+bool FusedRdhNet::Supports(UtilityNet& net, const CemConfig& cem) {
   if (cem.action_dim != 2 || dynamic_cast<RdhNetImpl*>(&net) == nullptr) return false;
   return FloatCpuParameters(net.parameters());
 }
 
-FastRdhNet::FastRdhNet(RdhNetImpl& net) : net_(net), config_(net.config()) { Pack(); }
+FusedRdhNet::FusedRdhNet(RdhNetImpl& net) : net_(net), config_(net.config()) { Pack(); }
 
-bool FastRdhNet::Current() const { return packed_from_.Current(); }
+bool FusedRdhNet::Current() const { return packed_from_.Current(); }
 
-void FastRdhNet::Pack() {
+void FusedRdhNet::Pack() {
   torch::NoGradGuard no_grad;
   const auto named = net_.named_parameters(/*recurse=*/true);
   auto param = [&](const std::string& name) {
     const torch::Tensor* t = named.find(name);
-    if (t == nullptr) throw std::logic_error("FastRdhNet: RDHNet has no parameter " + name);
+    if (t == nullptr) throw std::logic_error("FusedRdhNet: RDHNet has no parameter " + name);
     return *t;
   };
   packed_from_.Record(net_.parameters());
@@ -115,7 +115,7 @@ void FastRdhNet::Pack() {
   b2_ = param("head2.bias").item<float>();
 }
 
-std::vector<std::vector<int>> FastRdhNet::References(const Inputs& in) {
+std::vector<std::vector<int>> FusedRdhNet::References(const Inputs& in) {
   const int b = in.b, e = in.e;
   const int k = std::min(config_.num_references, e);
   std::vector<std::vector<int>> refs(b);
@@ -145,7 +145,7 @@ std::vector<std::vector<int>> FastRdhNet::References(const Inputs& in) {
       // straight from the generator: LibTorch's CPU uniform kernel is this distribution applied
       // element by element in order under the generator's lock (ATen/native/cpu/
       // DistributionTemplates.h), and going through the operator costs more than the rest of a
-      // reference draw. FastRdhNetTest compares the two paths' generators after every call.
+      // reference draw. FusedRdhNetTest compares the two paths' generators after every call.
       std::vector<float> v(e);
       auto* gen = at::check_generator<at::CPUGeneratorImpl>(net_.generator());
       std::lock_guard<std::mutex> lock(gen->mutex_);
@@ -165,7 +165,7 @@ std::vector<std::vector<int>> FastRdhNet::References(const Inputs& in) {
   throw std::logic_error("unknown reference mode");
 }
 
-FastRdhNet::Inputs FastRdhNet::Read(const ObsBatch& obs) const {
+FusedRdhNet::Inputs FusedRdhNet::Read(const ObsBatch& obs) const {
   const int64_t e = static_cast<int64_t>(config_.entity_classes.size());
   Require(obs.entity_pos.dim() == 3 && obs.entity_pos.size(1) == e && obs.entity_pos.size(2) == 2,
           "ObsBatch.entity_pos must be [B, E, 2] with one row per entity of the network's classes",
@@ -194,8 +194,8 @@ FastRdhNet::Inputs FastRdhNet::Read(const ObsBatch& obs) const {
   return in;
 }
 
-void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs, Row& row,
-                           Scratch& scratch) const {
+void FusedRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs, Row& row,
+                            Scratch& scratch) const {
   const RdhNetConfig& c = config_;
   const int e = in.e, r_count = c.rbf_count;
   const float eps = static_cast<float>(c.eps), gamma = static_cast<float>(c.rbf_gamma);
@@ -269,13 +269,14 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
       for (int j = block.begin; j < block.end; ++j) {
         // The pair features f(k, j) (RdhNetImpl::PairFeatures).
         for (int r = 0; r < r_count; ++r) f[r] = rbf[j * r_count + r];
-        f[r_count + 0] = sin_t[j] * ck - cos_t[j] * sk;
-        f[r_count + 1] = cos_t[j] * ck + sin_t[j] * sk;
-        f[r_count + 2] = sin_a[j] * ck - cos_a[j] * sk;
-        f[r_count + 3] = cos_a[j] * ck + sin_a[j] * sk;
+        float* tail = f + r_count;
+        tail[RdhNetConfig::kSinBearing] = sin_t[j] * ck - cos_t[j] * sk;
+        tail[RdhNetConfig::kCosBearing] = cos_t[j] * ck + sin_t[j] * sk;
+        tail[RdhNetConfig::kSinVelocity] = sin_a[j] * ck - cos_a[j] * sk;
+        tail[RdhNetConfig::kCosVelocity] = cos_a[j] * ck + sin_a[j] * sk;
         const float rx = vel[2 * j] - vel[2 * ref], ry = vel[2 * j + 1] - vel[2 * ref + 1];
-        f[r_count + 4] = c.authors_compat ? rx : rx * ck + ry * sk;
-        f[r_count + 5] = c.authors_compat ? ry : ry * ck - rx * sk;
+        tail[RdhNetConfig::kRelVelX] = c.authors_compat ? rx : rx * ck + ry * sk;
+        tail[RdhNetConfig::kRelVelY] = c.authors_compat ? ry : ry * ck - rx * sk;
         kernels::AddPairEmbedding(f, f_, block.w_in_t.data(), block.b_in.data(), hyper_,
                                   kLeakySlope, mask ? mask[j] : 1.0f, scratch.h.data(), outer);
       }
@@ -309,8 +310,8 @@ void FastRdhNet::EncodeRow(const Inputs& in, int b, const std::vector<int>& refs
                              row.hidden.data());
 }
 
-void FastRdhNet::Score(const Row& row, const float* actions, int samples, float* q,
-                       Scratch& scratch) const {
+void FusedRdhNet::Score(const Row& row, const float* actions, int samples, float* q,
+                        Scratch& scratch) const {
   const float eps = static_cast<float>(config_.eps);
   const bool compat = config_.authors_compat;
   for (auto* v : {&scratch.norm, &scratch.ux, &scratch.uy, &scratch.sn, &scratch.cs}) {
@@ -341,10 +342,10 @@ void FastRdhNet::Score(const Row& row, const float* actions, int samples, float*
   }
 }
 
-torch::Tensor FastRdhNet::Q(const ObsBatch& obs, const torch::Tensor& actions) {
+torch::Tensor FusedRdhNet::Q(const ObsBatch& obs, const torch::Tensor& actions) {
   torch::NoGradGuard no_grad;
   Require(actions.dim() == 3 && actions.size(0) == obs.entity_pos.size(0) && actions.size(2) == 2,
-          "FastRdhNet::Q actions must be [B, S, 2]", actions.sizes());
+          "FusedRdhNet::Q actions must be [B, S, 2]", actions.sizes());
   const Inputs in = Read(obs);
   const std::vector<std::vector<int>> refs = References(in);
   const torch::Tensor a = actions.contiguous();
@@ -360,15 +361,15 @@ torch::Tensor FastRdhNet::Q(const ObsBatch& obs, const torch::Tensor& actions) {
   return q;
 }
 
-CemResult FastRdhNet::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
+CemResult FusedRdhNet::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
   return FusedGreedy(*this, obs, cem, frame);
 }
 
-std::unique_ptr<FastRdhNet::Call> FastRdhNet::Begin(const ObsBatch& obs, Cem& cem,
-                                                    const torch::Tensor& frame) {
+std::unique_ptr<FusedRdhNet::Call> FusedRdhNet::Begin(const ObsBatch& obs, Cem& cem,
+                                                      const torch::Tensor& frame) {
   torch::NoGradGuard no_grad;
   const CemConfig& cc = cem.config();
-  Require(cc.action_dim == 2, "FastRdhNet::Greedy needs CemConfig.action_dim 2", cc.action_dim);
+  Require(cc.action_dim == 2, "FusedRdhNet::Greedy needs CemConfig.action_dim 2", cc.action_dim);
   auto call = std::make_unique<Call>();
   call->in = Read(obs);
   call->cem = cc;
@@ -384,8 +385,8 @@ std::unique_ptr<FastRdhNet::Call> FastRdhNet::Begin(const ObsBatch& obs, Cem& ce
   return call;
 }
 
-void FastRdhNet::Finish(const Call& call, int64_t begin, int64_t end, float* out_actions,
-                        float* out_q) const {
+void FusedRdhNet::Finish(const Call& call, int64_t begin, int64_t end, float* out_actions,
+                         float* out_q) const {
   const float* fr = call.frame.defined() ? call.frame.data_ptr<float>() : nullptr;
   Row row;
   Scratch scratch;

@@ -1,4 +1,4 @@
-#include "policy/fast_mlp.h"
+#include "policy/fused_mlp.h"
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
@@ -62,10 +62,10 @@ void ForEveryCase(uint64_t first_seed, F f) {
   }
 }
 
-TEST(FastMlpTest, QEqualsTheLibTorchUtility) {
+TEST(FusedMlpTest, QEqualsTheLibTorchUtility) {
   ForEveryCase(10,
                [](const std::string& what, const ObsBatch& obs, MlpUtility& net, uint64_t seed) {
-                 FastMlp fast(*net);
+                 FusedMlp fast(*net);
                  torch::manual_seed(seed);
                  const torch::Tensor actions = torch::rand({obs.size(), 33, 2}) * 2 - 1;
                  torch::NoGradGuard no_grad;
@@ -85,7 +85,7 @@ void CompareGreedy(const std::string& what, const ObsBatch& obs, MlpUtility& net
   CemConfig cc;
   cc.squash = squash;
   Cem reference(cc, seed), fused(cc, seed);
-  FastMlp fast(*net);
+  FusedMlp fast(*net);
   torch::manual_seed(seed);
   const torch::Tensor angle = torch::rand({obs.size()}) * 6.2831853;
   const torch::Tensor frame =
@@ -109,7 +109,7 @@ void CompareGreedy(const std::string& what, const ObsBatch& obs, MlpUtility& net
       << where;
 }
 
-TEST(FastMlpTest, GreedyActionEqualsTheLibTorchCem) {
+TEST(FusedMlpTest, GreedyActionEqualsTheLibTorchCem) {
   int64_t compared = 0, ties = 0;
   ForEveryCase(20,
                [&](const std::string& what, const ObsBatch& obs, MlpUtility& net, uint64_t seed) {
@@ -123,10 +123,10 @@ TEST(FastMlpTest, GreedyActionEqualsTheLibTorchCem) {
   EXPECT_LT(ties, compared / 50) << ties << " of " << compared << " actions differ";
 }
 
-TEST(FastMlpTest, RepacksWhenTheWeightsChangeAndAgentPolicyUsesIt) {
+TEST(FusedMlpTest, RepacksWhenTheWeightsChangeAndAgentPolicyUsesIt) {
   const sim::Env env = RandomWorld("navigation", 3, 7);
   MlpUtility net = MakeNet(env, Variants()[0], 7);
-  FastMlp fast(*net);
+  FusedMlp fast(*net);
   EXPECT_TRUE(fast.Current());
   {
     torch::NoGradGuard no_grad;

@@ -1,4 +1,4 @@
-#include "policy/fast_kernels.h"
+#include "policy/fused_kernels.h"
 
 #include <algorithm>
 #include <bit>

@@ -1,7 +1,7 @@
 #pragma once
 // The fused greedy path of the MLP utility (COMIX, COVDN): Cem::Greedy(net, obs) on pre-packed
 // float arrays, one observation row at a time, equal to the LibTorch path within float rounding
-// (tests/policy/fast_mlp_test.cc) with the same draws from the CEM's generator. The LibTorch
+// (tests/policy/fused_mlp_test.cc) with the same draws from the CEM's generator. The LibTorch
 // path evaluates every candidate of a block at once, a [rows x samples, 64] tensor per layer and
 // ReLU (tens of MB on the learner's target batch) streamed through memory six times per CEM
 // iteration; here one row's candidates ([64, 64] floats, stored unit by unit so every loop runs
@@ -12,18 +12,18 @@
 #include <vector>
 
 #include "policy/cem.h"
-#include "policy/fast_cem.h"
+#include "policy/fused_cem.h"
 #include "policy/mlp.h"
 
 namespace rdh::policy {
 
-class FastMlp {
+class FusedMlp {
  public:
   // Whether `net` can take this path: an MLP utility with float32 weights and 2-D actions,
   // maximised by a CEM over 2-D actions.
   static bool Supports(UtilityNet& net, const CemConfig& cem);
 
-  explicit FastMlp(MlpUtilityImpl& net);  // packs the current weights
+  explicit FusedMlp(MlpUtilityImpl& net);  // packs the current weights
   bool Current() const { return packed_from_.Current(); }
   void Pack();
 

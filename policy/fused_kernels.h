@@ -1,5 +1,5 @@
 #pragma once
-// The loops of the fused greedy path (policy/fast_rdhnet.h): plain float arrays, no LibTorch. On
+// The loops of the fused greedy path (policy/fused_rdhnet.h): plain float arrays, no LibTorch. On
 // x86-64 each is compiled twice, for AVX2 + FMA and for the baseline ISA, and the loader picks the
 // one the CPU runs (GCC's target_clones), so the binary still runs on any x86-64 or ARM board.
 

@@ -1,4 +1,4 @@
-#include "policy/fast_rdhnet.h"
+#include "policy/fused_rdhnet.h"
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
@@ -94,9 +94,9 @@ void ForEveryCase(uint64_t first_seed, F f) {
   }
 }
 
-TEST(FastRdhNetTest, QEqualsTheLibTorchUtilityForEveryVariant) {
+TEST(FusedRdhNetTest, QEqualsTheLibTorchUtilityForEveryVariant) {
   ForEveryCase(100, [](const std::string& what, const ObsBatch& obs, RdhNet& net, uint64_t seed) {
-    FastRdhNet fast(*net);
+    FusedRdhNet fast(*net);
     torch::manual_seed(seed);
     const torch::Tensor actions = torch::rand({obs.size(), 17, 2}) * 2 - 1;
     net->generator().set_current_seed(seed);
@@ -108,14 +108,14 @@ TEST(FastRdhNetTest, QEqualsTheLibTorchUtilityForEveryVariant) {
   });
 }
 
-TEST(FastRdhNetTest, GreedyActionEqualsTheLibTorchCemForEveryVariant) {
+TEST(FusedRdhNetTest, GreedyActionEqualsTheLibTorchCemForEveryVariant) {
   int compared = 0;
   ForEveryCase(200, [&](const std::string& what, const ObsBatch& obs, RdhNet& net, uint64_t seed) {
     for (const CemSquash squash : {CemSquash::kBox, CemSquash::kDisk}) {
       CemConfig cc;
       cc.squash = squash;
       Cem reference(cc, seed), fused(cc, seed);
-      FastRdhNet fast(*net);
+      FusedRdhNet fast(*net);
       net->generator().set_current_seed(seed);
       const CemResult want = reference.Greedy(*net, obs);
       const torch::Tensor net_next = torch::rand({3}, net->generator());
@@ -135,7 +135,7 @@ TEST(FastRdhNetTest, GreedyActionEqualsTheLibTorchCemForEveryVariant) {
   EXPECT_GT(compared, 500);
 }
 
-TEST(FastRdhNetTest, MaskedEntitiesAndTheNearestFrameMatchTheLibTorchPath) {
+TEST(FusedRdhNetTest, MaskedEntitiesAndTheNearestFrameMatchTheLibTorchPath) {
   const Variant v{"nearest3", ReferenceMode::kNearest, 3, false, StaticVelocity::kRelative};
   for (int w = 0; w < kWorldsPerCase; ++w) {
     const sim::Env env = RandomWorld("predator_prey", 6, 300 + w);
@@ -153,7 +153,7 @@ TEST(FastRdhNetTest, MaskedEntitiesAndTheNearestFrameMatchTheLibTorchPath) {
   }
 }
 
-TEST(FastRdhNetTest, RepacksWhenTheWeightsChange) {
+TEST(FusedRdhNetTest, RepacksWhenTheWeightsChange) {
   const sim::Env env = RandomWorld("navigation", 3, 5);
   const ObsBatch obs = AllAgents(env);
   const Variant v{"all", ReferenceMode::kAll, 1, false, StaticVelocity::kZero};
@@ -174,12 +174,12 @@ TEST(FastRdhNetTest, RepacksWhenTheWeightsChange) {
   EXPECT_FALSE(torch::allclose(got, before, 1e-3, 1e-3)) << "the new weights act differently";
 }
 
-TEST(FastRdhNetTest, OtherNetworksAndDoublePrecisionTakeTheLibTorchPath) {
+TEST(FusedRdhNetTest, OtherNetworksAndDoublePrecisionTakeTheLibTorchPath) {
   const sim::Env env = RandomWorld("navigation", 3, 9);
   const nodes::PolicyLayout layout = nodes::MakePolicyLayout(env);
   HpnUtility hpn(
       HpnConfig{.entity_classes = layout.entity_classes, .class_dims = layout.class_dims});
-  EXPECT_FALSE(FastRdhNet::Supports(*hpn, CemConfig{}));
+  EXPECT_FALSE(FusedRdhNet::Supports(*hpn, CemConfig{}));
   AgentPolicy hpn_policy(hpn.ptr());
   EXPECT_FALSE(hpn_policy.fused(Cem(CemConfig{}, 1)));
 
@@ -187,9 +187,9 @@ TEST(FastRdhNetTest, OtherNetworksAndDoublePrecisionTakeTheLibTorchPath) {
   RdhNet net = MakeNet(env, v, 1);
   CemConfig three_d;
   three_d.action_dim = 3;
-  EXPECT_FALSE(FastRdhNet::Supports(*net, three_d));
+  EXPECT_FALSE(FusedRdhNet::Supports(*net, three_d));
   net->to(torch::kFloat64);
-  EXPECT_FALSE(FastRdhNet::Supports(*net, CemConfig{}));
+  EXPECT_FALSE(FusedRdhNet::Supports(*net, CemConfig{}));
   AgentPolicy policy(net.ptr());
   Cem a(CemConfig{}, 4), b(CemConfig{}, 4);
   const ObsBatch obs = AllAgents(env, torch::kFloat64);

@@ -1,4 +1,4 @@
-#include "policy/fast_mlp.h"
+#include "policy/fused_mlp.h"
 
 #include <torch/torch.h>
 
@@ -6,28 +6,28 @@
 #include <string>
 
 #include "policy/check.h"
-#include "policy/fast_kernels.h"
+#include "policy/fused_kernels.h"
 
 namespace rdh::policy {
 
-struct FastMlp::Scratch {
+struct FusedMlp::Scratch {
   std::vector<float> x, y, a, b, q;  // the candidates' actions; layers [width, cols]; Q [cols]
 };
 
-bool FastMlp::Supports(UtilityNet& net, const CemConfig& cem) {
+bool FusedMlp::Supports(UtilityNet& net, const CemConfig& cem) {
   auto* mlp = dynamic_cast<MlpUtilityImpl*>(&net);
   if (cem.action_dim != 2 || mlp == nullptr || mlp->config().action_dim != 2) return false;
   return FloatCpuParameters(net.parameters());
 }
 
-FastMlp::FastMlp(MlpUtilityImpl& net) : net_(net), config_(net.config()) { Pack(); }
+FusedMlp::FusedMlp(MlpUtilityImpl& net) : net_(net), config_(net.config()) { Pack(); }
 
-void FastMlp::Pack() {
+void FusedMlp::Pack() {
   torch::NoGradGuard no_grad;
   const auto named = net_.named_parameters(/*recurse=*/true);
   auto param = [&](const std::string& name) {
     const torch::Tensor* t = named.find(name);
-    if (t == nullptr) throw std::logic_error("FastMlp: the MLP utility has no parameter " + name);
+    if (t == nullptr) throw std::logic_error("FusedMlp: the MLP utility has no parameter " + name);
     return t->detach();
   };
   packed_from_.Record(net_.parameters());
@@ -57,7 +57,7 @@ void FastMlp::Pack() {
   b_out_ = param(last + ".bias").item<float>();
 }
 
-void FastMlp::EncodeRow(const float* flat, int64_t id, float* hidden) const {
+void FusedMlp::EncodeRow(const float* flat, int64_t id, float* hidden) const {
   const int d = config_.obs_dim;
   for (int j = 0; j < first_; ++j) {
     const float* w = w_obs_.data() + static_cast<long>(j) * obs_in_;
@@ -68,8 +68,8 @@ void FastMlp::EncodeRow(const float* flat, int64_t id, float* hidden) const {
   }
 }
 
-void FastMlp::Score(const float* hidden, const float* actions, int samples, float* q,
-                    Scratch& scratch) const {
+void FusedMlp::Score(const float* hidden, const float* actions, int samples, float* q,
+                     Scratch& scratch) const {
   const int cols = kernels::PaddedColumns(samples);  // the padding scores action (0, 0)
   scratch.x.assign(cols, 0.0f);
   scratch.y.assign(cols, 0.0f);
@@ -92,13 +92,13 @@ void FastMlp::Score(const float* hidden, const float* actions, int samples, floa
   std::copy_n(scratch.q.begin(), samples, q);
 }
 
-torch::Tensor FastMlp::Q(const ObsBatch& obs, const torch::Tensor& actions) const {
+torch::Tensor FusedMlp::Q(const ObsBatch& obs, const torch::Tensor& actions) const {
   const torch::Tensor flat = obs.flat.to(torch::kFloat32).contiguous();
   const torch::Tensor ids =
       config_.num_agents > 0 ? obs.agent_id.to(torch::kInt64).contiguous() : torch::Tensor();
   const torch::Tensor a = actions.to(torch::kFloat32).contiguous();
   Require(a.dim() == 3 && a.size(0) == flat.size(0) && a.size(2) == 2,
-          "FastMlp::Q needs actions [B, S, 2]", a.sizes());
+          "FusedMlp::Q needs actions [B, S, 2]", a.sizes());
   const int samples = static_cast<int>(a.size(1));
   torch::Tensor q = torch::empty({a.size(0), a.size(1)}, torch::kFloat32);
   std::vector<float> hidden(first_);
@@ -112,14 +112,14 @@ torch::Tensor FastMlp::Q(const ObsBatch& obs, const torch::Tensor& actions) cons
   return q;
 }
 
-CemResult FastMlp::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
+CemResult FusedMlp::Greedy(const ObsBatch& obs, Cem& cem, const torch::Tensor& frame) {
   return FusedGreedy(*this, obs, cem, frame);
 }
 
-std::unique_ptr<FastMlp::Call> FastMlp::Begin(const ObsBatch& obs, Cem& cem,
-                                              const torch::Tensor& frame) {
+std::unique_ptr<FusedMlp::Call> FusedMlp::Begin(const ObsBatch& obs, Cem& cem,
+                                                const torch::Tensor& frame) {
   torch::NoGradGuard no_grad;
-  Require(cem.config().action_dim == 2, "FastMlp::Greedy needs CemConfig.action_dim 2",
+  Require(cem.config().action_dim == 2, "FusedMlp::Greedy needs CemConfig.action_dim 2",
           cem.config().action_dim);
   Require(obs.flat.defined() && obs.flat.dim() == 2 && obs.flat.size(1) == config_.obs_dim,
           "ObsBatch.flat must be [B, obs_dim]",
@@ -143,8 +143,8 @@ std::unique_ptr<FastMlp::Call> FastMlp::Begin(const ObsBatch& obs, Cem& cem,
   return call;
 }
 
-void FastMlp::Finish(const Call& call, int64_t begin, int64_t end, float* out_actions,
-                     float* out_q) const {
+void FusedMlp::Finish(const Call& call, int64_t begin, int64_t end, float* out_actions,
+                      float* out_q) const {
   const float* fr = call.frame.defined() ? call.frame.data_ptr<float>() : nullptr;
   const float* flat = call.flat.data_ptr<float>();
   const int64_t* ids = call.ids.defined() ? call.ids.data_ptr<int64_t>() : nullptr;
