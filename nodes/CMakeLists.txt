@@ -59,6 +59,7 @@ add_library(rdh_runtime STATIC
   runtime/agent_node.cc
   runtime/episode_assembler.cc
   runtime/learner_node.cc
+  runtime/messages.cc
   runtime/sim_node.cc
   runtime/status.cc
   runtime/weights_stream.cc

@@ -77,6 +77,7 @@ rdh_test_binary(analysis_tests TORCH
 rdh_test_binary(runtime_tests TORCH
   SOURCES
     nodes/runtime/episode_assembler_test.cc
+    nodes/runtime/messages_test.cc
     nodes/runtime/weights_stream_test.cc
   LIBS rdh_runtime)
 

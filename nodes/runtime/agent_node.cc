@@ -11,6 +11,7 @@
 #include "nodes/run/agent_factory.h"
 #include "nodes/run/checkpoint.h"
 #include "nodes/run/seeds.h"
+#include "nodes/runtime/messages.h"
 #include "policy/weights.h"
 
 namespace rdh::nodes {
@@ -119,47 +120,17 @@ void AgentNode::TakeWeights() {
 }
 
 void AgentNode::Act(const msg::Observation& o) {
-  const size_t e = layout_.num_entities;
-  const bool flat_ok = o.flat._length == 0 || o.flat._length == flat_.size();
-  const bool pos_ok = o.own_position._length == 0 || o.own_position._length == 2;
-  bool finite = std::isfinite(o.own_velocity[0]) && std::isfinite(o.own_velocity[1]);
-  for (uint32_t j = 0; j < o.others._length && finite; ++j) {
-    const msg::ObservedEntity& x = o.others._buffer[j];
-    finite = std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.vx) && std::isfinite(x.vy);
-  }
-  // The network reads entity j as the class the task puts there (sim/env.h's order): an
-  // observation with another kind in that place would be acted on as if it were that class.
-  std::string misplaced;
-  for (uint32_t j = 0; j < o.others._length && j < e && misplaced.empty(); ++j) {
-    const int expected = static_cast<int>(layout_.class_kinds[layout_.entity_classes[j]]);
-    if (o.others._buffer[j].kind != expected) {
-      misplaced = ", entity " + std::to_string(j) + " of kind " +
-                  std::to_string(o.others._buffer[j].kind) + " where the task has kind " +
-                  std::to_string(expected);
-    }
-  }
-  if (o.agent != static_cast<uint32_t>(options_.agent) || o.others._length != e || !flat_ok ||
-      !pos_ok || !finite || !misplaced.empty()) {
+  const std::string refused = CheckObservation(o, options_.agent, layout_, flat_.size());
+  if (!refused.empty()) {
     ++rejected_;
     NodeLog(Topics::Agent(options_.agent),
-            "rejected an observation (agent %u, %u entities, %u flat values%s)", o.agent,
-            o.others._length, o.flat._length, misplaced.c_str());
+            "rejected an observation (agent %u, %u entities, %u flat values): %s", o.agent,
+            o.others._length, o.flat._length, refused.c_str());
     UpdateStatus();
     return;
   }
-  obs_.own_vel = sim::Vec2(o.own_velocity[0], o.own_velocity[1]);
-  obs_.own_pos = o.own_position._length == 2
-                     ? sim::Vec2(o.own_position._buffer[0], o.own_position._buffer[1])
-                     : sim::Vec2::Zero();
-  obs_.others.resize(e);
-  for (size_t j = 0; j < e; ++j) {
-    const msg::ObservedEntity& x = o.others._buffer[j];
-    obs_.others[j].kind = static_cast<sim::EntityKind>(x.kind);
-    obs_.others[j].pos = sim::Vec2(x.x, x.y);
-    obs_.others[j].vel = sim::Vec2(x.vx, x.vy);
-  }
+  FromMessage(o, obs_, flat_);
   const double start = MonotonicSeconds();
-  if (o.flat._length) std::copy(o.flat._buffer, o.flat._buffer + o.flat._length, flat_.begin());
   builder_.Set(0, obs_, flat_, options_.agent);
 
   torch::NoGradGuard no_grad;
@@ -215,7 +186,7 @@ void AgentNode::Start() {
   NodeLog(Topics::Agent(options_.agent), "%s on %s; %s; greedy actions %s", architecture_.c_str(),
           topics_.Observation(options_.agent).c_str(),
           version_ ? "model file loaded" : "waiting for weights",
-          net_->fused(cem_) ? "fused (policy/fast_rdhnet.h, fast_mlp.h)" : "through LibTorch");
+          net_->fused(cem_) ? "fused (policy/fused_rdhnet.h, fused_mlp.h)" : "through LibTorch");
   last_waiting_log_ = MonotonicSeconds();
 }
 

@@ -8,6 +8,7 @@
 
 #include "nodes/base/stats.h"
 #include "nodes/run/training_loop.h"
+#include "nodes/runtime/messages.h"
 
 namespace rdh::nodes {
 namespace {
@@ -144,13 +145,7 @@ void SimNode::ObserveAll(sim::Env& env) {
 }
 
 void SimNode::PublishObservation(int agent, uint32_t step, bool test) {
-  others_.resize(obs_scratch_.others.size());
-  for (size_t j = 0; j < others_.size(); ++j) {
-    const sim::ObservedEntity& o = obs_scratch_.others[j];
-    others_[j] = {static_cast<uint8_t>(o.kind), static_cast<float>(o.pos.x()),
-                  static_cast<float>(o.pos.y()), static_cast<float>(o.vel.x()),
-                  static_cast<float>(o.vel.y())};
-  }
+  ToMessage(obs_scratch_, others_);
   msg::Observation m{};
   m.episode = episode_;
   m.step = step;
@@ -211,11 +206,11 @@ void SimNode::CollectActions(sim::Env& env, uint32_t step, bool test) {
     for (int i = 0; i < n_; ++i) {
       agents_[i].action.Take([&](const msg::Action& a) {
         ++received_;
-        if (a.agent != static_cast<uint32_t>(i) || !std::isfinite(a.force[0]) ||
-            !std::isfinite(a.force[1])) {
+        if (const std::string refused = CheckAction(a, i); !refused.empty()) {
           ++rejected_;
-          NodeLog("sim", "rejected an action on %s (agent %u, force %g %g)",
-                  agents_[i].action.topic().c_str(), a.agent, a.force[0], a.force[1]);
+          NodeLog("sim", "rejected an action on %s (agent %u, force %g %g): %s",
+                  agents_[i].action.topic().c_str(), a.agent, a.force[0], a.force[1],
+                  refused.c_str());
           return;
         }
         if (a.episode != episode_ || a.step != step) {

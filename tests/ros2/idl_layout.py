@@ -7,8 +7,8 @@ For every struct `Name_` in module `pkg::msg::dds_` of IDL_DDS_DIR/*.idl (the ty
 puts on the wire, DDS type name pkg::msg::dds_::Name_), it reads rosidl's SHARE_DIR/pkg/msg/Name.idl
 (the IDL rosidl_adapter makes from Name.msg, from which rmw_cyclonedds_cpp serializes with the DDS
 type name pkg::msg::dds_::Name_) and checks the two declare the same members in the same order,
-with the same types, array sizes and bounds. Prints one line per type; exits 1 on any difference,
-naming the type and the member.
+with the same types, array sizes and bounds, and the same constants (module Name_Constants).
+Prints one line per type; exits 1 on any difference, naming the type and the member.
 """
 import pathlib
 import re
@@ -99,6 +99,17 @@ def structs(text, pkg=""):
     return found
 
 
+def constants(text):
+    """{module name: [(type, name, value)]} of the <Name>_Constants modules of one IDL file."""
+    text = strip_annotations(text)
+    found = {}
+    for m in re.finditer(r"module\s+(\w+_Constants)\s*\{(.*?)\};", text, flags=re.S):
+        found[m.group(1)] = [(c.group(1), c.group(2), c.group(3).strip())
+                             for c in re.finditer(r"const\s+(\w+)\s+(\w+)\s*=\s*([^;]+);",
+                                                  m.group(2))]
+    return found
+
+
 def main(argv):
     if len(argv) < 3:
         print(__doc__, file=sys.stderr)
@@ -109,8 +120,8 @@ def main(argv):
     checked = 0
     for path in sorted(ours_dir.glob("*.idl")):
         text = path.read_text()
-        module = re.search(r"module\s+(\w+)\s*\{\s*module\s+msg\s*\{\s*module\s+dds_", text)
-        if not module:
+        module = re.search(r"module\s+(\w+)\s*\{\s*module\s+msg\s*\{", text)
+        if not module or not re.search(r"module\s+dds_\s*\{", text):
             print(f"{path.name}: no module <pkg>::msg::dds_", file=sys.stderr)
             bad += 1
             continue
@@ -130,6 +141,15 @@ def main(argv):
                 bad += 1
                 continue
             checked += 1
+            # The message's constants, where it declares any, as rosidl declares them.
+            ours_c = constants(text).get(f"{name}_Constants")
+            theirs_c = constants(theirs_path.read_text()).get(f"{name}_Constants")
+            if ours_c != theirs_c:
+                bad += 1
+                print(f"DIFFERENT: {pkg}::msg::{name}_Constants: ours {ours_c}, rosidl's {theirs_c}")
+                continue
+            if ours_c:
+                print(f"same: {pkg}::msg::{name}_Constants ({len(ours_c)} constants)")
             if theirs == members:
                 print(f"same: {pkg}::msg::dds_::{struct} ({len(members)} members) = "
                       f"{theirs_path.name} of {pkg}")
