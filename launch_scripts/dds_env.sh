@@ -5,28 +5,91 @@
 #                       (docs/security.md), set the way ROS 2 sets it (ROS_SECURITY_ENABLE=true,
 #                       ROS_SECURITY_KEYSTORE, ROS_SECURITY_STRATEGY=Enforce); every process then
 #                       authenticates as its own enclave, /rdh/<role>.
-# ARGS holds the script's arguments without --secure. The domain is $ROS_DOMAIN_ID (default 0),
-# as in ROS 2.
+# and the restart policy of the scripts that supervise processes (train.sh, evaluate.sh: they set
+# supervises=1 before sourcing this; the others leave these options to refuse as unknown): a
+# process that exits with an error is restarted after a back-off, always, once it had run a
+# while; only a crash loop stops the run (supervisord restarts a process that ran past
+# `startsecs` without limit; systemd stops at `StartLimitBurst` starts within
+# `StartLimitIntervalSec`):
+#   --restart-limit N   stop when a process fails N times in a row within --start-secs of its
+#                       start, or N times within --restart-window (default 5)
+#   --restart-window S  [s] the window of that count (default 60)
+#   --start-secs S      [s] a process that dies sooner failed to start (default 10)
+#   --no-respawn        never restart: the first failure stops the run
+# An input error (exit 2) is never retried. The back-off is 2 s after a process that had run a
+# while, doubling with each failed start up to 30 s.
+# ARGS holds the script's arguments without these. The domain is $ROS_DOMAIN_ID (default 0), as
+# in ROS 2.
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
 export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$ROOT/config/cyclonedds.xml}"
 ARGS=()
-secure_next=0  # the loop reads "$@" without shifting it: sourced with no arguments, the
-               # caller's own are left as they are
+restart_limit=5 restart_window=60 start_secs=10 respawn=1
+value_of=""  # the option whose value comes next; the loop reads "$@" without shifting it:
+             # sourced with no arguments, the caller's own are left as they are
 for arg in "$@"; do
-  if ((secure_next)); then
-    secure_next=0
-    [[ -d "$arg/enclaves" ]] || { echo "$(basename "$0"): --secure $arg: not a keystore (no $arg/enclaves; create one with launch_scripts/keystore.sh)" >&2; exit 2; }
-    ROS_SECURITY_KEYSTORE="$(cd "$arg" && pwd)"
-    export ROS_SECURITY_KEYSTORE ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce
-  elif [[ "$arg" == --secure ]]; then
-    secure_next=1
-  else
-    ARGS+=("$arg")
-  fi
+  case "$value_of" in
+    --secure)
+      [[ -d "$arg/enclaves" ]] || { echo "$(basename "$0"): --secure $arg: not a keystore (no $arg/enclaves; create one with launch_scripts/keystore.sh)" >&2; exit 2; }
+      ROS_SECURITY_KEYSTORE="$(cd "$arg" && pwd)"
+      export ROS_SECURITY_KEYSTORE ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce ;;
+    --restart-limit|--restart-window|--start-secs)
+      [[ "$arg" =~ ^[0-9]+$ ]] && ((arg >= 1)) || { echo "$(basename "$0"): $value_of must be an integer >= 1, got '$arg'" >&2; exit 2; }
+      case "$value_of" in
+        --restart-limit) restart_limit="$arg" ;;
+        --restart-window) restart_window="$arg" ;;
+        --start-secs) start_secs="$arg" ;;
+      esac ;;
+    *)
+      case "$arg" in
+        --secure) value_of="$arg"; continue ;;
+        --restart-limit|--restart-window|--start-secs)
+          if [[ -n "${supervises:-}" ]]; then value_of="$arg"; continue; fi
+          ARGS+=("$arg") ;;
+        --no-respawn) if [[ -n "${supervises:-}" ]]; then respawn=0; else ARGS+=("$arg"); fi ;;
+        *) ARGS+=("$arg") ;;
+      esac ;;
+  esac
+  value_of=""
 done
-((secure_next == 0)) || { echo "$(basename "$0"): --secure needs a KEYSTORE" >&2; exit 2; }
-unset secure_next arg
+[[ -z "$value_of" ]] || { echo "$(basename "$0"): $value_of needs a value" >&2; exit 2; }
+unset value_of arg
+
+# The supervisor's bookkeeping, per role: when it last started, its recent failures, the failed
+# starts in a row.
+declare -A started_ms fail_ms quick_fails
+now_ms() { local t="${EPOCHREALTIME/./}"; echo $((t / 1000)); }
+# started ROLE: a process of ROLE was just started.
+started() { started_ms[$1]=$(now_ms); }
+# restart_after ROLE STATUS LOG: after a process of ROLE exited with STATUS, sets restart_delay to
+# the seconds to wait before starting it again, or says why the run stops (naming LOG) and
+# returns 1.
+restart_after() {
+  local role="$1" rc="$2" log="$3" now ran recent=() t script
+  script="$(basename "$0")"
+  now=$(now_ms)
+  ran=$(( (now - ${started_ms[$role]:-now}) / 1000 ))
+  if [[ $rc == 2 ]]; then
+    echo "$script: $role refused its input (exit 2; log: $log); stopping the run" >&2; return 1
+  fi
+  if ((respawn == 0)); then
+    echo "$script: not restarting $role (--no-respawn; log: $log); stopping the run" >&2; return 1
+  fi
+  if ((ran < start_secs)); then quick_fails[$role]=$(( ${quick_fails[$role]:-0} + 1 )); else quick_fails[$role]=0; fi
+  for t in ${fail_ms[$role]:-} "$now"; do ((now - t < restart_window * 1000)) && recent+=("$t"); done
+  fail_ms[$role]="${recent[*]}"
+  if ((quick_fails[$role] >= restart_limit)); then
+    echo "$script: $role died within ${start_secs} s of starting ${quick_fails[$role]} times in a row (a crash loop; log: $log); stopping the run" >&2
+    return 1
+  fi
+  if ((${#recent[@]} >= restart_limit)); then
+    echo "$script: $role failed ${#recent[@]} times within ${restart_window} s (a crash loop; log: $log); stopping the run" >&2
+    return 1
+  fi
+  restart_delay=2
+  for ((t = 1; t < ${quick_fails[$role]}; t++)); do ((restart_delay = restart_delay * 2 > 30 ? 30 : restart_delay * 2)); done
+  return 0
+}
 # agent_groups N PER: the agent process roles for N agents, PER to a process: agents_<first>-<last>
 # for several (agent_node composes those agents in one process), agent_<i> for one. A role is
 # also the process's enclave, /rdh/ROLE (see keystore.sh --agents-per-process).

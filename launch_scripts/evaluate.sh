@@ -3,11 +3,16 @@
 # per agent, no learner), printing the mean return.
 #   ./launch_scripts/evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]
 #                                [--agents-per-process K] [--secure KEYSTORE]
+#                                [--restart-limit N] [--restart-window S] [--start-secs S]
+#                                [--no-respawn]
+# A process that dies is restarted as train.sh restarts one (a restarted simulator runs the
+# episodes again); only a crash loop stops the evaluation.
 # --agents-per-process K composes K agents in each agent process (as in train.sh; auto: one
 # process per core): the returns are the same as with one process per agent.
 # --set changes the evaluation world, e.g. --set sim.frame=body (no compass); --secure runs with
 # DDS Security (docs/security.md).
 set -uo pipefail
+supervises=1  # dds_env.sh takes the restart options (--restart-limit, ..., --no-respawn)
 source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 run="${1:-}"
 [[ -n "$run" && "$run" != -* ]] || { echo "usage: evaluate.sh RUN_DIR [--episodes N] [--set key=value ...] [--agents-per-process K] [--secure KEYSTORE]" >&2; exit 2; }
@@ -30,14 +35,41 @@ mkdir -p "$run/logs"
 agents="$("$BIN/sim_node" --config "$config" "${sets[@]}" --num-agents)" || exit 2
 per_process="$(per_process_for evaluate.sh "$per_process" "$agents")"
 check_enclaves sim $(agent_groups "$agents" "$per_process")
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done; wait "${pids[@]}" 2>/dev/null; }
+roles=($(agent_groups "$agents" "$per_process") sim)
+declare -A pid
+start() {  # start ROLE: launches one process in the background
+  local role="$1"
+  if [[ "$role" == sim ]]; then
+    "$BIN/sim_node" --config "$config" "${sets[@]}" --evaluate "$episodes" 2>>"$run/logs/evaluate_sim.log" &
+  else
+    "$BIN/agent_node" --config "$config" "${sets[@]}" --agent "$(agent_list "$role")" --model "$run/model.rdhw" 2>>"$run/logs/evaluate_$role.log" &
+  fi
+  pid[$role]=$!
+  started "$role"
+}
+cleanup() {
+  local r
+  for r in "${roles[@]}"; do kill -INT "${pid[$r]}" 2>/dev/null; done
+  for r in "${roles[@]}"; do wait "${pid[$r]}" 2>/dev/null; done
+}
 trap 'cleanup; exit 130' INT TERM
-for role in $(agent_groups "$agents" "$per_process"); do
-  "$BIN/agent_node" --config "$config" "${sets[@]}" --agent "$(agent_list "$role")" --model "$run/model.rdhw" 2>>"$run/logs/evaluate_$role.log" &
-  pids+=($!)
+for r in "${roles[@]}"; do start "$r"; done
+# Supervise as train.sh does (the restart policy in dds_env.sh): the simulator finishing its
+# episodes ends the evaluation (it prints the mean return); a process that dies is restarted (a
+# restarted simulator runs the episodes again from the first).
+declare -A due
+while :; do
+  sleep 0.2 & wait $!
+  for r in "${roles[@]}"; do
+    if [[ -n "${due[$r]:-}" ]]; then
+      if (( $(now_ms) >= due[$r] )); then unset "due[$r]"; echo "evaluate.sh: restarting $r" >&2; start "$r"; fi
+      continue
+    fi
+    kill -0 "${pid[$r]}" 2>/dev/null && continue
+    wait "${pid[$r]}"; rc=$?
+    if [[ "$r" == sim && $rc == 0 ]]; then cleanup; exit 0; fi
+    echo "evaluate.sh: $r exited with status $rc (log: $run/logs/evaluate_$r.log)" >&2
+    if ! restart_after "$r" "$rc" "$run/logs/evaluate_$r.log"; then cleanup; exit "$rc"; fi
+    due[$r]=$(( $(now_ms) + restart_delay * 1000 ))
+  done
 done
-"$BIN/sim_node" --config "$config" "${sets[@]}" --evaluate "$episodes" 2>>"$run/logs/evaluate_sim.log"
-rc=$?
-cleanup
-exit $rc

@@ -3,21 +3,22 @@
 # simulator, one policy process per agent and the central learner, with the learner's progress
 # display. With no arguments it trains RDHNet on cooperative navigation with 3 agents.
 #   ./launch_scripts/train.sh [--config config/<preset>.yaml] [--seed N] [--out DIR]
-#                             [--set key=value ...] [--resume RUN_DIR] [--no-respawn]
-#                             [--agents-per-process K] [--secure KEYSTORE]
+#                             [--set key=value ...] [--resume RUN_DIR] [--agents-per-process K]
+#                             [--secure KEYSTORE] [--restart-limit N] [--restart-window S]
+#                             [--start-secs S] [--no-respawn]
 # --agents-per-process K composes K agents in each agent process (each still its own DDS
 # participant and topics; fewer processes and wake-ups on a small machine; docs/runtime.md);
-# auto: one agent process per core.
-# The run folder (default runs/<preset>-<time>) gets config.yaml, log.csv, checkpoint.pt,
-# model.rdhw and logs/ (one log per process). A process that dies is restarted (the learner with
-# --resume from its checkpoint) unless --no-respawn. Ctrl-C stops every process within a few
-# seconds and leaves a checkpoint to --resume from. --secure KEYSTORE runs with DDS Security
-# (a keystore from launch_scripts/keystore.sh; docs/security.md).
+# auto: one agent process per core. A process that dies is restarted after a back-off (the
+# learner with --resume from its checkpoint), always once it had run --start-secs (10); only a
+# crash loop (--restart-limit 5 failed starts in a row, or 5 failures in --restart-window 60 s)
+# or --no-respawn stops the run. Ctrl-C stops every process within a few seconds and leaves a
+# checkpoint to --resume from. --secure KEYSTORE: DDS Security (docs/security.md).
 # RDH_SKIP_SETUP=1 skips the set-up and build step. For the fastest single-machine training without DDS: ./launch_scripts/train_local.sh.
 set -uo pipefail
+supervises=1  # dds_env.sh takes the restart options (--restart-limit, ..., --no-respawn)
 source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
 
-config="" out="" resume="" respawn=1 per_process=1
+config="" out="" resume="" per_process=1
 common=()   # options every process takes (--seed, --set)
 while (($#)); do
   case "$1" in
@@ -25,7 +26,6 @@ while (($#)); do
     --out) out="$2"; shift 2 ;;
     --resume) resume="$2"; shift 2 ;;
     --seed|--set) common+=("$1" "$2"); shift 2 ;;
-    --no-respawn) respawn=0; shift ;;
     --agents-per-process) check_per_process train.sh "${2:-}"; per_process="$2"; shift 2 ;;
     -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "train.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -79,6 +79,7 @@ start() {  # start ROLE: launches one process in the background
                >>"$logs/$role.log" 2>&1 & ;;
   esac
   pid[$role]=$!
+  started "$role"
 }
 
 for r in "${roles[@]}"; do start "$r"; done
@@ -101,18 +102,18 @@ stop_all() {
 clean=1
 trap 'echo; echo "train.sh: stopping (signal)"; stop_all; echo "train.sh: stopped; resume with: ./launch_scripts/train.sh --resume $out"; exit $((clean ? 0 : 1))' INT TERM
 
-# Supervise: the learner finishing ends the run; a process that dies is restarted after a 2 s
-# back-off (so the others notice the loss first, and a crash loop does not spin).
-declare -A due  # role -> time (ns) of its restart
-now_ns() { date +%s%N; }
+# Supervise: the learner finishing ends the run; a process that dies is restarted after a
+# back-off (at least 2 s, so the others notice the loss first), as the restart policy in
+# dds_env.sh says, until a crash loop stops the run.
+declare -A due  # role -> time (ms) of its restart
 while :; do
   sleep 0.2 & wait $!
   for r in "${roles[@]}"; do
     [[ -n "${ended[$r]:-}" ]] && continue
     if [[ -n "${due[$r]:-}" ]]; then
-      if (( $(now_ns) >= due[$r] )) && ((stopping == 0)); then
+      if (( $(now_ms) >= due[$r] )) && ((stopping == 0)); then
         unset "due[$r]"
-        echo "train.sh: restarting $r (${restarts[$r]} of 5)" >&2
+        echo "train.sh: restarting $r (restart ${restarts[$r]})" >&2
         start "$r"
       fi
       continue
@@ -127,13 +128,11 @@ while :; do
     if [[ $rc == 0 ]]; then ended[$r]=1; continue; fi  # the simulator is done
     ((stopping)) && continue
     echo "train.sh: $r exited with status $rc (log: $logs/$r.log)" >&2
-    n=$(( ${restarts[$r]:-0} + 1 ))
-    if ((respawn == 0 || n > 5)) || [[ $rc == 2 ]]; then
-      echo "train.sh: not restarting $r; stopping the run" >&2
+    if ! restart_after "$r" "$rc" "$logs/$r.log"; then
       stop_all
       exit 1
     fi
-    restarts[$r]=$n
-    due[$r]=$(( $(now_ns) + 2000000000 ))
+    restarts[$r]=$(( ${restarts[$r]:-0} + 1 ))
+    due[$r]=$(( $(now_ms) + restart_delay * 1000 ))
   done
 done

@@ -32,8 +32,8 @@ struct PolicySection {
   policy::ReferenceMode references = policy::ReferenceMode::kRandom;  // RDHNet
   int num_references = 3;  // K for nearest / random (RDHNet)
   // RDHNet: velocity of landmarks and obstacles in the pair features, 0, relative to the agent
-  // (-own_vel, the authors' input) or only that direction, times static_velocity_scale. See the
-  // docs/reproducing.md, "RDHNet's input".
+  // (-own_vel, the authors' input) or only that direction, times static_velocity_scale (see
+  // docs/reproducing.md, "RDHNet's input").
   policy::StaticVelocity static_velocity = policy::StaticVelocity::kZero;
   double static_velocity_scale = 1.0;
   bool authors_compat = false;  // RDHNet: the authors' raw relative velocity and action ReLU
@@ -45,8 +45,10 @@ struct PolicySection {
 // The training algorithm, its schedule and its outputs.
 struct LearnerSection {
   Algorithm algorithm = Algorithm::kComix;
-  learner::ComixConfig comix;  // optimiser, gamma, targets (mixer set by the algorithm)
-  learner::ActorCriticConfig actor_critic;  // the same shared keys, plus critic_lr and action_reg
+  learner::ComixConfig comix;  // optimiser, gamma, targets (mixer set from the algorithm)
+  // The keys it shares with comix are copied from there once read; critic_lr and action_reg are
+  // its own.
+  learner::ActorCriticConfig actor_critic;
   bool actor_critic_algorithm() const { return IsActorCritic(algorithm); }
   int batch_size = 32;                  // episodes per gradient step
   int buffer_size = 5000;               // episodes kept
