@@ -25,9 +25,10 @@ as() { ( export ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$KS" ROS_SECURIT
 stranger() { ( export ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$OTHER" ROS_SECURITY_ENCLAVE_OVERRIDE="/rdh/$1"; shift; "$@" ); }
 anon() { ( unset ROS_SECURITY_ENABLE; shift; "$@" ); }
 # stall_counts: what readers on the transitions, agent 0's observations and the weights took in
-# 6 s, as "T O W".
+# 12 s, as "T O W" (empty if the reader never printed: on a loaded machine a 6 s window once
+# ended before the process had started).
 stall_counts() {
-  timeout -s INT 6 "$FAULT" stall "$NS" | tail -1 |
+  timeout -s INT 12 "$FAULT" stall "$NS" | tail -1 |
     sed -n 's/stall: \([0-9]*\) transitions, \([0-9]*\) observations, \([0-9]*\) weight chunks/\1 \2 \3/p'
 }
 
