@@ -39,11 +39,15 @@ TopicEndpoints EndpointsOf(dds::Participant& p, const TopicArg& arg, double wait
   return Select(arg, Discover(p, wait, seen).endpoints, true);
 }
 
+std::string AfterWait(double wait) {
+  char text[48];
+  std::snprintf(text, sizeof text, "(after %.1f s)", wait);
+  return text;
+}
+
 void ThrowNotFound(const TopicArg& arg, double wait, const std::string& what) {
-  char after[32];
-  std::snprintf(after, sizeof after, "%.1f", wait);
-  throw InputError("topic " + arg.Sought() + " " + what + " the domain (after " + after +
-                   " s); see `rdh_topic list`");
+  throw InputError("topic " + arg.Sought() + " " + what + " the domain " + AfterWait(wait) +
+                   "; see `rdh_topic list`");
 }
 
 }  // namespace rdh::nodes::inspect

@@ -31,6 +31,9 @@ TopicEndpoints Select(const TopicArg& arg, const std::vector<Endpoint>& all, boo
 TopicEndpoints EndpointsOf(dds::Participant& p, const TopicArg& arg, double wait,
                            bool writers_only = false);
 
+// "(after 1.5 s)": how long discovery waited, for the messages of what it did not find.
+std::string AfterWait(double wait);
+
 // "topic 'x' not found in the domain (after 1.5 s)": the InputError of a verb given a topic the
 // domain does not have; `what` says what was missing ("has no publisher in").
 [[noreturn]] void ThrowNotFound(const TopicArg& arg, double wait,

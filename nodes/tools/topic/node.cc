@@ -78,10 +78,8 @@ class NodeVerbs : public Verb {
       }
     }
     if (shown == 0) {
-      char after[32];
-      std::snprintf(after, sizeof after, "%.1f", d_.wait);
-      throw InputError("node '" + name + "' not found in the domain (after " + after +
-                       " s); see `rdh_topic node list`");
+      throw InputError("node '" + name + "' not found in the domain " +
+                       inspect::AfterWait(d_.wait) + "; see `rdh_topic node list`");
     }
     return 0;
   }
