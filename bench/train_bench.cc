@@ -5,9 +5,12 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include <filesystem>
+
 #include "learner/comix.h"
 #include "nodes/run/agent_factory.h"
 #include "nodes/run/run_config.h"
+#include "nodes/run/training_loop.h"
 
 namespace {
 
@@ -112,6 +115,64 @@ void BM_ComixTargetHiddenLayerFloor(benchmark::State& state) {
                                                  benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ComixTargetHiddenLayerFloor)->Unit(benchmark::kMillisecond);
+
+// What the DDS learner does per episode it accepts (TrainingLoop::AddEpisode: into the replay
+// buffer, one gradient step), with (arg 1) and without (0) the episode journal that keeps it
+// across a learner crash; no checkpoint falls due. The journal's cost is the difference.
+learner::EpisodeBatch One(const learner::EpisodeBatch& batch, int64_t i) {
+  learner::EpisodeBatch e = batch;
+  for (torch::Tensor* t : e.Fields()) *t = t->narrow(0, i, 1);
+  return e;
+}
+
+void BM_AcceptEpisode(benchmark::State& state, const char* preset) {
+  Setup s = Make(preset);
+  s.config.learner.buffer_size = 256;
+  s.config.learner.checkpoint_interval = int64_t{1} << 50;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("rdh_bench_accept_" + std::string(preset) + std::to_string(state.range(0)));
+  std::filesystem::remove_all(dir);
+  {
+    nodes::TrainingLoop loop(s.config, *s.env, dir, false);
+    if (state.range(0) != 0) loop.OpenJournal();
+    loop.SaveCheckpoint();  // the one due at 0, out of the timing
+    const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
+    for (int i = 0; i < s.config.learner.batch_size; ++i) loop.AddEpisode(One(batch, i), 0.0, i);
+    int64_t id = s.config.learner.batch_size;
+    for (auto _ : state) benchmark::DoNotOptimize(loop.AddEpisode(One(batch, id % 32), 0.0, id++));
+    if (state.range(0) != 0) {
+      state.counters["journal_MB"] = std::filesystem::file_size(dir / "journal.bin") / 1e6;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+// The journal's part alone: one episode appended (serialised, CRC, one write(2)).
+void BM_JournalAppend(benchmark::State& state, const char* preset) {
+  Setup s = Make(preset);
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("rdh_bench_journal_" + std::string(preset) + ".bin");
+  std::filesystem::remove(path);
+  const learner::EpisodeBatch batch = RandomBatch(s.spec, 1);
+  nodes::EpisodeJournal journal(path, s.spec, 0);
+  int64_t i = 0;
+  for (auto _ : state) {
+    journal.AppendEpisode(i, batch, i, 0.0);
+    if (++i % 1000 == 0) journal.Reset(i);
+  }
+  state.counters["bytes_per_episode"] =
+      static_cast<double>(journal.bytes() - 48) / static_cast<double>(i % 1000 ? i % 1000 : 1000);
+  std::filesystem::remove(path);
+}
+BENCHMARK_CAPTURE(BM_JournalAppend, rdhnet_cn3, "cn3")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_JournalAppend, rdhnet_pp6, "pp6")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_AcceptEpisode, rdhnet_cn3, "cn3")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AcceptEpisode, rdhnet_pp6, "pp6")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(BM_GradientStep, rdhnet_cn3_ref3, "cn3")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GradientStep, rdhnet_pp3_ref1, "pp3")->Unit(benchmark::kMillisecond);

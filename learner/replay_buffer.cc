@@ -11,15 +11,10 @@ namespace {
 
 template <typename Fn>
 void ForEachField(EpisodeBatch& b, Fn fn) {
-  for (torch::Tensor* t : {&b.state, &b.entity_pos, &b.entity_vel, &b.own_vel, &b.own_pos, &b.flat,
-                           &b.actions, &b.reward, &b.terminal, &b.filled, &b.version}) {
-    fn(*t);
-  }
+  for (torch::Tensor* t : b.Fields()) fn(*t);
 }
 
-constexpr const char* kFieldNames[] = {"state",    "entity_pos", "entity_vel", "own_vel",
-                                       "own_pos",  "flat",       "actions",    "reward",
-                                       "terminal", "filled",     "version"};
+constexpr const auto& kFieldNames = EpisodeBatch::kFieldNames;
 
 void Check(bool ok, const std::string& what, int64_t got) {
   if (!ok) throw std::invalid_argument(what + ", got " + std::to_string(got));

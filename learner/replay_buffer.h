@@ -5,6 +5,8 @@
 #include <ATen/core/Generator.h>
 #include <torch/types.h>
 
+#include <array>
+
 #include "policy/obs_batch.h"
 
 namespace torch::serialize {
@@ -39,6 +41,15 @@ struct EpisodeBatch {
   torch::Tensor version;     // [B, T] int64 policy version that chose the actions
 
   int64_t size() const { return state.size(0); }
+  // Every field, in the order of kFieldNames (checkpoint keys, the learner's episode journal).
+  static constexpr int kFields = 11;
+  static constexpr const char* kFieldNames[kFields] = {
+      "state",   "entity_pos", "entity_vel", "own_vel", "own_pos", "flat",
+      "actions", "reward",     "terminal",   "filled",  "version"};
+  std::array<torch::Tensor*, kFields> Fields() {
+    return {&state,   &entity_pos, &entity_vel, &own_vel, &own_pos, &flat,
+            &actions, &reward,     &terminal,   &filled,  &version};
+  }
   // The observations of time slots [t0, t0 + len) of every agent as rows ordered (b, t, agent).
   policy::ObsBatch Observations(int64_t t0, int64_t len) const;
   // An all-zero batch of `b` episodes.

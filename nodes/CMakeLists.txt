@@ -4,6 +4,7 @@
 # base: what every process shares, no dependency but CLI11: input errors and the exit-code
 # contract, stop signals and the clock, atomic file writes, mean/std, ROS 2 topic names.
 add_library(rdh_base STATIC
+  base/crc32.cc
   base/files.cc
   base/input_error.cc
   base/main_guard.cc
@@ -28,6 +29,7 @@ add_library(rdh_run STATIC
   run/agent_factory.cc
   run/checkpoint.cc
   run/cli.cc
+  run/episode_journal.cc
   run/evaluation.cc
   run/network_main.cc
   run/policy_input.cc

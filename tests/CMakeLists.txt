@@ -62,6 +62,7 @@ rdh_test_binary(inspect_tests
 rdh_test_binary(run_tests TORCH
   SOURCES
     nodes/run/checkpoint_test.cc
+    nodes/run/episode_journal_test.cc
     nodes/run/evaluation_test.cc
     nodes/run/policy_input_test.cc
     nodes/run/run_config_test.cc

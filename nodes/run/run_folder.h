@@ -4,6 +4,7 @@
 //   config.yaml     every value the run used
 //   log.csv         one row per evaluation
 //   checkpoint.pt   the latest checkpoint (written to a temporary file, then renamed)
+//   journal.bin     the DDS learner's episodes and evaluations since it (episode_journal.h)
 //   model.rdhw      the final agent network as a weights blob
 #include <filesystem>
 #include <fstream>

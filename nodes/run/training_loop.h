@@ -5,12 +5,14 @@
 // finished training episodes (played in process, or reassembled from the simulator's
 // transitions); it takes one gradient step per episode once the buffer holds a batch, as the
 // authors' COMIX does, and checkpoints every learner.checkpoint_interval env steps.
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <memory>
 
 #include "learner/algorithm.h"
 #include "learner/replay_buffer.h"
+#include "nodes/run/episode_journal.h"
 #include "nodes/run/policy_input.h"
 #include "nodes/run/run_config.h"
 #include "nodes/run/run_folder.h"
@@ -44,11 +46,30 @@ class TrainingLoop {
   TrainingLoop(const RunConfig& config, const sim::Env& env, const std::filesystem::path& out,
                bool resume, CheckpointExtras extras = {});
 
+  ~TrainingLoop();
+
+  // What OpenJournal found in a resumed run's journal.
+  struct JournalReplay {
+    int64_t episodes = 0, rows = 0;  // replayed
+    int64_t skipped = 0;             // already in the checkpoint (killed while emptying it)
+    int64_t discarded_bytes = 0;     // a record cut short at the end
+    int64_t dropped_rows = 0;        // log rows past what the replayed state has logged
+  };
+  // The DDS learner's episode journal (episode_journal.h). On a resumed loop it first replays
+  // what the journal holds since the checkpoint, so the loop is where it was when the run died;
+  // from then on every episode and evaluation is journalled before it counts.
+  JournalReplay OpenJournal();
+
   // Starts a session's clock (rates and wall time); wall_time adds up over sessions.
   void BeginSession();
-  // A finished training episode and its return: into the buffer, one gradient step when the
-  // buffer holds a batch, a checkpoint when one is due. True when it took a gradient step.
-  bool AddEpisode(const learner::EpisodeBatch& episode, double train_return);
+  // A finished training episode and its return (`source_id`: its id on the simulator, or -1):
+  // into the journal and the buffer, one gradient step when the buffer holds a batch, a
+  // checkpoint when one is due. True when it took a gradient step.
+  bool AddEpisode(const learner::EpisodeBatch& episode, double train_return,
+                  int64_t source_id = -1);
+  // True when the evaluation (env_steps, mean, std) is the one logged last: a copy the simulator
+  // sent again to a restarted learner, not a new one.
+  bool IsLastRow(int64_t env_steps, double test_mean, double test_std) const;
   // The log row of an evaluation at (env_steps, episodes), appended to log.csv. Env steps only
   // increase down the log: a row at steps already logged (a restarted simulator evaluating again
   // where the lost one had) replaces the rows from there on.
@@ -65,6 +86,8 @@ class TrainingLoop {
   const PolicyLayout& layout() const { return layout_; }
   int64_t env_steps() const { return env_steps_; }
   int64_t episodes() const { return episodes_; }
+  // The simulator's id of the last episode added (-1: none yet or not known).
+  int64_t last_source_id() const { return last_source_id_; }
   double WallTime() const;
 
  private:
@@ -79,10 +102,18 @@ class TrainingLoop {
   CheckpointExtras extras_;
 
   int64_t env_steps_ = 0, episodes_ = 0, next_checkpoint_ = 0;
-  int64_t last_row_steps_ = -1;  // env steps of the last row appended in this process
-  double wall_offset_ = 0;       // [s] of the sessions before the current one
-  double start_ = -1;            // [s] monotonic start of the current session (-1: none yet)
-  RowAccumulator rows_;          // since the previous log row
+  int64_t last_source_id_ = -1;
+  // The last row logged: env steps (-1: none, or not known after an older checkpoint), values.
+  int64_t last_row_steps_ = -1;
+  double last_row_mean_ = NAN, last_row_std_ = NAN;
+  bool rows_known_ = true;  // false after a checkpoint from before the journal
+  bool resumed_ = false;
+  bool replaying_ = false;        // OpenJournal replays: nothing journalled, no checkpoint
+  bool checkpoint_owed_ = false;  // one fell due while replaying
+  std::unique_ptr<EpisodeJournal> journal_;
+  double wall_offset_ = 0;  // [s] of the sessions before the current one
+  double start_ = -1;       // [s] monotonic start of the current session (-1: none yet)
+  RowAccumulator rows_;     // since the previous log row
 };
 
 }  // namespace rdh::nodes
