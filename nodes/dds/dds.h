@@ -230,11 +230,13 @@ class WaitSet {
   dds_entity_t handle_;
 };
 
-// A sequence field that borrows `v`'s storage for a write (the vector must outlive the write).
+// A sequence field that borrows `v`'s storage for a write (the vector must outlive the write; a
+// write only reads it, so a const vector lends it too).
 template <typename Seq, typename V>
-void Borrow(Seq& seq, V& v) {
+void Borrow(Seq& seq, const V& v) {
+  using E = std::remove_pointer_t<decltype(seq._buffer)>;
   seq._maximum = seq._length = static_cast<uint32_t>(v.size());
-  seq._buffer = v.data();
+  seq._buffer = const_cast<E*>(v.data());
   seq._release = false;
 }
 

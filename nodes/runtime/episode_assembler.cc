@@ -66,6 +66,10 @@ std::optional<EpisodeAssembler::Complete> EpisodeAssembler::Add(const msg::Trans
     last_error_ = std::move(why);
     return std::nullopt;
   }
+  if (static_cast<int64_t>(m.episode) <= last_complete_) {
+    ++duplicates_;
+    return std::nullopt;
+  }
   auto it = partial_.find(m.episode);
   if (it == partial_.end()) {
     Partial p{learner::EpisodeBatch::Zeros(spec_, 1), std::vector<bool>(spec_.episode_limit + 1),
@@ -101,6 +105,7 @@ std::optional<EpisodeAssembler::Complete> EpisodeAssembler::Add(const msg::Trans
   if (p.have < spec_.episode_limit + 1) return std::nullopt;
   Complete done{m.episode, std::move(p.data)};
   partial_.erase(it);
+  last_complete_ = std::max<int64_t>(last_complete_, m.episode);
   return done;
 }
 

@@ -24,8 +24,12 @@ class EpisodeAssembler {
   };
   // Stores `m` in its episode; the episode if `m` completed it. A malformed sample is rejected:
   // nullopt, counted, and its reason in last_error(). A slot that arrives again overwrites the
-  // first and does not count twice towards completing its episode.
+  // first and does not count twice towards completing its episode. A slot of an episode no newer
+  // than the last completed is a copy (the simulator sends a restarted learner what it had not
+  // acknowledged): ignored and counted in duplicates().
   std::optional<Complete> Add(const msg::Transition& m);
+  // The last episode completed before this assembler (a resumed learner's last accepted).
+  void SetLastComplete(int64_t episode) { last_complete_ = episode; }
 
   // Drops every episode begun and older than `newest` by more than two, which can no longer
   // complete; returns "episode E: K of T+1 slots arrived" per drop (for the log).
@@ -37,6 +41,7 @@ class EpisodeAssembler {
   uint64_t slots() const { return slots_; }  // step samples stored (not the last observations)
   uint64_t rejected() const { return rejected_; }
   uint64_t dropped() const { return dropped_; }
+  uint64_t duplicates() const { return duplicates_; }
   const std::string& last_error() const { return last_error_; }
   size_t pending() const { return partial_.size(); }
 
@@ -48,7 +53,8 @@ class EpisodeAssembler {
   };
   learner::EpisodeSpec spec_;
   std::map<uint32_t, Partial> partial_;
-  uint64_t slots_ = 0, rejected_ = 0, dropped_ = 0;
+  int64_t last_complete_ = -1;
+  uint64_t slots_ = 0, rejected_ = 0, dropped_ = 0, duplicates_ = 0;
   std::string last_error_;
 };
 

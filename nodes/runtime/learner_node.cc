@@ -29,21 +29,33 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
       loop_(config, env_, out, resume),
       participant_("learner", dds::DomainFromEnvironment()),
       transitions_(participant_, topics_.Transitions(), dds::Profile::kLossless),
-      evaluations_(participant_, topics_.Evaluation(), dds::Profile::kLossless),
+      evaluations_(participant_, topics_.Evaluation(), dds::Profile::kLatched),
       sim_status_(participant_, topics_.Status("sim"), dds::Profile::kLatched),
       weights_(participant_, topics_.Weights(), dds::Profile::kWeights,
                WeightsChunks(loop_.algorithm())),
       waitset_(participant_),
       status_(participant_, topics_, "learner"),
       progress_(loop_.env_steps(), config.learner.t_max) {
+  // Every episode and evaluation accepted goes to the journal before it counts; a resumed
+  // learner first replays what its predecessor accepted after the checkpoint.
+  const TrainingLoop::JournalReplay r = loop_.OpenJournal();
   if (resume) {
-    // The simulator resumes its count at the checkpoint's env steps (SimNode::Run): its next
-    // evaluation's row and every later one come again, and so does the final test of a run
-    // resumed at t_max.
-    const int64_t env = loop_.env_steps();
-    loop_.DropRowsFrom(
-        env >= config.learner.t_max ? env : FirstEvaluationFrom(env, config.learner.eval_interval));
+    NodeLog("resume",
+            "journal: replayed %lld episodes and %lld evaluations accepted after the checkpoint; "
+            "at %lld env steps, episode %lld%s",
+            static_cast<long long>(r.episodes), static_cast<long long>(r.rows),
+            static_cast<long long>(loop_.env_steps()),
+            static_cast<long long>(loop_.last_source_id()),
+            r.discarded_bytes > 0
+                ? (", " + std::to_string(r.discarded_bytes) + " bytes cut short discarded").c_str()
+                : "");
+    if (r.dropped_rows > 0) {
+      NodeLog("resume", "%s: dropped %lld log rows the replayed state does not account for",
+              loop_.folder().log().string().c_str(), static_cast<long long>(r.dropped_rows));
+    }
   }
+  last_episode_ = loop_.last_source_id();
+  assembler_.SetLastComplete(last_episode_);
   waitset_.Attach(transitions_.handle());
   waitset_.Attach(evaluations_.handle());
   waitset_.Attach(sim_status_.handle());
@@ -78,9 +90,15 @@ void LearnerNode::TakeTransitions() {
 
 void LearnerNode::Learn(uint32_t episode, learner::EpisodeBatch& data) {
   last_episode_ = episode;
-  if (loop_.AddEpisode(data, data.reward.sum().item<double>()) &&
+  if (loop_.AddEpisode(data, data.reward.sum().item<double>(), episode) &&
       loop_.algorithm().gradient_steps() % config_.runtime.weights_interval == 0) {
     Publish();
+  }
+  // Ready until the first episode accepted: the simulator sends a restarted learner, ready,
+  // what its predecessor had not acknowledged.
+  if (!running_) {
+    running_ = true;
+    status_.SetState(node_state::kRunning);
   }
   UpdateStatus();
   progress_.Tick(loop_.env_steps());
@@ -95,6 +113,8 @@ void LearnerNode::Publish() {
 
 void LearnerNode::TakeEvaluations() {
   evaluations_.Take([&](const msg::Evaluation& m) {
+    // A restarted learner gets the latched last evaluation, which it may have logged already.
+    if (loop_.IsLastRow(static_cast<int64_t>(m.env_steps), m.mean, m.std)) return;
     progress_.Row(loop_.AppendRow(static_cast<int64_t>(m.env_steps),
                                   static_cast<int64_t>(m.episodes), m.mean, m.std));
   });
@@ -118,13 +138,14 @@ void LearnerNode::Finish() {
   NodeLog("learner",
           "%s at %lld env steps: %llu transitions, %lld gradient steps, %llu weight versions "
           "published, "
-          "%llu rejected, %llu episodes dropped",
+          "%llu rejected, %llu episodes dropped, %llu slots of accepted episodes sent again",
           StopRequested() ? "stopped" : "done", static_cast<long long>(loop_.env_steps()),
           static_cast<unsigned long long>(assembler_.slots()),
           static_cast<long long>(loop_.algorithm().gradient_steps()),
           static_cast<unsigned long long>(published_),
           static_cast<unsigned long long>(assembler_.rejected()),
-          static_cast<unsigned long long>(assembler_.dropped()));
+          static_cast<unsigned long long>(assembler_.dropped()),
+          static_cast<unsigned long long>(assembler_.duplicates()));
   UpdateStatus();
   status_.SetState(StopRequested() ? node_state::kStopping : node_state::kDone);
 }

@@ -4,6 +4,9 @@
 // them to the TrainingLoop the in-process trainer also uses (replay buffer, one gradient step per
 // training episode, log rows, checkpoints, the same run folder as rdh_train), publishes versioned
 // weights every runtime.weights_interval gradient steps and logs the simulator's evaluations.
+// What it accepts goes to the episode journal first: restarted with --resume after a crash, it
+// replays the journal onto the checkpoint and is where it was, and the simulator sends it again
+// the episodes its status had not acknowledged (SimNode::TrackLearner).
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -52,8 +55,9 @@ class LearnerNode {
   Progress progress_;
   std::string sim_state_;
 
-  int64_t last_episode_ = -1;
+  int64_t last_episode_ = -1;  // the simulator's id of the last episode accepted
   uint64_t published_ = 0;
+  bool running_ = false;  // accepted an episode (status state running)
 };
 
 }  // namespace rdh::nodes

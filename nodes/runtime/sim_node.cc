@@ -34,7 +34,8 @@ SimNode::SimNode(const RunConfig& config, const SimNodeOptions& options)
       world_(participant_, topics_.WorldState(), dds::Profile::kSensorData),
       transitions_(participant_, topics_.Transitions(), dds::Profile::kLossless),
       episodes_(participant_, topics_.Episodes(), dds::Profile::kSensorData),
-      evaluations_(participant_, topics_.Evaluation(), dds::Profile::kLossless),
+      // Latched: a learner restarted while the simulator evaluated still gets the evaluation.
+      evaluations_(participant_, topics_.Evaluation(), dds::Profile::kLatched),
       learner_status_(participant_, topics_.Status("learner"), dds::Profile::kLatched),
       status_(participant_, topics_, "sim"),
       actions_(n_),
@@ -101,10 +102,12 @@ bool SimNode::WaitForLearner(bool at_start) {
       learner_state_ = s.state ? s.state : "";
       learner_.node = learner_.state = nullptr;  // the loan's strings are gone after Take
       learner_seen_ = true;
+      learner_started_ = MonotonicSeconds() - s.uptime;
     });
     const bool alive =
         learner_seen_ && learner_status_.AliveWriters() > 0 &&
         (learner_state_ == node_state::kReady || learner_state_ == node_state::kRunning);
+    TrackLearner(alive);
     // A learner that (re)started reports episode -1: it has nothing of ours to catch up on.
     const bool caught_up =
         learner_.episode < 0 ||
@@ -165,24 +168,81 @@ void SimNode::PublishObservation(int agent, uint32_t step, bool test) {
 }
 
 void SimNode::PublishSlot(uint32_t step, bool last, double reward, bool terminal) {
-  msg::Transition m{};
-  m.episode = episode_;
-  m.step = step;
-  m.last = last;
-  dds::Borrow(m.state, state_);
-  dds::Borrow(m.entity_pos, entity_pos_);
-  dds::Borrow(m.entity_vel, entity_vel_);
-  dds::Borrow(m.own_vel, own_vel_);
-  dds::Borrow(m.own_pos, own_pos_);
-  dds::Borrow(m.flat, flat_);
+  SentSlot s;
+  s.episode = episode_;
+  s.step = step;
+  s.last = last;
+  s.reward = reward;
+  s.terminal = terminal;
+  s.state = state_;
+  s.entity_pos = entity_pos_;
+  s.entity_vel = entity_vel_;
+  s.own_vel = own_vel_;
+  s.own_pos = own_pos_;
+  s.flat = flat_;
   if (!last) {
-    dds::Borrow(m.actions, slot_actions_);
-    dds::Borrow(m.versions, versions_);
-    dds::Borrow(m.missed, missed_now_);
+    s.actions = slot_actions_;
+    s.versions = versions_;
+    s.missed = missed_now_;
   }
-  m.reward = reward;
-  m.terminal = terminal;
+  WriteSlot(s);
+  if (sent_.empty() || sent_.back().id != episode_) {
+    sent_.push_back(SentEpisode{episode_, MonotonicSeconds(), {}});
+  }
+  sent_.back().slots.push_back(std::move(s));
+  // The simulator runs at most max_episode_lag episodes ahead, so this holds lag + 2 episodes
+  // unless a learner stops acknowledging while still reported alive.
+  const size_t keep =
+      std::min<size_t>(static_cast<size_t>(config_.runtime.max_episode_lag) + 2, 64);
+  while (sent_.size() > keep) {
+    sent_.pop_front();
+    ++unretained_;
+  }
+}
+
+void SimNode::WriteSlot(const SentSlot& s) {
+  msg::Transition m{};
+  m.episode = s.episode;
+  m.step = s.step;
+  m.last = s.last;
+  dds::Borrow(m.state, s.state);
+  dds::Borrow(m.entity_pos, s.entity_pos);
+  dds::Borrow(m.entity_vel, s.entity_vel);
+  dds::Borrow(m.own_vel, s.own_vel);
+  dds::Borrow(m.own_pos, s.own_pos);
+  dds::Borrow(m.flat, s.flat);
+  dds::Borrow(m.actions, s.actions);
+  dds::Borrow(m.versions, s.versions);
+  dds::Borrow(m.missed, s.missed);
+  m.reward = s.reward;
+  m.terminal = s.terminal;
   transitions_.Write(m);
+}
+
+void SimNode::TrackLearner(bool alive) {
+  while (!sent_.empty() && static_cast<int64_t>(sent_.front().id) <= learner_.episode) {
+    sent_.pop_front();
+  }
+  // A learner that has accepted nothing yet reports ready (then running). If it started after
+  // episodes it has not acknowledged were sent, it is a restarted learner: it holds what its
+  // predecessor journalled, and what that one never got went to a reader that died. Send those
+  // again, once a second until it takes some (a copy that reaches a reader not matched yet is
+  // lost; one that arrives twice is ignored, EpisodeAssembler::Add).
+  if (!alive || learner_state_ != node_state::kReady) return;
+  if (MonotonicSeconds() - last_catch_up_ < 1.0) return;
+  int episodes = 0;
+  size_t slots = 0;
+  for (const SentEpisode& e : sent_) {
+    if (e.sent_at >= learner_started_) break;
+    for (const SentSlot& slot : e.slots) WriteSlot(slot);
+    slots += e.slots.size();
+    ++episodes;
+  }
+  if (episodes == 0) return;
+  last_catch_up_ = MonotonicSeconds();
+  episodes_sent_again_ += episodes;
+  NodeLog("sim", "the learner restarted at episode %lld: sent again %d episodes (%zu transitions)",
+          static_cast<long long>(learner_.episode), episodes, slots);
 }
 
 void SimNode::CollectActions(sim::Env& env, uint32_t step, bool test) {
@@ -428,10 +488,15 @@ double SimNode::Run() {
   }
   const std::string resent =
       resent_ ? "; " + std::to_string(resent_) + " first observations sent again" : "";
-  NodeLog("sim", "%s at %lld env steps; %llu missed actions, %llu rejected%s",
+  const std::string again = episodes_sent_again_ ? "; " + std::to_string(episodes_sent_again_) +
+                                                       " episodes sent again to a restarted learner"
+                                                 : "";
+  const std::string unretained =
+      unretained_ ? "; " + std::to_string(unretained_) + " unacknowledged episodes not kept" : "";
+  NodeLog("sim", "%s at %lld env steps; %llu missed actions, %llu rejected%s%s%s",
           StopRequested() ? "stopped" : "done", static_cast<long long>(env_steps_),
           static_cast<unsigned long long>(missed_), static_cast<unsigned long long>(rejected_),
-          resent.c_str());
+          resent.c_str(), again.c_str(), unretained.c_str());
   return train ? NAN : eval_mean_;
 }
 

@@ -6,6 +6,7 @@
 // runs the greedy evaluations on the learner's schedule and never runs ahead of the learner by
 // more than runtime.max_episode_lag training episodes.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <vector>
 
@@ -57,6 +58,27 @@ class SimNode {
   // is sent again every kFirstObservationResend until it answers (see sim_node.cc).
   void CollectActions(sim::Env& env, uint32_t step, bool test);
   void PublishSlot(uint32_t step, bool last, double reward, bool terminal);
+
+  // What went to the learner and may have to go again: a restarted learner holds what its
+  // predecessor journalled (up to the episode its status acknowledged, at least), and a reliable
+  // writer does not replay to a new reader. Kept: the training episodes not yet acknowledged.
+  struct SentSlot {
+    uint32_t episode = 0, step = 0;
+    bool last = false, terminal = false;
+    double reward = 0;
+    std::vector<float> state, entity_pos, entity_vel, own_vel, own_pos, flat, actions;
+    std::vector<uint64_t> versions;
+    std::vector<uint8_t> missed;
+  };
+  struct SentEpisode {
+    uint32_t id = 0;
+    double sent_at = 0;  // [s, monotonic] its first slot
+    std::vector<SentSlot> slots;
+  };
+  void WriteSlot(const SentSlot& s);
+  // On the learner's status: forgets what it acknowledged, and sends a restarted learner what
+  // it lacks.
+  void TrackLearner(bool alive);
   void PublishWorld(const sim::Env& env, bool test, double reward, double ret);
   void Evaluate();
   void UpdateStatus();
@@ -97,6 +119,10 @@ class SimNode {
   int64_t last_train_episode_ = -1;
   uint64_t missed_ = 0, rejected_ = 0, stale_ = 0, received_ = 0;
   uint64_t resent_ = 0;  // first observations sent again (see CollectActions)
+  std::deque<SentEpisode> sent_;
+  double learner_started_ = 0;   // [s, monotonic] when the learner's process started
+  double last_catch_up_ = -1e9;  // [s, monotonic] episodes last sent again
+  uint64_t episodes_sent_again_ = 0, unretained_ = 0;
   double eval_mean_ = 0;
   // Where a step's time goes (for the closed-loop benchmark): waiting for the agents' actions
   // (DDS round trip + their inference) and everything else (physics, publishing).

@@ -9,7 +9,8 @@
 namespace rdh::nodes {
 
 // NodeStatus.state's values (the message's STATE_ constants): starting until set up, then ready,
-// running while stepping or training (the simulator), stopping on a signal, done at the budget.
+// running while stepping or training (the simulator; the learner once it has accepted an
+// episode), stopping on a signal, done at the budget.
 namespace node_state {
 inline constexpr const char* kStarting = rdhnet_msgs_msg_NodeStatus_Constants_STATE_STARTING;
 inline constexpr const char* kReady = rdhnet_msgs_msg_NodeStatus_Constants_STATE_READY;

@@ -2,7 +2,8 @@
 # line on stderr naming the file (or option) and the reason, exit 2, and no C++ stack trace.
 # Real processes on a real run folder, damaged in every way a user meets: a directory, an empty
 # file or a duplicated key as --config; a truncated, empty, foreign or alien checkpoint.pt; a
-# truncated or foreign model.rdhw; a missing config.yaml; a malformed log.csv.
+# journal.bin that is not one; a truncated or foreign model.rdhw; a missing config.yaml; a
+# malformed log.csv.
 set -uo pipefail
 BUILD="$1" SRC="$2"
 # The DDS processes (learner_node, agent_node) get a private network namespace when possible.
@@ -87,6 +88,11 @@ done
 if grep -q "^  detail: " "$WORK/verbose.err"; then echo "ok: --verbose adds LibTorch's message"; passed=$((passed + 1)); else echo "FAIL: --verbose"; cat "$WORK/verbose.err"; failures=$((failures + 1)); fi
 d=$(damaged gone); rm "$d/checkpoint.pt"
 expect2 "no checkpoint" "^error: $d/checkpoint.pt: no checkpoint to resume from" "$N/rdh_train" --resume "$d" --set learner.t_max=120
+
+# journal.bin, which the DDS learner replays on resume
+d=$(damaged journal); cp "$d/config.yaml" "$d/journal.bin"
+expect2 "learner_node: not a journal" "^error: $d/journal.bin: is not an episode journal" \
+  "$N/learner_node" --resume "$d" --set learner.t_max=120
 
 # model.rdhw, for rdh_evaluate and agent_node --model
 d=$(damaged model_cut); head -c 500 "$WORK/comix/model.rdhw" >"$d/model.rdhw"

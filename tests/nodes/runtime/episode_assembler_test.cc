@@ -124,6 +124,25 @@ TEST(EpisodeAssemblerTest, AReusedIdIsFilledAgainByTheNewEpisode) {
   EXPECT_EQ(a.pending(), 0u);
 }
 
+// The simulator sends a restarted learner the episodes it had not acknowledged; a copy may also
+// reach a learner that has completed the episode meanwhile, in the same batch of samples. Each
+// episode is accepted once; the copies' slots are counted, and a resumed learner's last accepted
+// episode (SetLastComplete) counts as completed.
+TEST(EpisodeAssemblerTest, ACopyOfACompletedEpisodeIsIgnoredAndCounted) {
+  EpisodeAssembler a(Spec());
+  a.SetLastComplete(3);
+  for (uint32_t t = 0; t <= 3; ++t) EXPECT_FALSE(a.Add(Slot(3, t).m)) << "slot " << t;
+  EXPECT_EQ(a.duplicates(), 4u);
+  std::optional<EpisodeAssembler::Complete> done;
+  for (uint32_t t = 0; t <= 3; ++t) done = a.Add(Slot(4, t).m);
+  ASSERT_TRUE(done);
+  for (uint32_t t = 0; t <= 3; ++t) EXPECT_FALSE(a.Add(Slot(4, t).m)) << "copy of slot " << t;
+  EXPECT_EQ(a.duplicates(), 8u);
+  EXPECT_EQ(a.pending(), 0u);  // no second episode 4 begun
+  for (uint32_t t = 0; t <= 3; ++t) done = a.Add(Slot(5, t).m);
+  EXPECT_TRUE(done);
+}
+
 TEST(EpisodeAssemblerTest, RejectsAndCountsMalformedSlotsWithTheReason) {
   EpisodeAssembler a(Spec());
   struct Case {
