@@ -39,12 +39,20 @@ check "the secure run trains" wait_for 180 grep -q "steps [0-9]*/" "$WORK/train.
 
 read -r t o w <<< "$(as viewer stall_counts)"
 check "the viewer identity reads transitions, observations and weights ($t $o $w)" test "${t:-0}" -gt 0 -a "${o:-0}" -gt 0 -a "${w:-0}" -gt 0
+# The positive controls of the absence checks below: what the run's own identities see.
+as viewer "$TOPIC" list --wait 3 > "$WORK/list_viewer.out" 2>&1
+check "the viewer identity discovers the run's topics ($(grep -c "$NS" "$WORK/list_viewer.out"))" \
+  test "$(grep -c "$NS" "$WORK/list_viewer.out")" -gt 0
+as agent_0 "$FAULT" action "rt/$NS/agent_0/action" --agent 0 --readers 1 > "$WORK/action_agent_0.out" 2>&1
+check "agent_0's identity: its action writer matches the simulator's reader (it writes a NaN force, which the simulator rejects)" \
+  grep -q "to 1 matched readers" "$WORK/action_agent_0.out"
 for who in anon stranger; do
   read -r t o w <<< "$($who viewer stall_counts)"
   check "$who participant: 0 samples of transitions, observations, weights (got '$t $o $w')" test "$t $o $w" = "0 0 0"
   $who viewer "$TOPIC" list --wait 3 > "$WORK/list_$who.out" 2>&1
   check "$who participant: discovers none of the run's topics" test "$(grep -c "$NS" "$WORK/list_$who.out")" = 0
-  $who agent_0 "$FAULT" action "rt/$NS/agent_0/action" --agent 0 > "$WORK/action_$who.out" 2>&1
+  # Waiting up to 5 s for a match, as agent_0's identity above got one.
+  $who agent_0 "$FAULT" action "rt/$NS/agent_0/action" --agent 0 --readers 1 > "$WORK/action_$who.out" 2>&1
   check "$who participant: its action writer matches no reader" grep -q "to 0 matched readers" "$WORK/action_$who.out"
 done
 as viewer "$TOPIC" echo "rt/$NS/world/state" -n 1 --duration 10 > "$WORK/world.out" 2>&1
@@ -76,7 +84,8 @@ sleep 2
 kill -INT "$TRAIN"
 wait "$TRAIN"
 check "the attacked run stops cleanly" grep -q "\[learner\] stopped at" "$WORK/attacked/logs/learner.log"
-check "the simulator got no action from anyone else (0 rejected)" grep -q "missed actions, 0 rejected" "$WORK/attacked/logs/sim.log"
+check "the simulator got no action from anyone else: it rejected only the malformed one agent_0's own identity sent above (1 rejected)" \
+  grep -q "missed actions, 1 rejected" "$WORK/attacked/logs/sim.log"
 for i in 0 1 2; do
   v=$(agent_version "$WORK/attacked" "$i")
   check "agent_$i acted with the learner's weights, never the replayed blob (v$v)" test -n "$v" -a "${v:-0}" -lt 1000000
