@@ -5,6 +5,10 @@
 #                       (docs/security.md), set the way ROS 2 sets it (ROS_SECURITY_ENABLE=true,
 #                       ROS_SECURITY_KEYSTORE, ROS_SECURITY_STRATEGY=Enforce); every process then
 #                       authenticates as its own enclave, /rdh/<role>.
+#   --join              start beside a live run in the same namespace (RDH_JOIN=1). Without it
+#                       every node refuses (exit 2, naming the live run's folder) where a live
+#                       process in its own role, or a live simulator or learner of another run,
+#                       already is (docs/runtime.md, "One run per namespace").
 # and the restart policy of the scripts that supervise processes (train.sh, evaluate.sh: they set
 # supervises=1 before sourcing this; the others leave these options to refuse as unknown): a
 # process that exits with an error is restarted after a back-off, always, once it had run a
@@ -43,6 +47,7 @@ for arg in "$@"; do
     *)
       case "$arg" in
         --secure) value_of="$arg"; continue ;;
+        --join) export RDH_JOIN=1 ;;
         --restart-limit|--restart-window|--start-secs)
           if [[ -n "${supervises:-}" ]]; then value_of="$arg"; continue; fi
           ARGS+=("$arg") ;;

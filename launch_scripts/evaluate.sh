@@ -4,13 +4,14 @@
 #   ./launch_scripts/evaluate.sh RUN_DIR [--episodes N] [--set key=value ...]
 #                                [--agents-per-process K] [--secure KEYSTORE]
 #                                [--restart-limit N] [--restart-window S] [--start-secs S]
-#                                [--no-respawn]
+#                                [--no-respawn] [--join]
 # A process that dies is restarted as train.sh restarts one (a restarted simulator runs the
 # episodes again); only a crash loop stops the evaluation.
 # --agents-per-process K composes K agents in each agent process (as in train.sh; auto: one
 # process per core): the returns are the same as with one process per agent.
 # --set changes the evaluation world, e.g. --set sim.frame=body (no compass); --secure runs with
-# DDS Security (docs/security.md).
+# DDS Security (docs/security.md). It refuses (exit 2) to start where a live simulator is in the
+# namespace, naming its run's folder; --join starts beside it anyway.
 set -uo pipefail
 supervises=1  # dds_env.sh takes the restart options (--restart-limit, ..., --no-respawn)
 source "$(dirname "${BASH_SOURCE[0]}")/dds_env.sh" "$@"; set -- "${ARGS[@]}"
@@ -31,8 +32,11 @@ for f in config.yaml model.rdhw; do
 done
 [[ "${RDH_SKIP_SETUP:-0}" == 1 ]] || "$ROOT/launch_scripts/setup.sh" || exit 1
 config="$run/config.yaml"
-mkdir -p "$run/logs"
 agents="$("$BIN/sim_node" --config "$config" "${sets[@]}" --num-agents)" || exit 2
+RDH_RUN="$(realpath -m "$run")"
+export RDH_RUN
+"$BIN/sim_node" --config "$config" "${sets[@]}" --check-namespace sim || exit 2
+mkdir -p "$run/logs"
 per_process="$(per_process_for evaluate.sh "$per_process" "$agents")"
 check_enclaves sim $(agent_groups "$agents" "$per_process")
 roles=($(agent_groups "$agents" "$per_process") sim)

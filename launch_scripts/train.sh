@@ -5,14 +5,16 @@
 #   ./launch_scripts/train.sh [--config config/<preset>.yaml] [--seed N] [--out DIR]
 #                             [--set key=value ...] [--resume RUN_DIR] [--agents-per-process K]
 #                             [--secure KEYSTORE] [--restart-limit N] [--restart-window S]
-#                             [--start-secs S] [--no-respawn]
+#                             [--start-secs S] [--no-respawn] [--join]
 # --agents-per-process K composes K agents in each agent process (each still its own DDS
 # participant and topics; fewer processes and wake-ups on a small machine; docs/runtime.md);
 # auto: one agent process per core. A process that dies is restarted after a back-off (the
 # learner with --resume from its checkpoint), always once it had run --start-secs (10); only a
 # crash loop (--restart-limit 5 failed starts in a row, or 5 failures in --restart-window 60 s)
 # or --no-respawn stops the run. Ctrl-C stops every process within a few seconds and leaves a
-# checkpoint to --resume from. --secure KEYSTORE: DDS Security (docs/security.md).
+# checkpoint to --resume from. --secure KEYSTORE: DDS Security (docs/security.md). It refuses
+# (exit 2) to start where a live simulator or learner already is in the namespace, naming that
+# run's folder; --join starts beside it anyway.
 # RDH_SKIP_SETUP=1 skips the set-up and build step. For the fastest single-machine training without DDS: ./launch_scripts/train_local.sh.
 set -uo pipefail
 supervises=1  # dds_env.sh takes the restart options (--restart-limit, ..., --no-respawn)
@@ -27,7 +29,7 @@ while (($#)); do
     --resume) resume="$2"; shift 2 ;;
     --seed|--set) common+=("$1" "$2"); shift 2 ;;
     --agents-per-process) check_per_process train.sh "${2:-}"; per_process="$2"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "train.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -56,6 +58,10 @@ for ((i = 0; i < ${#common[@]}; i += 2)); do
 done
 # A bad config fails here, before any process starts.
 agents="$("$BIN/sim_node" --config "$config" "${common[@]}" --num-agents)" || exit 2
+# Every process says which run it serves (its status' run), and none starts beside a live run.
+RDH_RUN="$(realpath -m "$out")"
+export RDH_RUN
+"$BIN/sim_node" --config "$config" "${common[@]}" --check-namespace sim,learner || exit 2
 per_process="$(per_process_for train.sh "$per_process" "$agents")"
 mapfile -t groups < <(agent_groups "$agents" "$per_process")
 roles=(learner "${groups[@]}" sim)

@@ -101,6 +101,8 @@ Qos::Qos(Profile profile, Endpoint endpoint, int32_t depth) : qos_(dds_create_qo
 
 Qos::~Qos() { dds_delete_qos(qos_); }
 
+void Qos::IgnoreLocal() { dds_qset_ignorelocal(qos_, DDS_IGNORELOCAL_PARTICIPANT); }
+
 void Qos::SetTypeHash(const char* dds_type_name) { dds::SetTypeHash(qos_, dds_type_name); }
 
 void SetTypeHash(dds_qos_t* qos, const std::string& dds_type_name) {
@@ -237,6 +239,14 @@ void Participant::AddEndpoint(dds_entity_t endpoint, bool writer) {
   dds_guid_t guid;
   Check(dds_get_guid(endpoint, &guid), "get endpoint GUID");
   (writer ? writers_ : readers_).push_back(guid);
+  if (graph_writer_ != 0) PublishGraph();
+}
+
+void Participant::RemoveEndpoint(dds_entity_t endpoint, bool writer) {
+  dds_guid_t guid;
+  Check(dds_get_guid(endpoint, &guid), "get endpoint GUID");
+  std::vector<dds_guid_t>& list = writer ? writers_ : readers_;
+  std::erase_if(list, [&](const dds_guid_t& g) { return std::memcmp(g.v, guid.v, 16) == 0; });
   if (graph_writer_ != 0) PublishGraph();
 }
 

@@ -65,6 +65,9 @@ class Qos {
   // in USER_DATA, as rmw does ("typehash=RIHS01_...;"): ROS 2 tools show it, and rmw warns for
   // every endpoint it discovers without one.
   void SetTypeHash(const char* dds_type_name);
+  // A reader that matches no writer of its own participant (a node's check of its namespace
+  // beside its own status writer).
+  void IgnoreLocal();
   Qos(const Qos&) = delete;
   Qos& operator=(const Qos&) = delete;
   const dds_qos_t* get() const { return qos_; }
@@ -97,8 +100,10 @@ class Participant {
   // layout; reliable, transient-local, keep-last 1) with its GUID and its endpoints' GUIDs, and
   // again whenever an endpoint is added. `ros2 node list` and `ros2 node info` read it.
   void AnnounceNode(const std::string& ns, const std::string& name);
-  // Called by Writer and Reader for every endpoint they create (the node's entities).
+  // Called by Writer and Reader for every endpoint they create (the node's entities), and when
+  // one is deleted before its participant (Reader::Close).
   void AddEndpoint(dds_entity_t endpoint, bool writer);
+  void RemoveEndpoint(dds_entity_t endpoint, bool writer);
   // Counts a skipped write; logs "[name] ..." on stderr at most once per 10 s.
   void WriteFailed(const std::string& topic, dds_return_t rc);
 
@@ -164,14 +169,24 @@ template <typename T>
 class Reader {
  public:
   Reader() = default;
-  Reader(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0) {
+  // `others_only`: writers of other participants only (Qos::IgnoreLocal).
+  Reader(Participant& p, const std::string& topic, Profile profile, int32_t depth = 0,
+         bool others_only = false) {
     Qos qos(profile, Endpoint::kReader, depth);
     qos.SetTypeHash(MsgType<T>::descriptor()->m_typename);
+    if (others_only) qos.IgnoreLocal();
     handle_ = Check(
         dds_create_reader(p.handle(), p.Topic(MsgType<T>::descriptor(), topic), qos.get(), nullptr),
         "create reader " + topic);
     topic_ = topic;
     p.AddEndpoint(handle_, false);
+  }
+  // Deletes the reader before its participant (it leaves the node's ROS 2 graph entry too).
+  void Close(Participant& p) {
+    if (handle_ == 0) return;
+    p.RemoveEndpoint(handle_, false);
+    dds_delete(handle_);
+    handle_ = 0;
   }
   // Takes every available sample, calling `f` on each valid one (the sample is a loan: copy what
   // you keep). Returns the number of valid samples.

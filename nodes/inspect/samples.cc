@@ -104,6 +104,7 @@ void Print(Printer& p, const msg::NodeStatus& m) {
   p.Field("write_failures", m.write_failures);
   p.Field("gradient_steps", m.gradient_steps);
   p.Field("uptime", m.uptime);
+  p.Field("run", m.run);
 }
 void Print(Printer& p, const msg::EpisodeSummary& m) {
   p.Field("episode", m.episode);

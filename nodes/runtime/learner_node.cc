@@ -28,6 +28,7 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
       assembler_(EpisodeSpecOf(env_)),
       loop_(config, env_, out, resume),
       participant_("learner", dds::DomainFromEnvironment()),
+      guard_(participant_, topics_, {"learner"}),
       transitions_(participant_, topics_.Transitions(), dds::Profile::kLossless),
       evaluations_(participant_, topics_.Evaluation(), dds::Profile::kLatched),
       sim_status_(participant_, topics_.Status("sim"), dds::Profile::kLatched),
@@ -151,6 +152,7 @@ void LearnerNode::Finish() {
 }
 
 void LearnerNode::Run() {
+  guard_.WaitSettled();  // one run per namespace: exit 2 beside a live one
   loop_.BeginSession();
   Publish();  // the initial (or resumed) weights, latched for agents that join later
   UpdateStatus();

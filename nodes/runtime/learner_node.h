@@ -46,6 +46,7 @@ class LearnerNode {
   EpisodeAssembler assembler_;
   TrainingLoop loop_;
   dds::Participant participant_;
+  NamespaceGuard guard_;
   dds::Reader<msg::Transition> transitions_;
   dds::Reader<msg::Evaluation> evaluations_;
   dds::Reader<msg::NodeStatus> sim_status_;

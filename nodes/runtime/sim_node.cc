@@ -30,6 +30,7 @@ SimNode::SimNode(const RunConfig& config, const SimNodeOptions& options)
       n_(env_.num_agents()),
       send_absolute_(config.policy.network != NetworkKind::kRdhNet),
       participant_("sim", dds::DomainFromEnvironment()),
+      guard_(participant_, topics_, {"sim"}),
       actions_waitset_(participant_),
       world_(participant_, topics_.WorldState(), dds::Profile::kSensorData),
       transitions_(participant_, topics_.Transitions(), dds::Profile::kLossless),
@@ -432,6 +433,7 @@ void SimNode::UpdateStatus() {
 }
 
 double SimNode::Run() {
+  guard_.WaitSettled();  // one run per namespace: exit 2 beside a live one
   const bool train = options_.evaluate_episodes == 0;
   if (!WaitForAgents()) return NAN;
   if (train) {

@@ -90,6 +90,7 @@ class SimNode {
   int n_;
   bool send_absolute_;  // the network reads absolute positions (flat MPE layout, HPN)
   dds::Participant participant_;
+  NamespaceGuard guard_;
   std::vector<AgentLink> agents_;
   dds::WaitSet actions_waitset_;
   dds::Writer<msg::WorldState> world_;

@@ -18,3 +18,5 @@ uint64 missed
 uint64 write_failures
 uint64 gradient_steps
 float64 uptime
+# The run folder the node serves (set by train.sh and evaluate.sh); empty when started by hand.
+string run
