@@ -3,10 +3,12 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 #include "nodes/run/agent_factory.h"
 #include "nodes/run/checkpoint.h"
@@ -43,6 +45,7 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
       builder_(layout_, 1),
       cem_(config.policy.cem, seeds::AgentActing(config.seed, options.agent)),
       participant_(Topics::Agent(options.agent), dds::DomainFromEnvironment(), options.enclave),
+      guard_(participant_, topics_, {Topics::Agent(options.agent)}),
       observations_(participant_, topics_.Observation(options.agent), dds::Profile::kLockstep),
       weights_(participant_, topics_.Weights(), dds::Profile::kWeights),
       status_(participant_, topics_, Topics::Agent(options.agent)),
@@ -69,8 +72,24 @@ AgentNode::AgentNode(const RunConfig& config, const AgentNodeOptions& options)
   status_.SetState("waiting_for_weights");
   if (!options.model.empty()) {
     version_ = 0;
-    actions_.emplace(participant_, topics_.Action(options_.agent), dds::Profile::kLockstep);
     status_.SetState(node_state::kReady);
+  }
+}
+
+void AgentNode::OpenActions() {
+  // The simulator counts an agent joined once the agent's action writer is alive and its own
+  // observation writer has matched the agent's reader. That is its side of the match: the
+  // agent's reader can match the writer later (with DDS Security its data keys can reach the
+  // agent after the agent's reached the simulator), and a volatile reader drops what was
+  // written before it matched, so the first observation was lost now and then. The agent opens
+  // its action writer only once it holds weights and its reader has a live observation writer:
+  // both sides have matched by the time the simulator sees it.
+  if (actions_ || !version_ || observations_.AliveWriters() == 0) return;
+  actions_.emplace(participant_, topics_.Action(options_.agent), dds::Profile::kLockstep);
+  // The simulator's action reader, or a robot's controller, matches a new writer within
+  // milliseconds on a LAN: give it that long before the first answer, at most 0.5 s.
+  for (int i = 0; i < 50 && actions_->Matched() == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 
@@ -110,8 +129,7 @@ void AgentNode::TakeWeights() {
     if (assembler_.rejected() > rejected_before) UpdateStatus();
     return;
   }
-  if (!actions_) {
-    actions_.emplace(participant_, topics_.Action(options_.agent), dds::Profile::kLockstep);
+  if (status_.state() != node_state::kReady) {
     NodeLog(Topics::Agent(options_.agent), "ready with weights v%llu",
             static_cast<unsigned long long>(*version_));
   }
@@ -162,6 +180,8 @@ void AgentNode::TakeObservations() {
     flat.assign(o.flat._buffer, o.flat._buffer + o.flat._length);
   });
   if (!newest || !version_) return;  // no weights yet: the simulator does not wait for us
+  OpenActions();                     // an observation came: its writer is alive by now
+  if (!actions_) return;
   dds::Borrow(newest->others, others);
   dds::Borrow(newest->own_position, pos);
   dds::Borrow(newest->flat, flat);
@@ -183,6 +203,7 @@ void AgentNode::Attach(dds::WaitSet& waitset) {
 }
 
 void AgentNode::Start() {
+  guard_.WaitSettled();  // one run per namespace: exit 2 beside a live one
   NodeLog(Topics::Agent(options_.agent), "%s on %s; %s; greedy actions %s", architecture_.c_str(),
           topics_.Observation(options_.agent).c_str(),
           version_ ? "model file loaded" : "waiting for weights",
@@ -192,6 +213,7 @@ void AgentNode::Start() {
 
 void AgentNode::Poll() {
   TakeWeights();
+  OpenActions();
   TakeObservations();
   status_.Tick();
   if (!version_ && MonotonicSeconds() - last_waiting_log_ > 10.0) {  // say what is missing

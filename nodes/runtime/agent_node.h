@@ -49,9 +49,9 @@ class AgentNode {
   AgentNode& operator=(const AgentNode&) = delete;
 
   void Attach(dds::WaitSet& waitset);  // this agent's readers wake `waitset`
-  void Start();                        // logs what the agent runs
-  void Poll();                         // takes what arrived: weights, then the newest observation
-  void Finish();                       // publishes "stopping" and logs the agent's totals
+  void Start();   // checks the namespace (NamespaceGuard), logs what the agent runs
+  void Poll();    // takes what arrived: weights, then the newest observation
+  void Finish();  // publishes "stopping" and logs the agent's totals
 
   std::optional<uint64_t> version() const { return version_; }
   uint64_t rejected() const { return rejected_ + assembler_.rejected(); }
@@ -59,6 +59,7 @@ class AgentNode {
  private:
   void TakeWeights();
   bool Install(uint64_t version, const std::vector<uint8_t>& blob);
+  void OpenActions();
   void TakeObservations();
   void Act(const msg::Observation& obs);
   void UpdateStatus();
@@ -72,9 +73,11 @@ class AgentNode {
   std::string architecture_;
   policy::Cem cem_;
   dds::Participant participant_;
+  NamespaceGuard guard_;
   dds::Reader<msg::Observation> observations_;
   dds::Reader<msg::PolicyWeights> weights_;
-  std::optional<dds::Writer<msg::Action>> actions_;  // created once the agent holds weights
+  // Created once the agent holds weights and sees a live observation writer (OpenActions).
+  std::optional<dds::Writer<msg::Action>> actions_;
   StatusPublisher status_;
   WeightsAssembler assembler_;
   std::optional<uint64_t> version_;
