@@ -214,18 +214,21 @@ TEST(TrainerTest, StopsBetweenEpisodesAndLeavesACheckpoint) {
 namespace rdh::nodes {
 namespace {
 
-// COMIX on cn3 for 10k env steps (400 episodes, ~30 s on one core). Soft targets with tau 0.05:
-// with the authors' 0.001 the target network stays near its random initialisation for the first
-// ~1000 episodes and nothing is learnt at this budget. Measured over seeds 0-5 (bench/RESULTS.md):
-// untrained -102 .. -191, mean of the last three tests -70 .. -86, improvement 26 .. 105.
-TEST(TrainerLearningTest, ComixOnCn3BeatsTheUntrainedPolicy) {
+// RDHNet on cn3 (the preset, fused paths) for 10k env steps (400 episodes, ~75 s on one core), with
+// soft targets at tau 0.05: with the authors' 0.001, 3 of 10 seeds collapsed to -144 .. -197 at
+// this budget, and COMIX with tau 0.05 ended at a median of -80, random play's level (-82).
+// Recorded over seeds 0-9 (bench/results/learning_bars/, bench/learning_bars.sh): the mean of
+// the last three tests -69.4 .. -78.7. The bar is -80: above random play, below every recorded
+// seed. Seed 5, whose untrained policy scores -127.8 (seed 0's scores -61.5 by luck, so a
+// learner that learnt nothing would pass there), ends at -69.8 in process (deterministic).
+TEST(TrainerLearningTest, RdhNetOnCn3BeatsRandomPlay) {
   torch::set_num_threads(1);
   std::atomic<bool> stop{false};
   const auto dir = Fresh("learning");
-  Trainer t(
-      LoadRunConfig(RDH_SOURCE_DIR "/config/cn3_comix.yaml",
-                    {"learner.t_max=10000", "learner.tau=0.05", "learner.eval_interval=1000"}),
-      dir, false);
+  Trainer t(LoadRunConfig(RDH_SOURCE_DIR "/config/cn3.yaml",
+                          {"seed=5", "learner.t_max=10000", "learner.tau=0.05",
+                           "learner.eval_interval=1000"}),
+            dir, false);
   t.Run(stop);
   std::vector<double> tests;
   std::istringstream in(tests::ReadFile(dir / "log.csv"));
@@ -236,12 +239,11 @@ TEST(TrainerLearningTest, ComixOnCn3BeatsTheUntrainedPolicy) {
     tests.push_back(std::stod(line.substr(c2 + 1, c3 - c2 - 1)));
   }
   ASSERT_EQ(tests.size(), 11u);
-  const double untrained = tests.front();
-  const double trained = (tests[8] + tests[9] + tests[10]) / 3;
+  const double untrained = tests.front(), trained = (tests[8] + tests[9] + tests[10]) / 3;
   RecordProperty("untrained", std::to_string(untrained));
   RecordProperty("trained", std::to_string(trained));
+  EXPECT_GT(trained, -80.0) << "random play scores -82";
   EXPECT_GT(trained, untrained + 15.0);
-  EXPECT_GT(trained, -95.0);
 }
 
 }  // namespace
