@@ -183,19 +183,19 @@ P="${NS}_pub"
 "$NODES/agent_node" --config "$WORK/run/config.yaml" --agent 0 --model "$WORK/run/model.rdhw" \
   --set "runtime.namespace=$P" > "$WORK/pub_agent.out" 2>&1 &
 AGENT=$!
-"$TOPIC" echo "rt/$P/agent_0/action" -n 1 --wait 30 --duration 40 > "$WORK/pub_action.out" 2>&1 &
+"$TOPIC" echo "rt/$P/agent_0/action" -n 1 --wait 90 --duration 100 > "$WORK/pub_action.out" 2>&1 &
 ECHO=$!
 obs='{agent: 0, episode: 7, step: 3, test: true, own_velocity: [0.1, 0], others: [{kind: 0, x: 0.5, y: 0.2},
   {kind: 0, x: -0.4, y: 0.3}, {kind: 2, x: 0.3, y: -0.6}, {kind: 2, x: -0.7}, {kind: 2, x: 0.8, y: 0.5}]}'
 # The agent opens its action topic once it sees a live observation publisher (AgentNode::
-# OpenActions): pub 3 s of observations; the echo (waiting for the topic) subscribes while they
+# OpenActions): pub 10 s of observations; the echo (waiting for the topic) subscribes while they
 # come and takes one answer.
-"$TOPIC" pub "rt/$P/agent_0/observation" "$obs" --rate 10 --times 30 --wait 30 > "$WORK/pub.out" 2>&1
+"$TOPIC" pub "rt/$P/agent_0/observation" "$obs" --rate 10 --times 100 --wait 60 > "$WORK/pub.out" 2>&1
 rc=$?
 # (test -s on a pipe is always false, so the count is what is checked)
 check "pub exits 0 after a subscriber matched (exit $rc, 'no subscriber' said $(grep -c "no subscriber" "$WORK/pub.out") times)" \
   test "$rc" = 0 -a "$(grep -c "no subscriber" "$WORK/pub.out")" = 0
-check "pub says what it published (30 samples)" test "$(grep -c "^publishing #" "$WORK/pub.out")" = 30
+check "pub says what it published (100 samples)" test "$(grep -c "^publishing #" "$WORK/pub.out")" = 100
 wait "$ECHO"
 cat "$WORK/pub_action.out"
 check "the agent answers that step (episode 7, step 3)" \
