@@ -109,7 +109,8 @@ bool SimNode::WaitForLearner(bool at_start) {
         learner_seen_ && learner_status_.AliveWriters() > 0 &&
         (learner_state_ == node_state::kReady || learner_state_ == node_state::kRunning);
     TrackLearner(alive);
-    // A learner that (re)started reports episode -1: it has nothing of ours to catch up on.
+    // A fresh learner reports episode -1: it has nothing of ours to catch up on (a resumed one
+    // reports the last episode its journal holds).
     const bool caught_up =
         learner_.episode < 0 ||
         learner_.episode >= last_train_episode_ - config_.runtime.max_episode_lag;
