@@ -101,6 +101,8 @@ std::optional<EpisodeAssembler::Complete> EpisodeAssembler::Add(const msg::Trans
   if (!p.got[t]) {
     p.got[t] = true;
     ++p.have;
+  } else if (!m.last) {
+    ++replaced_;
   }
   if (p.have < spec_.episode_limit + 1) return std::nullopt;
   Complete done{m.episode, std::move(p.data)};

@@ -24,7 +24,9 @@ class EpisodeAssembler {
   };
   // Stores `m` in its episode; the episode if `m` completed it. A malformed sample is rejected:
   // nullopt, counted, and its reason in last_error(). A slot that arrives again overwrites the
-  // first and does not count twice towards completing its episode. A slot of an episode no newer
+  // first and does not count twice towards completing its episode (counted in replaced(): the
+  // steps a lost simulator sent of the episode it left unfinished, which its successor plays
+  // again). A slot of an episode no newer
   // than the last completed is a copy (the simulator sends a restarted learner what it had not
   // acknowledged): ignored and counted in duplicates().
   std::optional<Complete> Add(const msg::Transition& m);
@@ -42,6 +44,7 @@ class EpisodeAssembler {
   uint64_t rejected() const { return rejected_; }
   uint64_t dropped() const { return dropped_; }
   uint64_t duplicates() const { return duplicates_; }
+  uint64_t replaced() const { return replaced_; }
   const std::string& last_error() const { return last_error_; }
   size_t pending() const { return partial_.size(); }
 
@@ -54,7 +57,7 @@ class EpisodeAssembler {
   learner::EpisodeSpec spec_;
   std::map<uint32_t, Partial> partial_;
   int64_t last_complete_ = -1;
-  uint64_t slots_ = 0, rejected_ = 0, dropped_ = 0, duplicates_ = 0;
+  uint64_t slots_ = 0, rejected_ = 0, dropped_ = 0, duplicates_ = 0, replaced_ = 0;
   std::string last_error_;
 };
 

@@ -139,14 +139,16 @@ void LearnerNode::Finish() {
   NodeLog("learner",
           "%s at %lld env steps: %llu transitions, %lld gradient steps, %llu weight versions "
           "published, "
-          "%llu rejected, %llu episodes dropped, %llu slots of accepted episodes sent again",
+          "%llu rejected, %llu episodes dropped, %llu slots of accepted episodes sent again, "
+          "%llu steps of an unfinished episode played again",
           StopRequested() ? "stopped" : "done", static_cast<long long>(loop_.env_steps()),
           static_cast<unsigned long long>(assembler_.slots()),
           static_cast<long long>(loop_.algorithm().gradient_steps()),
           static_cast<unsigned long long>(published_),
           static_cast<unsigned long long>(assembler_.rejected()),
           static_cast<unsigned long long>(assembler_.dropped()),
-          static_cast<unsigned long long>(assembler_.duplicates()));
+          static_cast<unsigned long long>(assembler_.duplicates()),
+          static_cast<unsigned long long>(assembler_.replaced()));
   UpdateStatus();
   status_.SetState(StopRequested() ? node_state::kStopping : node_state::kDone);
 }

@@ -95,16 +95,29 @@ bool SimNode::WaitForAgents() {
   }
 }
 
+void SimNode::ReadLearnerStatus() {
+  learner_status_.Take([&](const msg::NodeStatus& s) {
+    learner_ = s;
+    learner_state_ = s.state ? s.state : "";
+    learner_.node = learner_.state = nullptr;  // the loan's strings are gone after Take
+    learner_seen_ = true;
+    learner_started_ = MonotonicSeconds() - s.uptime;
+  });
+}
+
+int64_t SimNode::UnacknowledgedSteps() const {
+  int64_t steps = 0;
+  for (const SentEpisode& e : sent_) {
+    if (static_cast<int64_t>(e.id) <= learner_.episode) continue;
+    for (const SentSlot& slot : e.slots) steps += slot.last ? 0 : 1;
+  }
+  return steps;
+}
+
 bool SimNode::WaitForLearner(bool at_start) {
   double last_log = MonotonicSeconds();
   for (;;) {
-    learner_status_.Take([&](const msg::NodeStatus& s) {
-      learner_ = s;
-      learner_state_ = s.state ? s.state : "";
-      learner_.node = learner_.state = nullptr;  // the loan's strings are gone after Take
-      learner_seen_ = true;
-      learner_started_ = MonotonicSeconds() - s.uptime;
-    });
+    ReadLearnerStatus();
     const bool alive =
         learner_seen_ && learner_status_.AliveWriters() > 0 &&
         (learner_state_ == node_state::kReady || learner_state_ == node_state::kRunning);
@@ -170,7 +183,11 @@ void SimNode::PublishObservation(int agent, uint32_t step, bool test) {
 }
 
 void SimNode::PublishSlot(uint32_t step, bool last, double reward, bool terminal) {
-  SentSlot s;
+  // Built in the retained episode, and written from there.
+  if (sent_.empty() || sent_.back().id != episode_) {
+    sent_.push_back(SentEpisode{episode_, MonotonicSeconds(), {}});
+  }
+  SentSlot& s = sent_.back().slots.emplace_back();
   s.episode = episode_;
   s.step = step;
   s.last = last;
@@ -188,10 +205,6 @@ void SimNode::PublishSlot(uint32_t step, bool last, double reward, bool terminal
     s.missed = missed_now_;
   }
   WriteSlot(s);
-  if (sent_.empty() || sent_.back().id != episode_) {
-    sent_.push_back(SentEpisode{episode_, MonotonicSeconds(), {}});
-  }
-  sent_.back().slots.push_back(std::move(s));
   // The simulator runs at most max_episode_lag episodes ahead, so this holds lag + 2 episodes
   // unless a learner stops acknowledging while still reported alive.
   const size_t keep =
@@ -352,6 +365,7 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
   double ret = 0;
   uint64_t missed_before = missed_;
   const uint32_t limit = static_cast<uint32_t>(env.config().episode_limit);
+  const int64_t steps_before = env_steps_;
   for (uint32_t t = 0; t < limit && !StopRequested(); ++t) {
     if (config_.runtime.step_hz > 0) {  // a fixed step rate: never faster, never catching up
       const double now = MonotonicSeconds();
@@ -385,7 +399,10 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
     step_seconds_ += MonotonicSeconds() - t0;
     ++timed_steps_;
   }
-  if (StopRequested()) return ret;
+  if (StopRequested()) {
+    unfinished_steps_ = env_steps_ - steps_before;
+    return ret;
+  }
   if (!test) {
     ObserveAll(env);
     PublishSlot(limit, true, 0.0, false);
@@ -483,11 +500,26 @@ double SimNode::Run() {
     // Stay until the learner has taken everything (it reports done), at most 60 s.
     const double until = MonotonicSeconds() + 60.0;
     while (MonotonicSeconds() < until && !StopRequested()) {
-      learner_status_.Take(
-          [&](const msg::NodeStatus& s) { learner_state_ = s.state ? s.state : ""; });
+      ReadLearnerStatus();
       if (learner_state_ == node_state::kDone || learner_status_.AliveWriters() == 0) break;
       std::this_thread::sleep_for(kSlice);
     }
+  }
+  // Stopped while training: what the learner never acknowledged, once it has said its last word
+  // (its final status, or its writer gone; at most 5 s), so that env steps = the learner's
+  // accepted env steps + these.
+  std::string unacked;
+  if (train && StopRequested()) {
+    const double until = MonotonicSeconds() + 5.0;
+    while (MonotonicSeconds() < until && learner_status_.AliveWriters() > 0) {
+      ReadLearnerStatus();
+      if (learner_state_ == node_state::kStopping || learner_state_ == node_state::kDone) break;
+      std::this_thread::sleep_for(kSlice);
+    }
+    ReadLearnerStatus();
+    unacked = "; " + std::to_string(UnacknowledgedSteps()) +
+              " env steps not acknowledged by the learner (" + std::to_string(unfinished_steps_) +
+              " of an unfinished episode)";
   }
   const std::string resent =
       resent_ ? "; " + std::to_string(resent_) + " first observations sent again" : "";
@@ -496,10 +528,10 @@ double SimNode::Run() {
                                                  : "";
   const std::string unretained =
       unretained_ ? "; " + std::to_string(unretained_) + " unacknowledged episodes not kept" : "";
-  NodeLog("sim", "%s at %lld env steps; %llu missed actions, %llu rejected%s%s%s",
+  NodeLog("sim", "%s at %lld env steps; %llu missed actions, %llu rejected%s%s%s%s",
           StopRequested() ? "stopped" : "done", static_cast<long long>(env_steps_),
           static_cast<unsigned long long>(missed_), static_cast<unsigned long long>(rejected_),
-          resent.c_str(), again.c_str(), unretained.c_str());
+          unacked.c_str(), resent.c_str(), again.c_str(), unretained.c_str());
   return train ? NAN : eval_mean_;
 }
 

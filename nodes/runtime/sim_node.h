@@ -79,6 +79,10 @@ class SimNode {
   // On the learner's status: forgets what it acknowledged, and sends a restarted learner what
   // it lacks.
   void TrackLearner(bool alive);
+  void ReadLearnerStatus();  // takes the learner's latest status into learner_
+  // Training env steps sent and not acknowledged: in the kept episodes newer than the learner's
+  // last (see max_episode_lag), the unfinished one included.
+  int64_t UnacknowledgedSteps() const;
   void PublishWorld(const sim::Env& env, bool test, double reward, double ret);
   void Evaluate();
   void UpdateStatus();
@@ -118,6 +122,7 @@ class SimNode {
   int64_t env_steps_ = 0, train_episodes_ = 0, next_eval_ = 0;
   int64_t evaluated_at_ = -1;  // env steps of the last evaluation published
   int64_t last_train_episode_ = -1;
+  int64_t unfinished_steps_ = 0;  // training steps of the episode a stop cut short
   uint64_t missed_ = 0, rejected_ = 0, stale_ = 0, received_ = 0;
   uint64_t resent_ = 0;  // first observations sent again (see CollectActions)
   std::deque<SentEpisode> sent_;

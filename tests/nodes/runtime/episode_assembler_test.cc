@@ -98,11 +98,12 @@ TEST(EpisodeAssemblerTest, ARepeatedSlotCompletesNothingTwice) {
   EpisodeAssembler a(Spec());
   for (uint32_t t : {0u, 0u, 1u, 2u}) EXPECT_FALSE(a.Add(Slot(1, t).m));
   EXPECT_TRUE(a.Add(Slot(1, 3).m));
+  EXPECT_EQ(a.replaced(), 1u);
 }
 
 // A restarted simulator goes on from the learner's last episode id (SimNode::Run), so it reuses
 // an id the lost one left unfinished: the new episode completes at its own last slot, with
-// nothing of the old one left in it.
+// nothing of the old one left in it. The lost one's steps are counted as played again.
 TEST(EpisodeAssemblerTest, AReusedIdIsFilledAgainByTheNewEpisode) {
   EpisodeAssembler a(Spec());
   for (uint32_t t : {0u, 1u}) {
@@ -122,6 +123,8 @@ TEST(EpisodeAssemblerTest, AReusedIdIsFilledAgainByTheNewEpisode) {
     EXPECT_FLOAT_EQ(done->data.actions[0][t][0][0].item<float>(), 0.5f * (500.0f + t));
   }
   EXPECT_EQ(a.pending(), 0u);
+  EXPECT_EQ(a.replaced(), 2u);
+  EXPECT_EQ(a.slots(), 5u);  // 2 lost + 3 of the new episode; its last observation is no step
 }
 
 // The simulator sends a restarted learner the episodes it had not acknowledged; a copy may also
