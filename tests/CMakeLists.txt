@@ -88,7 +88,7 @@ rdh_test_binary(runtime_tests TORCH
 add_executable(rdh_fault end_to_end/fault_main.cc)
 target_link_libraries(rdh_fault PRIVATE rdh_runtime)
 foreach(t train_end_to_end topic_tools faults learning many_processes algorithms late_join step_rate
-          stalled_reader multi_host security composed_agents restarts learner_crash one_run)
+          stalled_reader multi_host security composed_agents restarts learner_crash one_run soak)
   add_test(NAME Dds.${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   # Above the scripts' own limits (train_within), which fail with the logs instead.
