@@ -139,9 +139,12 @@ void BM_AcceptEpisode(benchmark::State& state, const char* preset) {
     const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
     for (int i = 0; i < s.config.learner.batch_size; ++i) loop.AddEpisode(One(batch, i), 0.0, i);
     int64_t id = s.config.learner.batch_size;
-    for (auto _ : state) benchmark::DoNotOptimize(loop.AddEpisode(One(batch, id % 32), 0.0, id++));
+    for (auto _ : state) {
+      const int64_t k = id++;
+      benchmark::DoNotOptimize(loop.AddEpisode(One(batch, k % 32), 0.0, k));
+    }
     if (state.range(0) != 0) {
-      state.counters["journal_MB"] = std::filesystem::file_size(dir / "journal.bin") / 1e6;
+      state.counters["journal_MB"] = std::filesystem::file_size(loop.folder().journal()) / 1e6;
     }
   }
   std::filesystem::remove_all(dir);

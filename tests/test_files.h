@@ -18,12 +18,13 @@ inline std::string ReadFile(const std::filesystem::path& path) {
   return s.str();
 }
 
-// <tmp>/rdh_<prefix>_<test name>, empty (any earlier content removed).
-inline std::filesystem::path ScratchDir(const std::string& prefix) {
+// <tmp>/rdh_<prefix>_<test name>, with nothing in it: absent, or empty with `create`.
+inline std::filesystem::path ScratchDir(const std::string& prefix, bool create = false) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() /
       ("rdh_" + prefix + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::remove_all(dir);
+  if (create) std::filesystem::create_directories(dir);
   return dir;
 }
 

@@ -58,6 +58,7 @@ class RunFolder {
   const std::filesystem::path& dir() const { return dir_; }
   std::filesystem::path checkpoint() const { return dir_ / "checkpoint.pt"; }
   std::filesystem::path model() const { return dir_ / "model.rdhw"; }
+  std::filesystem::path journal() const { return dir_ / "journal.bin"; }
   std::filesystem::path config() const { return dir_ / "config.yaml"; }
   std::filesystem::path log() const { return dir_ / "log.csv"; }
 

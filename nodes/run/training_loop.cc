@@ -44,7 +44,7 @@ TrainingLoop::~TrainingLoop() = default;
 
 TrainingLoop::JournalReplay TrainingLoop::OpenJournal() {
   JournalReplay r;
-  const std::filesystem::path path = folder_.dir() / "journal.bin";
+  const std::filesystem::path path = folder_.journal();
   if (resumed_) {
     const JournalContents j = EpisodeJournal::Read(path, buffer_.spec(), /*repair=*/true);
     r.discarded_bytes = j.discarded_bytes;
@@ -74,12 +74,7 @@ TrainingLoop::JournalReplay TrainingLoop::OpenJournal() {
     replaying_ = false;
     // Rows the state does not account for (written after its last journalled record, or by a
     // run from before the journal after its checkpoint) come again from the simulator.
-    const int64_t env = env_steps_;
-    const int64_t first_stale = rows_known_ || r.rows > 0 ? last_row_steps_ + 1
-                                : env >= config_.learner.t_max
-                                    ? env
-                                    : FirstEvaluationFrom(env, config_.learner.eval_interval);
-    r.dropped_rows = folder_.DropRowsFrom(first_stale);
+    r.dropped_rows = folder_.DropRowsFrom(FirstStaleRow(r.rows > 0));
     journal_ = std::make_unique<EpisodeJournal>(path, buffer_.spec(), episodes_);
   } else {
     journal_ = std::make_unique<EpisodeJournal>(path, buffer_.spec(), episodes_);
@@ -90,6 +85,15 @@ TrainingLoop::JournalReplay TrainingLoop::OpenJournal() {
     SaveCheckpoint();
   }
   return r;
+}
+
+int64_t TrainingLoop::FirstStaleRow(bool replayed_rows) const {
+  // The last row is known (the checkpoint's, or one replayed): every row after it is stale.
+  if (rows_known_ || replayed_rows) return last_row_steps_ + 1;
+  // A checkpoint from before the journal: rows from the next evaluation due (the final one at
+  // t_max, if the run got there).
+  if (env_steps_ >= config_.learner.t_max) return env_steps_;
+  return FirstEvaluationFrom(env_steps_, config_.learner.eval_interval);
 }
 
 bool TrainingLoop::IsLastRow(int64_t env_steps, double test_mean, double test_std) const {

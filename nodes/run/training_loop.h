@@ -92,6 +92,9 @@ class TrainingLoop {
 
  private:
   void LoadCheckpoint();
+  // After a resume's replay: the env step from which log.csv rows are stale (written after the
+  // state's last row, and written again as the simulator resends them).
+  int64_t FirstStaleRow(bool replayed_rows) const;
 
   RunConfig config_;
   PolicyLayout layout_;

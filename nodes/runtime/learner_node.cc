@@ -55,8 +55,7 @@ LearnerNode::LearnerNode(const RunConfig& config, const std::filesystem::path& o
               loop_.folder().log().string().c_str(), static_cast<long long>(r.dropped_rows));
     }
   }
-  last_episode_ = loop_.last_source_id();
-  assembler_.SetLastComplete(last_episode_);
+  assembler_.SetLastComplete(loop_.last_source_id());
   waitset_.Attach(transitions_.handle());
   waitset_.Attach(evaluations_.handle());
   waitset_.Attach(sim_status_.handle());
@@ -90,17 +89,13 @@ void LearnerNode::TakeTransitions() {
 }
 
 void LearnerNode::Learn(uint32_t episode, learner::EpisodeBatch& data) {
-  last_episode_ = episode;
   if (loop_.AddEpisode(data, data.reward.sum().item<double>(), episode) &&
       loop_.algorithm().gradient_steps() % config_.runtime.weights_interval == 0) {
     Publish();
   }
   // Ready until the first episode accepted: the simulator sends a restarted learner, ready,
-  // what its predecessor had not acknowledged.
-  if (!running_) {
-    running_ = true;
-    status_.SetState(node_state::kRunning);
-  }
+  // what its predecessor had not acknowledged (SetState publishes only a change).
+  status_.SetState(node_state::kRunning);
   UpdateStatus();
   progress_.Tick(loop_.env_steps());
 }
@@ -124,7 +119,7 @@ void LearnerNode::TakeEvaluations() {
 void LearnerNode::UpdateStatus() {
   msg::NodeStatus& s = status_.status();
   s.policy_version = static_cast<uint64_t>(loop_.algorithm().gradient_steps());
-  s.episode = last_episode_;
+  s.episode = loop_.last_source_id();
   s.env_steps = static_cast<uint64_t>(loop_.env_steps());
   s.received = assembler_.slots();
   s.rejected = assembler_.rejected();

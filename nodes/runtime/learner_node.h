@@ -56,9 +56,7 @@ class LearnerNode {
   Progress progress_;
   std::string sim_state_;
 
-  int64_t last_episode_ = -1;  // the simulator's id of the last episode accepted
   uint64_t published_ = 0;
-  bool running_ = false;  // accepted an episode (status state running)
 };
 
 }  // namespace rdh::nodes

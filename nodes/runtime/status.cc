@@ -27,9 +27,9 @@ NamespaceGuard::NamespaceGuard(dds::Participant& p, const Topics& topics,
   }
   for (const std::string& r : watched) {
     const bool own = std::find(roles.begin(), roles.end(), r) != roles.end();
-    watches_.push_back({r, own,
-                        dds::Reader<msg::NodeStatus>(p, topics.Status(r), dds::Profile::kLatched, 0,
-                                                     /*others_only=*/true)});
+    watches_.emplace_back(r, own,
+                          dds::Reader<msg::NodeStatus>(p, topics.Status(r), dds::Profile::kLatched,
+                                                       0, /*others_only=*/true));
   }
 }
 

@@ -2,6 +2,7 @@
 // A node's heartbeat on its status topic (rt/<ns>/<node>/status, latched): what rdh_topic echo and
 // the launch scripts read to see each process's state, version and counters.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nodes/dds/dds.h"
@@ -44,6 +45,8 @@ class NamespaceGuard {
 
  private:
   struct Watch {
+    Watch(std::string r, bool o, dds::Reader<msg::NodeStatus> rd)
+        : role(std::move(r)), own(o), reader(std::move(rd)) {}
     std::string role;
     bool own;  // one of this process's roles
     dds::Reader<msg::NodeStatus> reader;

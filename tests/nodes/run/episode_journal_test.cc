@@ -16,21 +16,16 @@
 #include "nodes/run/agent_factory.h"
 #include "nodes/run/training_loop.h"
 #include "policy/weights.h"
+#include "tests/nodes/run/small_run.h"
+#include "tests/test_files.h"
 
 namespace rdh::nodes {
 namespace {
 
-RunConfig Config() {
-  return LoadRunConfig(RDH_SOURCE_DIR "/config/cn3.yaml",
-                       {"policy.network=mlp", "learner.batch_size=2", "learner.buffer_size=8",
-                        "learner.checkpoint_interval=100", "seed=5"});
-}
+RunConfig Config() { return SmallRun(/*checkpoint_interval=*/100); }
 
 std::filesystem::path Fresh(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rdh_episode_journal_test_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return tests::ScratchDir("episode_journal_" + name, /*create=*/true);
 }
 
 // Episode `k` of a made-up stream: every field random under seed k, steps all filled.

@@ -11,20 +11,16 @@
 #include <vector>
 
 #include "nodes/run/agent_factory.h"
+#include "tests/nodes/run/small_run.h"
+#include "tests/test_files.h"
 
 namespace rdh::nodes {
 namespace {
 
-RunConfig Config() {
-  return LoadRunConfig(RDH_SOURCE_DIR "/config/cn3.yaml",
-                       {"policy.network=mlp", "learner.batch_size=2", "learner.buffer_size=8",
-                        "learner.checkpoint_interval=50", "seed=5"});
-}
+RunConfig Config() { return SmallRun(/*checkpoint_interval=*/50); }
 
 std::filesystem::path Fresh(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rdh_training_loop_test_" + name);
-  std::filesystem::remove_all(dir);
-  return dir;
+  return tests::ScratchDir("training_loop_" + name);
 }
 
 TEST(TrainingLoopTest, OneGradientStepPerEpisodeOnceABatchIsBuffered) {
