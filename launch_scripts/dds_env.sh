@@ -95,6 +95,43 @@ restart_after() {
   for ((t = 1; t < ${quick_fails[$role]}; t++)); do ((restart_delay = restart_delay * 2 > 30 ? 30 : restart_delay * 2)); done
   return 0
 }
+# supervise LOG_OF: the loop train.sh and evaluate.sh share, until the run ends. Every 0.2 s, a
+# role of roles[] that exited is either the run's end or restarted after the back-off of the
+# policy above (restarts[ROLE] counts them). The caller defines:
+#   start ROLE          starts a process of ROLE in the background (pid[ROLE])
+#   clean_exit ROLE     ROLE exited 0: exits the script if that ends the run; returns 0 if ROLE
+#                       is done and stays down, 1 if it is restarted as a failure would be
+#   give_up RC          stops every process and exits (the run cannot go on; RC: the status)
+#   LOG_OF ROLE         prints ROLE's log file
+# and may set stopping=1 (a stop under way: nothing more is restarted).
+declare -A restarts
+stopping=0
+supervise() {
+  local log_of="$1" r rc
+  local -A due ended  # role -> time (ms) of its restart; roles done
+  while :; do
+    sleep 0.2 & wait $!
+    for r in "${roles[@]}"; do
+      [[ -n "${ended[$r]:-}" ]] && continue
+      if [[ -n "${due[$r]:-}" ]]; then
+        if (( $(now_ms) >= due[$r] )) && ((stopping == 0)); then
+          unset "due[$r]"
+          echo "$(basename "$0"): restarting $r (restart ${restarts[$r]})" >&2
+          start "$r"
+        fi
+        continue
+      fi
+      kill -0 "${pid[$r]}" 2>/dev/null && continue
+      wait "${pid[$r]}"; rc=$?
+      if [[ $rc == 0 ]] && clean_exit "$r"; then ended[$r]=1; continue; fi
+      ((stopping)) && continue
+      echo "$(basename "$0"): $r exited with status $rc (log: $("$log_of" "$r"))" >&2
+      restart_after "$r" "$rc" "$("$log_of" "$r")" || give_up "$rc"
+      restarts[$r]=$(( ${restarts[$r]:-0} + 1 ))
+      due[$r]=$(( $(now_ms) + restart_delay * 1000 ))
+    done
+  done
+}
 # agent_groups N PER: the agent process roles for N agents, PER to a process: agents_<first>-<last>
 # for several (agent_node composes those agents in one process), agent_<i> for one. A role is
 # also the process's enclave, /rdh/ROLE (see keystore.sh --agents-per-process).

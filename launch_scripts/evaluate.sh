@@ -58,22 +58,13 @@ cleanup() {
 }
 trap 'cleanup; exit 130' INT TERM
 for r in "${roles[@]}"; do start "$r"; done
-# Supervise as train.sh does (the restart policy in dds_env.sh): the simulator finishing its
-# episodes ends the evaluation (it prints the mean return); a process that dies is restarted (a
-# restarted simulator runs the episodes again from the first).
-declare -A due
-while :; do
-  sleep 0.2 & wait $!
-  for r in "${roles[@]}"; do
-    if [[ -n "${due[$r]:-}" ]]; then
-      if (( $(now_ms) >= due[$r] )); then unset "due[$r]"; echo "evaluate.sh: restarting $r" >&2; start "$r"; fi
-      continue
-    fi
-    kill -0 "${pid[$r]}" 2>/dev/null && continue
-    wait "${pid[$r]}"; rc=$?
-    if [[ "$r" == sim && $rc == 0 ]]; then cleanup; exit 0; fi
-    echo "evaluate.sh: $r exited with status $rc (log: $run/logs/evaluate_$r.log)" >&2
-    if ! restart_after "$r" "$rc" "$run/logs/evaluate_$r.log"; then cleanup; exit "$rc"; fi
-    due[$r]=$(( $(now_ms) + restart_delay * 1000 ))
-  done
-done
+# Supervise as train.sh does (dds_env.sh): the simulator finishing its episodes ends the
+# evaluation (it prints the mean return); a process that dies is restarted (a restarted
+# simulator runs the episodes again from the first).
+clean_exit() {
+  [[ "$1" == sim ]] && { cleanup; exit 0; }
+  return 1  # an agent has no reason to end first: restarted
+}
+give_up() { cleanup; exit "$1"; }
+log_of() { echo "$run/logs/evaluate_$1.log"; }
+supervise log_of

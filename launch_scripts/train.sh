@@ -70,7 +70,7 @@ mkdir -p "$out/logs"
 logs="$out/logs"
 echo "train.sh: $agents agents, simulator and learner over DDS (domain ${ROS_DOMAIN_ID:-0}); run folder $out"
 
-declare -A pid restarts ended
+declare -A pid
 start() {  # start ROLE: launches one process in the background
   local role="$1"
   case "$role" in
@@ -90,7 +90,6 @@ start() {  # start ROLE: launches one process in the background
 
 for r in "${roles[@]}"; do start "$r"; done
 
-stopping=0
 stop_all() {
   stopping=1
   for r in "${roles[@]}"; do kill -INT "${pid[$r]}" 2>/dev/null; done
@@ -108,37 +107,17 @@ stop_all() {
 clean=1
 trap 'echo; echo "train.sh: stopping (signal)"; stop_all; echo "train.sh: stopped; resume with: ./launch_scripts/train.sh --resume $out"; exit $((clean ? 0 : 1))' INT TERM
 
-# Supervise: the learner finishing ends the run; a process that dies is restarted after a
-# back-off (at least 2 s, so the others notice the loss first), as the restart policy in
-# dds_env.sh says, until a crash loop stops the run.
-declare -A due  # role -> time (ms) of its restart
-while :; do
-  sleep 0.2 & wait $!
-  for r in "${roles[@]}"; do
-    [[ -n "${ended[$r]:-}" ]] && continue
-    if [[ -n "${due[$r]:-}" ]]; then
-      if (( $(now_ms) >= due[$r] )) && ((stopping == 0)); then
-        unset "due[$r]"
-        echo "train.sh: restarting $r (restart ${restarts[$r]})" >&2
-        start "$r"
-      fi
-      continue
-    fi
-    kill -0 "${pid[$r]}" 2>/dev/null && continue
-    wait "${pid[$r]}"; rc=$?
-    if [[ "$r" == learner && $rc == 0 ]]; then
-      stop_all
-      echo "train.sh: finished; run folder $out (process logs in $logs)"
-      exit 0
-    fi
-    if [[ $rc == 0 ]]; then ended[$r]=1; continue; fi  # the simulator is done
-    ((stopping)) && continue
-    echo "train.sh: $r exited with status $rc (log: $logs/$r.log)" >&2
-    if ! restart_after "$r" "$rc" "$logs/$r.log"; then
-      stop_all
-      exit 1
-    fi
-    restarts[$r]=$(( ${restarts[$r]:-0} + 1 ))
-    due[$r]=$(( $(now_ms) + restart_delay * 1000 ))
-  done
-done
+# Supervise (dds_env.sh): the learner finishing ends the run, the simulator finishing stays
+# down; a process that dies is restarted after a back-off (at least 2 s, so the others notice
+# the loss first), until a crash loop stops the run.
+clean_exit() {
+  if [[ "$1" == learner ]]; then
+    stop_all
+    echo "train.sh: finished; run folder $out (process logs in $logs)"
+    exit 0
+  fi
+  return 0  # the simulator is done
+}
+give_up() { stop_all; exit 1; }
+log_of() { echo "$logs/$1.log"; }
+supervise log_of
