@@ -28,6 +28,11 @@ find_package(CLI11 REQUIRED)
 # libcrypto: the DDS Security enclave checks (nodes/dds/security.cc) read the certificates Cyclone's
 # security plugins, themselves built on OpenSSL, will read, to name a bad file before they refuse it.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# zstd and lz4 (libzstd-dev, liblz4-dev): the compressed chunks of rdh_topic bag record's MCAP
+# files, the two compressions the format names. liblz4-dev ships no CMake package.
+find_package(zstd REQUIRED CONFIG)
+find_path(LZ4_INCLUDE_DIR lz4frame.h REQUIRED)
+find_library(LZ4_LIBRARY lz4 REQUIRED)
 if(RDH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

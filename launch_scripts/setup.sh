@@ -14,6 +14,7 @@ JOBS="${RDH_JOBS:-2}"
 # chromium, libxml2-utils, libpng-dev: the rendering test (Scripts.render) parses rdh_render's
 # SVG (xmllint) and checks a headless Chromium screenshot of it (libpng); nothing else uses them.
 # clang-format: Scripts.format checks every source against .clang-format.
+# libzstd-dev, liblz4-dev: the compressed chunks of bag record's MCAP files.
 # libfastrtps-dev, fastddsgen: Fast DDS (ROS 2's default RMW vendor) for the cross-vendor test
 # (Dds.fastdds); nothing in the product links it.
 PACKAGES=(
@@ -25,6 +26,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev
   libssl-dev openssl
+  libzstd-dev liblz4-dev
   gnuplot-nox
   libfastrtps-dev fastddsgen
   chromium libxml2-utils libpng-dev

@@ -93,7 +93,8 @@ add_library(rdh_inspect STATIC
   inspect/text.cc
   inspect/window.cc
 )
-target_link_libraries(rdh_inspect PUBLIC rdh_dds yaml-cpp)
+target_link_libraries(rdh_inspect PUBLIC rdh_dds yaml-cpp PRIVATE zstd::libzstd_shared ${LZ4_LIBRARY})
+target_include_directories(rdh_inspect PRIVATE ${LZ4_INCLUDE_DIR})
 
 # tools: one thin main per program, all in build/nodes/ where the launch scripts find them.
 function(rdh_tool name source)

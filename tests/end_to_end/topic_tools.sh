@@ -3,7 +3,9 @@
 # and QoS (-v: every policy); echo prints a sample, one field, or values as CSV; hz measures a
 # known 50 Hz publisher from source timestamps and stops reporting a rate when it stops; delay
 # measures a publisher that stamps its samples 0.25 s early; type and find name types and
-# topics; bag record writes an MCAP file that bag info reads back and bag play publishes again;
+# topics; bag record writes an indexed, compressed MCAP file that bag info reads back from its
+# summary and bag play publishes again, leaves out what -x names, picks up a topic that appears
+# later, and a recording SIGKILLed is recovered whole;
 # pub feeds a hand-written observation to a lone agent on the trained model, which answers it.
 source "$(dirname "$0")/lib.sh"
 cd "$SRC"
@@ -159,7 +161,48 @@ check "bag record -a records every topic of the run, the weights' 512 KiB chunks
   -n "$(grep -E "^  Topic: /$NS/learner/policy_weights \| Type: rdhnet_msgs/msg/PolicyWeights \| Count: [1-9]" "$WORK/bag_all.out")"
 check "bag record -a leaves the ROS 2 graph (ros_discovery_info) out, as ros2 bag does" \
   test "$(grep -c "ros_discovery_info" "$WORK/bag_all.out")" = 0
+check "bag info reads a recording from its summary (indexed, zstd chunks by default)" \
+  grep -q "^Indexed: *yes (read from the summary)" "$WORK/bag_all.out" -a \
+  -n "$(grep -E "^Chunks: *[1-9][0-9]* \(zstd\)$" "$WORK/bag_all.out")"
 rm -f "$WORK/all.mcap"
+# -x leaves a heavy topic out; -a picks up a topic whose publisher appears after the start.
+"$TOPIC" bag record -a -x policy_weights --compression lz4 -o "$WORK/light.mcap" --duration 8 \
+  > "$WORK/light.out" 2>&1 &
+REC=$!
+sleep 3
+late='{agent: 9, episode: 1, step: 0, test: true, own_velocity: [0, 0], others: [{kind: 0, x: 0.5}]}'
+"$TOPIC" pub "rt/$NS/agent_9/observation" "$late" --rate 10 --times 30 --wait 10 > /dev/null 2>&1
+wait "$REC"
+"$TOPIC" bag info "$WORK/light.mcap" > "$WORK/light_info.out"
+cat "$WORK/light.out" "$WORK/light_info.out"
+check "bag record -x policy_weights: recorded without the weights, in lz4 chunks" \
+  test "$(grep -c "policy_weights" "$WORK/light_info.out")" = 0 -a \
+  -n "$(grep -E "^Chunks: *[1-9][0-9]* \(lz4\)$" "$WORK/light_info.out")"
+check "bag record -a: a topic that appeared 3 s in is recorded too" \
+  bash -c "grep -q 'recording /$NS/agent_9/observation too' '$WORK/light.out' &&
+           grep -Eq '^  Topic: /$NS/agent_9/observation \| Type: rdhnet_msgs/msg/Observation \| Count: [1-9]' '$WORK/light_info.out'"
+out=$("$TOPIC" bag record "/$NS/nobody/here" --wait 2 -o "$WORK/none.mcap" 2>&1); rc=$?
+check "a named topic still without a publisher after --wait 2: exit 2, naming it ($out)" \
+  test "$rc" = 2 -a -n "$(grep "topic 'rt/$NS/nobody/here' has no publisher in the domain after --wait 2 s" <<<"$out")" -a \
+  -n "$(grep "^waiting for 'rt/$NS/nobody/here' (no publisher yet)" <<<"$out")"
+# A recording SIGKILLed: bag info says how many complete messages it holds, and bag recover
+# writes them all to an indexed file.
+"$TOPIC" bag record -a -o "$WORK/killed.mcap" > /dev/null 2>&1 &
+REC=$!
+sleep 5
+kill -KILL "$REC"; wait "$REC" 2>/dev/null
+"$TOPIC" bag info "$WORK/killed.mcap" > "$WORK/killed_info.out" 2> "$WORK/killed_info.err"; rc=$?
+cat "$WORK/killed_info.err"
+held=$(sed -n 's/.*it holds the \([0-9]*\) complete messages.*/\1/p' "$WORK/killed_info.err")
+check "bag info on a SIGKILLed recording: exit 0, cut short, holding ${held:-no} complete messages" \
+  test "$rc" = 0 -a "${held:-0}" -gt 0
+"$TOPIC" bag recover "$WORK/killed.mcap" -o "$WORK/recovered.mcap" > "$WORK/recover.out"; rc=$?
+"$TOPIC" bag info "$WORK/recovered.mcap" > "$WORK/recovered_info.out"
+cat "$WORK/recover.out"
+check "bag recover writes all $held to an indexed file (exit $rc)" \
+  bash -c "test $rc = 0 && grep -q '^Indexed: *yes' '$WORK/recovered_info.out' &&
+           test \"\$(sed -n 's/^Messages: *//p' '$WORK/recovered_info.out')\" = '$held'"
+rm -f "$WORK"/{light,none,killed,recovered}.mcap
 out=$("$TOPIC" type "rt/$NS/nowhere" 2>&1); rc=$?
 check "type of an unknown topic exits 2 (got $rc), saying so ($out)" \
   test "$rc" = 2 -a -n "$(grep "not found in the domain" <<<"$out")"

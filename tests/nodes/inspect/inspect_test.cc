@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -306,62 +307,155 @@ std::filesystem::path TempFile(const std::string& name) {
          ("rdh_inspect_test_" + std::to_string(getpid()) + "_" + name);
 }
 
+// Each compression: what the writer wrote, the reader gets back, message by message; and the
+// summary alone (read from the footer) says the same of channels, counts and times.
 TEST(Mcap, WritesWhatItsReaderGetsBack) {
-  const auto file = TempFile("a.mcap");
-  const std::vector<uint8_t> bytes = {0, 1, 0, 0, 7, 7};
-  uint16_t a = 0, c = 0;
-  {
-    McapWriter w(file);
-    a = w.AddChannel("/agent_0/action", "rdhnet_msgs/msg/Action", Ros2MsgSchema("Action"),
-                     "- history: keep_last\n");
-    c = w.AddChannel("/chatter", "std_msgs/msg/String", "", "");  // no definition, no QoS
-    w.Write(a, 0, 2000, 1000, bytes);
-    w.Write(c, 0, 5000, 4000, bytes);
-    w.Write(a, 1, 3000, 2500, std::vector<uint8_t>(40, 1));
-  }  // closed by the destructor
-  const McapFile read = ReadMcap(file);
-  const McapInfo& info = read.info;
-  EXPECT_EQ(info.profile, "ros2");
-  EXPECT_EQ(info.messages, 3u);
-  EXPECT_EQ(info.first_log_time, 2000u);
-  EXPECT_EQ(info.last_log_time, 5000u);
-  ASSERT_EQ(info.channels.size(), 2u);
-  EXPECT_EQ(info.channels[0].topic, "/agent_0/action");
-  EXPECT_EQ(info.channels[0].type, "rdhnet_msgs/msg/Action");
-  EXPECT_EQ(info.channels[0].schema_encoding, "ros2msg");
-  EXPECT_EQ(info.channels[0].schema, Interfaces().at("Action"));
-  EXPECT_EQ(info.channels[0].message_encoding, "cdr");
-  EXPECT_EQ(info.channels[0].messages, 2u);
-  EXPECT_EQ(info.channels[0].bytes, 46u);
-  EXPECT_EQ(info.channels[0].offered_qos_profiles, "- history: keep_last\n");
-  EXPECT_EQ(info.channels[1].offered_qos_profiles, "");
-  EXPECT_EQ(info.channels[1].type, "std_msgs/msg/String");  // named, with no definition
-  EXPECT_EQ(info.channels[1].schema_encoding, "");
-  EXPECT_EQ(info.channels[1].schema, "");
-  EXPECT_EQ(info.channels[1].messages, 1u);
-  // The messages in the order written, each with its times and bytes.
-  ASSERT_EQ(read.messages.size(), 3u);
-  EXPECT_EQ(read.messages[0].channel, a);
-  EXPECT_EQ(read.messages[1].channel, c);
-  EXPECT_EQ(read.messages[1].log_time, 5000u);
-  EXPECT_EQ(read.messages[1].publish_time, 4000u);
-  EXPECT_EQ(info.first_publish_time, 1000u);
-  const auto data = read.Data(read.messages[1]);
-  EXPECT_EQ(std::vector<uint8_t>(data.begin(), data.end()), bytes);
-  EXPECT_EQ(read.Data(read.messages[2]).size(), 40u);
+  for (const McapCompression compression :
+       {McapCompression::kNone, McapCompression::kZstd, McapCompression::kLz4}) {
+    SCOPED_TRACE(McapCompressionName(compression));
+    const auto file = TempFile("a.mcap");
+    const std::vector<uint8_t> bytes = {0, 1, 0, 0, 7, 7};
+    uint16_t a = 0, c = 0;
+    {
+      McapWriterOptions o;
+      o.compression = compression;
+      McapWriter w(file, o);
+      a = w.AddChannel("/agent_0/action", "rdhnet_msgs/msg/Action", Ros2MsgSchema("Action"),
+                       "- history: keep_last\n");
+      c = w.AddChannel("/chatter", "std_msgs/msg/String", "", "");  // no definition, no QoS
+      w.Write(a, 0, 2000, 1000, bytes);
+      w.Write(c, 0, 5000, 4000, bytes);
+      w.Write(a, 1, 3000, 2500, std::vector<uint8_t>(40, 1));
+    }  // closed by the destructor
+    const McapFile read = ReadMcap(file);
+    const McapInfo& info = read.info;
+    EXPECT_EQ(info.profile, "ros2");
+    EXPECT_EQ(info.messages, 3u);
+    EXPECT_EQ(info.first_log_time, 2000u);
+    EXPECT_EQ(info.last_log_time, 5000u);
+    EXPECT_EQ(info.chunks, 1u);
+    EXPECT_EQ(info.compressions, std::vector<std::string>{McapCompressionName(compression)});
+    ASSERT_EQ(info.channels.size(), 2u);
+    EXPECT_EQ(info.channels[0].topic, "/agent_0/action");
+    EXPECT_EQ(info.channels[0].type, "rdhnet_msgs/msg/Action");
+    EXPECT_EQ(info.channels[0].schema_encoding, "ros2msg");
+    EXPECT_EQ(info.channels[0].schema, Interfaces().at("Action"));
+    EXPECT_EQ(info.channels[0].message_encoding, "cdr");
+    EXPECT_EQ(info.channels[0].messages, 2u);
+    EXPECT_EQ(info.channels[0].bytes, 46u);
+    EXPECT_EQ(info.channels[0].offered_qos_profiles, "- history: keep_last\n");
+    EXPECT_EQ(info.channels[1].offered_qos_profiles, "");
+    EXPECT_EQ(info.channels[1].type, "std_msgs/msg/String");  // named, with no definition
+    EXPECT_EQ(info.channels[1].schema_encoding, "");
+    EXPECT_EQ(info.channels[1].schema, "");
+    EXPECT_EQ(info.channels[1].messages, 1u);
+    // The messages in the order written, each with its times, sequence and bytes.
+    ASSERT_EQ(read.messages.size(), 3u);
+    EXPECT_EQ(read.messages[0].channel, a);
+    EXPECT_EQ(read.messages[1].channel, c);
+    EXPECT_EQ(read.messages[1].log_time, 5000u);
+    EXPECT_EQ(read.messages[1].publish_time, 4000u);
+    EXPECT_EQ(read.messages[2].sequence, 1u);
+    EXPECT_EQ(info.first_publish_time, 1000u);
+    const auto data = read.Data(read.messages[1]);
+    EXPECT_EQ(std::vector<uint8_t>(data.begin(), data.end()), bytes);
+    EXPECT_EQ(read.Data(read.messages[2]).size(), 40u);
+    EXPECT_EQ(read.cut_at, 0u);
 
-  // Cut short, or not MCAP at all: refused, naming the file.
-  const auto size = std::filesystem::file_size(file);
-  std::filesystem::resize_file(file, size - 20);
+    const std::optional<McapInfo> summary = ReadMcapSummary(file);
+    ASSERT_TRUE(summary);
+    EXPECT_TRUE(summary->from_summary);
+    EXPECT_EQ(summary->profile, "ros2");
+    EXPECT_EQ(summary->messages, 3u);
+    EXPECT_EQ(summary->first_log_time, 2000u);
+    EXPECT_EQ(summary->last_log_time, 5000u);
+    EXPECT_EQ(summary->chunks, 1u);
+    EXPECT_EQ(summary->compressions, info.compressions);
+    ASSERT_EQ(summary->channels.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+      EXPECT_EQ(summary->channels[i].topic, info.channels[i].topic);
+      EXPECT_EQ(summary->channels[i].type, info.channels[i].type);
+      EXPECT_EQ(summary->channels[i].schema, info.channels[i].schema);
+      EXPECT_EQ(summary->channels[i].offered_qos_profiles, info.channels[i].offered_qos_profiles);
+      EXPECT_EQ(summary->channels[i].messages, info.channels[i].messages);
+    }
+
+    // Cut short, or not MCAP at all: refused, naming the file; no summary to read.
+    const auto size = std::filesystem::file_size(file);
+    std::filesystem::resize_file(file, size - 20);
+    try {
+      ReadMcap(file);
+      FAIL() << "a cut file was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file.string() + ": not an MCAP file"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(ReadMcapSummary(file));
+    std::ofstream(file) << "not mcap";
+    EXPECT_THROW(ReadMcap(file), InputError);
+    EXPECT_THROW(ReadMcapSummary(file), InputError);
+    std::filesystem::remove(file);
+  }
+  EXPECT_THROW(ParseMcapCompression("gzip"), InputError);
+}
+
+// Chunks close at their size, so a long recording is many; one cut short anywhere (a recording
+// killed, a disk full) still gives every message of the chunks before the cut, and those alone.
+TEST(Mcap, ACutFileGivesTheMessagesOfItsWholeChunks) {
+  const auto file = TempFile("cut.mcap");
+  McapWriterOptions o;
+  o.compression = McapCompression::kNone;  // chunks of a known size: cuts inside each
+  o.chunk_size = 1000;                     // about 9 messages of 100 bytes
+  std::vector<uint64_t> chunk_ends;  // the file's size after each chunk, and its messages then
+  std::vector<uint64_t> messages_then;
+  {
+    McapWriter w(file, o);
+    const uint16_t ch =
+        w.AddChannel("/world/state", "rdhnet_msgs/msg/WorldState", Ros2MsgSchema("WorldState"), "");
+    uint64_t last = w.bytes();
+    for (uint32_t i = 0; i < 100; ++i) {
+      w.Write(ch, i, 1000 + i, 900 + i, std::vector<uint8_t>(100, static_cast<uint8_t>(i)));
+      if (w.bytes() != last) {  // a chunk went out
+        chunk_ends.push_back(w.bytes());
+        messages_then.push_back(i + 1);
+        last = w.bytes();
+      }
+    }
+  }
+  ASSERT_GE(chunk_ends.size(), 8u);
+  // And one more at Close, unless the last message filled one.
+  EXPECT_EQ(ReadMcapSummary(file)->chunks, chunk_ends.size() + (messages_then.back() < 100));
+  const std::vector<uint8_t> whole = [&] {
+    std::ifstream in(file, std::ios::binary);
+    return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), {});
+  }();
+  for (size_t k = 0; k + 1 < chunk_ends.size(); ++k) {  // cuts inside chunk k + 1
+    for (const uint64_t cut : {chunk_ends[k], chunk_ends[k] + 7, chunk_ends[k] + 300}) {
+      std::ofstream(file, std::ios::binary | std::ios::trunc)
+          .write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(cut));
+      EXPECT_THROW(ReadMcap(file), InputError) << "cut at " << cut;
+      EXPECT_FALSE(ReadMcapSummary(file));
+      const McapFile got = ReadMcap(file, /*recover=*/true);
+      EXPECT_EQ(got.cut_at, chunk_ends[k]) << "cut at " << cut;
+      ASSERT_EQ(got.messages.size(), messages_then[k]) << "cut at " << cut;
+      EXPECT_EQ(got.info.messages, messages_then[k]);
+      EXPECT_EQ(got.info.channels.at(0).messages, messages_then[k]);
+      const McapMessage& m = got.messages.back();
+      EXPECT_EQ(m.sequence, messages_then[k] - 1);
+      EXPECT_EQ(got.Data(m)[0], static_cast<uint8_t>(messages_then[k] - 1));
+    }
+  }
+  // A chunk whose bytes changed is damaged: its CRC (or its decompression) says so.
+  std::vector<uint8_t> bad = whole;
+  bad[chunk_ends[0] / 2] ^= 0xFF;  // inside the first chunk's records
+  std::ofstream(file, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(bad.data()), static_cast<std::streamsize>(bad.size()));
   try {
     ReadMcap(file);
-    FAIL() << "a cut file was read";
+    FAIL() << "a damaged chunk was read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(file.string() + ": not an MCAP file"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("is damaged"), std::string::npos) << e.what();
   }
-  std::ofstream(file) << "not mcap";
-  EXPECT_THROW(ReadMcap(file), InputError);
   std::filesystem::remove(file);
 }
 
@@ -387,7 +481,7 @@ struct Le {
 
 // ros2 bag record's default layout: schema, channel and messages inside an uncompressed chunk,
 // then a summary section that repeats the schema and channel. Each message is read once, the
-// channel once; a compressed chunk is refused by name rather than misread.
+// channel once; a chunk of an unknown compression is refused by name rather than misread.
 TEST(Mcap, ReadsUncompressedChunksAndASummaryOnce) {
   const auto file = TempFile("chunked.mcap");
   const auto write = [&](const std::string& compression) {
@@ -427,12 +521,14 @@ TEST(Mcap, ReadsUncompressedChunksAndASummaryOnce) {
   const auto data = read.Data(read.messages[1]);
   ASSERT_EQ(data.size(), 8u);
   EXPECT_EQ(data[4], 200u);  // the message's own bytes, read inside the chunk
-  write("zstd");
+  write("bz2");
   try {
     ReadMcap(file);
-    FAIL() << "a compressed chunk was read";
+    FAIL() << "a chunk of an unknown compression was read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("is compressed (zstd)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("compression 'bz2' is not zstd, lz4 or none"),
+              std::string::npos)
+        << e.what();
   }
   std::filesystem::remove(file);
 }
