@@ -38,6 +38,9 @@ for p in "${PACKAGES[@]}"; do
   status="$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)"
   [[ "$status" == "install ok installed" ]] || missing+=("$p")
 done
+# node and npm (Debian's nodejs, npm, unless a node is already there): the tests' MCAP and
+# Foxglove clients below.
+command -v npm >/dev/null || missing+=(nodejs npm)
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   SUDO=""
@@ -66,4 +69,21 @@ if ! cmake --build "$BUILD_DIR" -j "$JOBS" >"$log" 2>&1; then
   grep -E -B2 -A12 'error|Error' "$log" | head -80 >&2 || tail -40 "$log" >&2
   echo "setup: build failed (full log: $log)" >&2
   exit 1
+fi
+
+# The test-only clients from the npm registry, at the versions tests/clients/package-lock.json
+# pins: the MCAP format's own reader and Foxglove's decompressors and ROS 2 deserializer, which
+# the tests open bag files with. Into build/clients/, again only when the lock file changed.
+clients="$BUILD_DIR/clients"
+if ! cmp -s "$ROOT/tests/clients/package-lock.json" "$clients/package-lock.json" ||
+   [[ ! -d "$clients/node_modules" ]]; then
+  echo "setup: installing the test clients (npm ci, tests/clients/package-lock.json)"
+  mkdir -p "$clients"
+  cp "$ROOT/tests/clients/package.json" "$ROOT/tests/clients/package-lock.json" "$clients/"
+  if ! (cd "$clients" && npm ci --no-audit --no-fund --loglevel=error) >"$clients/npm.log" 2>&1; then
+    cat "$clients/npm.log" >&2
+    rm -f "$clients/package-lock.json"  # tried again next time
+    echo "setup: npm ci of the test clients failed (log above)" >&2
+    exit 1
+  fi
 fi

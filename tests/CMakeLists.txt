@@ -97,6 +97,9 @@ endforeach()
 # It compares the run's rate before and during a stall: alone, so no neighbour's load skews it.
 set_tests_properties(Dds.stalled_reader PROPERTIES RUN_SERIAL TRUE)
 
+# The official clients' checks (node; setup.sh installs their packages into build/clients/).
+configure_file(clients/mcap_check.mjs ${PROJECT_BINARY_DIR}/clients/mcap_check.mjs COPYONLY)
+
 # Scripts.*: the launch scripts that are not DDS, and the programs' answers to bad input. Scripts.render
 # screenshots an SVG in headless Chromium and reads the PNG's pixels (libpng).
 find_package(PNG REQUIRED)

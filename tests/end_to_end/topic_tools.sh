@@ -161,10 +161,33 @@ check "bag record -a records every topic of the run, the weights' 512 KiB chunks
   -n "$(grep -E "^  Topic: /$NS/learner/policy_weights \| Type: rdhnet_msgs/msg/PolicyWeights \| Count: [1-9]" "$WORK/bag_all.out")"
 check "bag record -a leaves the ROS 2 graph (ros_discovery_info) out, as ros2 bag does" \
   test "$(grep -c "ros_discovery_info" "$WORK/bag_all.out")" = 0
+# As Foxglove opens a file: the format's own indexed reader (@mcap/core) and Foxglove's
+# decompressors and ROS 2 deserializer (tests/clients/, installed by setup.sh).
+# mcap_agrees FILE INFO: it opens FILE through its summary, reads every message through the
+# indexes with CRCs checked and decodes each by field name, and its counts are bag info's (INFO).
+mcap_agrees() {
+  node "$BUILD/clients/mcap_check.mjs" "$1" > "$1.node" || return 1
+  test "$(sed -n 's/^messages //p' "$1.node")" = "$(sed -n 's/^Messages: *//p' "$2")" || return 1
+  awk '$1 == "topic" && $3 ~ /^rdhnet_msgs/ && $4 != $5 { print "not decoded:", $0; bad = 1 }
+       END { exit bad }' "$1.node" || return 1
+  diff <(awk '$1 == "topic" { print $2, $4 }' "$1.node" | sort) \
+       <(sed -n 's/^  Topic: \([^ ]*\) | Type: [^ ]* | Count: \([0-9]*\) .*/\1 \2/p' "$2" | sort)
+}
+check "@mcap/core reads the -a recording (zstd) through its summary, every message decoded, as bag info counts" \
+  mcap_agrees "$WORK/all.mcap" "$WORK/bag_all.out"
+check "... a world state by field name: the run's 6 entities (3 agents, 3 landmarks)" \
+  grep -qx "first /$NS/world/state entities.length 6" "$WORK/all.mcap.node"
+check "... agent 1's action by field name: agent 1" grep -qx "first /$NS/agent_1/action agent 1" "$WORK/all.mcap.node"
+# The negative control: one byte changed inside the first chunk, and the same reader refuses it.
+cp "$WORK/all.mcap" "$WORK/bad.mcap"
+b=$(od -An -tu1 -j 2000 -N 1 "$WORK/bad.mcap" | tr -d ' ')
+printf "\\$(printf '%03o' $((255 - b)))" | dd of="$WORK/bad.mcap" bs=1 seek=2000 conv=notrunc status=none
+check "... and refuses a copy with one byte of a chunk changed" bash -c "! node '$BUILD/clients/mcap_check.mjs' '$WORK/bad.mcap' > /dev/null"
+rm -f "$WORK/bad.mcap"
 check "bag info reads a recording from its summary (indexed, zstd chunks by default)" \
   grep -q "^Indexed: *yes (read from the summary)" "$WORK/bag_all.out" -a \
   -n "$(grep -E "^Chunks: *[1-9][0-9]* \(zstd\)$" "$WORK/bag_all.out")"
-rm -f "$WORK/all.mcap"
+rm -f "$WORK/all.mcap"*
 # -x leaves a heavy topic out; -a picks up a topic whose publisher appears after the start.
 "$TOPIC" bag record -a -x policy_weights --compression lz4 -o "$WORK/light.mcap" --duration 8 \
   > "$WORK/light.out" 2>&1 &
@@ -178,6 +201,7 @@ cat "$WORK/light.out" "$WORK/light_info.out"
 check "bag record -x policy_weights: recorded without the weights, in lz4 chunks" \
   test "$(grep -c "policy_weights" "$WORK/light_info.out")" = 0 -a \
   -n "$(grep -E "^Chunks: *[1-9][0-9]* \(lz4\)$" "$WORK/light_info.out")"
+check "@mcap/core reads the lz4 recording as bag info counts" mcap_agrees "$WORK/light.mcap" "$WORK/light_info.out"
 check "bag record -a: a topic that appeared 3 s in is recorded too" \
   bash -c "grep -q 'recording /$NS/agent_9/observation too' '$WORK/light.out' &&
            grep -Eq '^  Topic: /$NS/agent_9/observation \| Type: rdhnet_msgs/msg/Observation \| Count: [1-9]' '$WORK/light_info.out'"
@@ -202,6 +226,8 @@ cat "$WORK/recover.out"
 check "bag recover writes all $held to an indexed file (exit $rc)" \
   bash -c "test $rc = 0 && grep -q '^Indexed: *yes' '$WORK/recovered_info.out' &&
            test \"\$(sed -n 's/^Messages: *//p' '$WORK/recovered_info.out')\" = '$held'"
+check "@mcap/core reads the recovered file, all $held, as bag info counts" \
+  mcap_agrees "$WORK/recovered.mcap" "$WORK/recovered_info.out"
 rm -f "$WORK"/{light,none,killed,recovered}.mcap
 out=$("$TOPIC" type "rt/$NS/nowhere" 2>&1); rc=$?
 check "type of an unknown topic exits 2 (got $rc), saying so ($out)" \
