@@ -10,3 +10,6 @@ add_executable(train_bench train_bench.cc bench_main.cc)
 target_link_libraries(train_bench PRIVATE rdh_run benchmark::benchmark)
 target_compile_definitions(train_bench PRIVATE RDH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_precompile_headers(train_bench REUSE_FROM rdh_policy)
+
+add_executable(bag_bench bag_bench.cc)
+target_link_libraries(bag_bench PRIVATE rdh_inspect benchmark::benchmark)

@@ -380,7 +380,10 @@ McapFile ReadMcap(const std::filesystem::path& file, bool recover) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open");
   McapFile out;
-  out.bytes.assign(std::istreambuf_iterator<char>(in), {});
+  out.bytes.resize(std::filesystem::file_size(file));  // in one read, not byte by byte
+  in.read(reinterpret_cast<char*>(out.bytes.data()),
+          static_cast<std::streamsize>(out.bytes.size()));
+  if (!in) throw InputError(file.string() + ": cannot read it whole");
   const std::vector<uint8_t>& b = out.bytes;
   const auto magic_at = [&](size_t at) {
     return b.size() >= at + sizeof(kMagic) && std::memcmp(&b[at], kMagic, sizeof(kMagic)) == 0;
