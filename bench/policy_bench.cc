@@ -89,4 +89,20 @@ RDH_BENCH_TASK(cn7, "navigation", 7);
 RDH_BENCH_TASK(pp3, "predator_prey", 3);
 RDH_BENCH_TASK(pp6, "predator_prey", 6);
 
+// Team size: one agent's greedy action on the fused path with every entity a reference (the
+// pairs grow with the square of the entities) and with the 3 nearest (linearly), cooperative
+// navigation with N agents and N landmarks (BM_GreedyTeam/N/references, 0: all).
+void BM_GreedyTeam(benchmark::State& state) {
+  const int agents = static_cast<int>(state.range(0)), refs = static_cast<int>(state.range(1));
+  Setup s = Make("navigation", agents, refs);
+  policy::Cem cem(policy::CemConfig{}, 1);
+  policy::FusedRdhNet fast(*s.net);
+  for (auto _ : state) benchmark::DoNotOptimize(fast.Greedy(s.obs, cem).actions);
+  state.counters["entities"] = 2 * agents;
+}
+BENCHMARK(BM_GreedyTeam)
+    ->ArgNames({"agents", "references"})
+    ->ArgsProduct({{3, 5, 7, 10, 15, 20}, {0, 3}})
+    ->Unit(benchmark::kMicrosecond);
+
 }  // namespace

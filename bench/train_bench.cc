@@ -54,6 +54,33 @@ void BM_GradientStep(benchmark::State& state, const char* preset) {
   for (auto _ : state) benchmark::DoNotOptimize(algorithm->Train(batch).loss);
 }
 
+// Team size: RDHNet's gradient step (COMIX, 32 episodes) on cooperative navigation with
+// state.range(0) agents, every entity a reference (range(1) 0) or the range(1) nearest.
+void BM_GradientStepTeam(benchmark::State& state) {
+  const std::string n = std::to_string(state.range(0)), refs = std::to_string(state.range(1));
+  Setup s;
+  torch::set_num_threads(1);
+  s.config = nodes::LoadRunConfig(
+      std::string(RDH_SOURCE_DIR) + "/config/cn3.yaml",
+      {"sim.num_agents=" + n,
+       state.range(1) == 0 ? "policy.references=all" : "policy.references=nearest",
+       "policy.num_references=" + (state.range(1) == 0 ? std::string("3") : refs)});
+  s.env = std::make_unique<sim::Env>(s.config.env);
+  s.layout = nodes::MakePolicyLayout(*s.env);
+  s.spec = {s.env->num_agents(),       s.config.env.episode_limit, s.env->state_dim(),
+            s.env->num_entities() - 1, s.env->flat_obs_dim(),      2};
+  auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
+  const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
+  for (auto _ : state) benchmark::DoNotOptimize(algorithm->Train(batch).loss);
+}
+// Every entity a reference past 10 agents is out of reach: cn10 takes ~21 s and 2.9 GB a step.
+BENCHMARK(BM_GradientStepTeam)
+    ->ArgNames({"agents", "references"})
+    ->ArgsProduct({{3, 5, 7, 10}, {0}})
+    ->ArgsProduct({{3, 5, 7, 10, 15, 20}, {3}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+
 // The same step on state.range(0) torch threads (learner.threads), in wall time.
 // Args: intra-op threads, the fused learner arithmetic (learner.fused_targets, and RDHNet's
 // policy.fold_head).

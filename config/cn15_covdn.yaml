@@ -1,0 +1,15 @@
+# Cooperative navigation with 15 agents and 15 landmarks, the COVDN baseline beside cn15.yaml:
+# the MLP utility with the sum (VDN) mixer.
+seed: 0
+sim:
+  scenario: navigation
+  num_agents: 15
+  num_obstacles: 0
+  reward: authors
+  episode_limit: 25
+  frame: world
+policy:
+  network: mlp
+learner:
+  algorithm: covdn
+  t_max: 500000

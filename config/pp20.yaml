@@ -1,0 +1,18 @@
+# Predator-prey: 20 learning predators, 7 scripted prey, 13 obstacles (a team past the paper's 6,
+# in pp3's proportions, rounded). RDHNet with the 3 nearest entities as references, so that its
+# cost grows linearly with the team (bench/RESULTS.md, team size).
+seed: 0
+sim:
+  scenario: predator_prey
+  num_agents: 20
+  num_prey: 7
+  num_obstacles: 13
+  episode_limit: 25
+  frame: world
+policy:
+  network: rdhnet       # RDHNet utility inside COMIX
+  references: nearest   # the 3 nearest entities
+  num_references: 3
+learner:
+  algorithm: comix      # QMIX mixer, CEM targets
+  t_max: 500000         # env steps
