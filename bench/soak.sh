@@ -6,7 +6,7 @@
 # Every --interval (70) s it kills the next role in the order agent_0, sim, learner, agent_1,
 # agent_2, ... (train.sh restarts each), and every --rss-every (20) s it samples each process's
 # resident memory. After MINUTES it stops killing, lets every role come back, stops the run with
-# SIGINT, and checks:
+# SIGTERM (a train.sh started in the background of a script ignores SIGINT), and checks:
 #   - train.sh survived: each kill was followed by a restart, and it exits 0;
 #   - nothing accepted was lost: the simulator's env steps = the learner's accepted env steps +
 #     those it never acknowledged (the last few, in flight at the stop), none rejected or dropped;
@@ -80,7 +80,7 @@ start_run() {  # start_run NAMESPACE DOMAIN DIR: a train.sh in the background; i
 start_run "$NS" "$domain" "$out/run"; TRAIN=$!
 if ((undisturbed)); then start_run "$UNS" "$((domain + 1))" "$out/undisturbed"; CALM=$!; fi
 cleanup() {
-  pkill -INT -f "runtime.namespace=($NS|$UNS) " 2>/dev/null; sleep 2
+  pkill -TERM -f "runtime.namespace=($NS|$UNS) " 2>/dev/null; sleep 2
   pkill -KILL -f "runtime.namespace=($NS|$UNS) " 2>/dev/null  # each has --set after it
 }
 trap cleanup EXIT
@@ -161,10 +161,10 @@ g2=$(status learner gradient_steps) e2=$(status learner env_steps)
 check "it keeps learning after the last kill: gradient steps $g1 -> $g2, env steps $e1 -> $e2" \
   test "${g2:-0}" -gt "${g1:-0}" -a "${e2:-0}" -gt "${e1:-0}"
 check "train.sh is still running" kill -0 "$TRAIN"
-kill -INT "$TRAIN"; ((undisturbed)) && kill -INT "$CALM"
+kill -TERM "$TRAIN"; ((undisturbed)) && kill -TERM "$CALM"
 wait "$TRAIN"; rc=$?
 ((undisturbed)) && wait "$CALM"
-check "SIGINT: train.sh exits 0 (got $rc)" test "$rc" = 0
+check "SIGTERM: train.sh stops and exits 0 (got $rc)" test "$rc" = 0
 
 L="$out/run/logs"
 for r in "${roles[@]}"; do
