@@ -208,6 +208,29 @@ void SetNamespaces(Discovery& d) {
   }
 }
 
+DiscoveryWatch::DiscoveryWatch(dds::Participant& p) {
+  dds::Check(dds_get_guid(p.handle(), &self_), "own guid");
+  parts_ =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
+                 "participant reader");
+  pubs_ =
+      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+                 "publication reader");
+  subs_ = dds::Check(
+      dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
+      "subscription reader");
+}
+
+DiscoveryWatch::~DiscoveryWatch() {
+  dds_delete(parts_);
+  dds_delete(pubs_);
+  dds_delete(subs_);
+}
+
+std::vector<Endpoint> DiscoveryWatch::Endpoints() const {
+  return Discovered(self_, parts_, pubs_, subs_, RosGraph{}).endpoints;
+}
+
 Discovery Discover(dds::Participant& p, double wait,
                    const std::function<bool(const std::vector<Endpoint>&)>& enough) {
   dds_guid_t self;

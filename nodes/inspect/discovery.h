@@ -67,6 +67,22 @@ std::string DdsTypeName(const std::string& ros2);  // rdhnet_msgs/msg/T -> ...::
 // Sets each node's namespace from its own status topic: rt/<ns>/<name>/status -> "/<ns>".
 void SetNamespaces(Discovery& d);
 
+// Discovery kept open: the endpoints known now, read on demand from builtin-topic readers made
+// once (local to the participant: reading again announces nothing, so a recorder that looks
+// every second for new topics adds no discovery traffic). No ROS 2 graph.
+class DiscoveryWatch {
+ public:
+  explicit DiscoveryWatch(dds::Participant& p);
+  ~DiscoveryWatch();
+  DiscoveryWatch(const DiscoveryWatch&) = delete;
+  DiscoveryWatch& operator=(const DiscoveryWatch&) = delete;
+  std::vector<Endpoint> Endpoints() const;  // other than the participant's own
+
+ private:
+  dds_guid_t self_;
+  dds_entity_t parts_, pubs_, subs_;
+};
+
 // Everything discovered within `wait` seconds (other than `p` itself); with `enough`, as soon as
 // the endpoints discovered satisfy it.
 Discovery Discover(dds::Participant& p, double wait,

@@ -198,6 +198,7 @@ class Bag : public Verb {
     if (all_ && topics.empty()) std::printf("waiting for topics (none has a publisher yet)\n");
     std::fflush(stdout);
     const bool wait_limited = record_->count("--wait") > 0;
+    const inspect::DiscoveryWatch watch(p);  // the topics that appear later
     const double start = MonotonicSeconds();
     std::string failure;
     while (!StopRequested()) {
@@ -222,7 +223,7 @@ class Bag : public Verb {
       }
       bag.Tick();
       if (all_ || !missing().empty()) {
-        for (const std::string& t : discover(inspect::Discover(p, 0).endpoints)) {
+        for (const std::string& t : discover(watch.Endpoints())) {
           std::printf("recording %s too (its publisher appeared)\n",
                       inspect::Ros2TopicName(t).c_str());
           std::fflush(stdout);
