@@ -227,23 +227,15 @@ DiscoveryWatch::~DiscoveryWatch() {
   dds_delete(subs_);
 }
 
-std::vector<Endpoint> DiscoveryWatch::Endpoints() const {
-  return Discovered(self_, parts_, pubs_, subs_, RosGraph{}).endpoints;
+std::vector<Endpoint> DiscoveryWatch::Endpoints() const { return Read({}).endpoints; }
+
+Discovery DiscoveryWatch::Read(const RosGraph& graph) const {
+  return Discovered(self_, parts_, pubs_, subs_, graph);
 }
 
 Discovery Discover(dds::Participant& p, double wait,
                    const std::function<bool(const std::vector<Endpoint>&)>& enough) {
-  dds_guid_t self;
-  dds::Check(dds_get_guid(p.handle(), &self), "own guid");
-  const dds_entity_t parts =
-      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
-                 "participant reader");
-  const dds_entity_t pubs =
-      dds::Check(dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
-                 "publication reader");
-  const dds_entity_t subs = dds::Check(
-      dds_create_reader(p.handle(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
-      "subscription reader");
+  const DiscoveryWatch watch(p);
   // The ROS 2 graph, where this identity may read it (an older keystore's may not: then nodes
   // are named from discovery alone).
   std::optional<dds::Reader<msg::ParticipantEntitiesInfo>> ros_graph;
@@ -259,15 +251,12 @@ Discovery Discover(dds::Participant& p, double wait,
     std::this_thread::sleep_for(
         std::chrono::duration<double>(std::clamp(enough ? std::min(left, 0.1) : left, 0.0, wait)));
     if (ros_graph) TakeRosGraph(*ros_graph, graph);
-    out = Discovered(self, parts, pubs, subs, graph);
+    out = watch.Read(graph);
     if ((enough && enough(out.endpoints)) || MonotonicSeconds() - start >= wait ||
         StopRequested()) {
       break;
     }
   }
-  dds_delete(parts);
-  dds_delete(pubs);
-  dds_delete(subs);
   if (ros_graph) dds_delete(ros_graph->handle());
   return out;
 }

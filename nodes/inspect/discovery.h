@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,7 @@ void SetNamespaces(Discovery& d);
 // Discovery kept open: the endpoints known now, read on demand from builtin-topic readers made
 // once (local to the participant: reading again announces nothing, so a recorder that looks
 // every second for new topics adds no discovery traffic). No ROS 2 graph.
+// (Discover reads the same readers, with the ROS 2 graph.)
 class DiscoveryWatch {
  public:
   explicit DiscoveryWatch(dds::Participant& p);
@@ -77,6 +79,8 @@ class DiscoveryWatch {
   DiscoveryWatch(const DiscoveryWatch&) = delete;
   DiscoveryWatch& operator=(const DiscoveryWatch&) = delete;
   std::vector<Endpoint> Endpoints() const;  // other than the participant's own
+  // Nodes and endpoints, the nodes named from `graph` (participant key -> its ROS 2 nodes).
+  Discovery Read(const std::map<std::string, std::vector<Node>>& graph) const;
 
  private:
   dds_guid_t self_;

@@ -348,6 +348,13 @@ namespace {
 struct SchemaRecord {
   std::string name, encoding, data;
 };
+void ParseSchema(Cursor& r, std::map<uint16_t, SchemaRecord>& schemas) {
+  SchemaRecord& s = schemas[r.Int<uint16_t>()];
+  s.name = r.Str();
+  s.encoding = r.Str();
+  s.data = r.Str();
+}
+
 McapChannelInfo ParseChannel(Cursor& r, const std::map<uint16_t, SchemaRecord>& schemas) {
   McapChannelInfo ch;
   ch.id = r.Int<uint16_t>();
@@ -404,10 +411,7 @@ McapFile ReadMcap(const std::filesystem::path& file, bool recover) {
         break;
       case kSchema: {
         if (data_end) break;  // the summary's copy
-        SchemaRecord& s = schemas[r.Int<uint16_t>()];
-        s.name = r.Str();
-        s.encoding = r.Str();
-        s.data = r.Str();
+        ParseSchema(r, schemas);
         break;
       }
       case kChannel: {
@@ -589,10 +593,7 @@ std::optional<McapInfo> ReadMcapSummary(const std::filesystem::path& file) {
     c.at += len;
     switch (op) {
       case kSchema: {
-        SchemaRecord& s = schemas[r.Int<uint16_t>()];
-        s.name = r.Str();
-        s.encoding = r.Str();
-        s.data = r.Str();
+        ParseSchema(r, schemas);
         break;
       }
       case kChannel:

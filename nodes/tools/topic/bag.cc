@@ -57,15 +57,14 @@ class Bag : public Verb {
         ->needs(all);
     record_->add_option("-o,--output", file_, "the file (default: rdh_<date>-<time>.mcap)");
     record_->add_option("--duration", duration_, "stop after this many seconds");
-    for (CLI::App* s : {record_}) {
-      s->add_option("--compression", compression_, "of each chunk: zstd, lz4 or none")
-          ->capture_default_str();
-      s->add_option("--chunk-size", chunk_size_,
-                    "uncompressed bytes per chunk (a chunk is also written after 1 s: what a "
-                    "killed recording loses)")
-          ->check(CLI::PositiveNumber)
-          ->capture_default_str();
-    }
+    record_->add_option("--compression", compression_, "of each chunk: zstd, lz4 or none")
+        ->capture_default_str();
+    record_
+        ->add_option("--chunk-size", chunk_size_,
+                     "uncompressed bytes per chunk (a chunk is also written after 1 s: what a "
+                     "killed recording loses)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     info_ = c->add_subcommand(
         "info",
         "the topics, types and message counts of a file (from its summary when it has one)");
