@@ -114,6 +114,12 @@ int64_t SimNode::UnacknowledgedSteps() const {
   return steps;
 }
 
+int64_t SimNode::UnfinishedSteps() const {
+  // A training episode cut short is the last one kept, without its last observation.
+  if (sent_.empty() || sent_.back().slots.back().last) return 0;
+  return static_cast<int64_t>(sent_.back().slots.size());
+}
+
 bool SimNode::WaitForLearner(bool at_start) {
   double last_log = MonotonicSeconds();
   for (;;) {
@@ -365,7 +371,6 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
   double ret = 0;
   uint64_t missed_before = missed_;
   const uint32_t limit = static_cast<uint32_t>(env.config().episode_limit);
-  const int64_t steps_before = env_steps_;
   for (uint32_t t = 0; t < limit && !StopRequested(); ++t) {
     if (config_.runtime.step_hz > 0) {  // a fixed step rate: never faster, never catching up
       const double now = MonotonicSeconds();
@@ -399,10 +404,7 @@ double SimNode::RunEpisode(sim::Env& env, bool test) {
     step_seconds_ += MonotonicSeconds() - t0;
     ++timed_steps_;
   }
-  if (StopRequested()) {
-    unfinished_steps_ = env_steps_ - steps_before;
-    return ret;
-  }
+  if (StopRequested()) return ret;
   if (!test) {
     ObserveAll(env);
     PublishSlot(limit, true, 0.0, false);
@@ -518,7 +520,7 @@ double SimNode::Run() {
     }
     ReadLearnerStatus();
     unacked = "; " + std::to_string(UnacknowledgedSteps()) +
-              " env steps not acknowledged by the learner (" + std::to_string(unfinished_steps_) +
+              " env steps not acknowledged by the learner (" + std::to_string(UnfinishedSteps()) +
               " of an unfinished episode)";
   }
   const std::string resent =

@@ -83,6 +83,7 @@ class SimNode {
   // Training env steps sent and not acknowledged: in the kept episodes newer than the learner's
   // last (see max_episode_lag), the unfinished one included.
   int64_t UnacknowledgedSteps() const;
+  int64_t UnfinishedSteps() const;  // of the training episode a stop cut short (0: none)
   void PublishWorld(const sim::Env& env, bool test, double reward, double ret);
   void Evaluate();
   void UpdateStatus();
@@ -122,7 +123,6 @@ class SimNode {
   int64_t env_steps_ = 0, train_episodes_ = 0, next_eval_ = 0;
   int64_t evaluated_at_ = -1;  // env steps of the last evaluation published
   int64_t last_train_episode_ = -1;
-  int64_t unfinished_steps_ = 0;  // training steps of the episode a stop cut short
   uint64_t missed_ = 0, rejected_ = 0, stale_ = 0, received_ = 0;
   uint64_t resent_ = 0;  // first observations sent again (see CollectActions)
   std::deque<SentEpisode> sent_;
