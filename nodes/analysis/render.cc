@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "nodes/base/palette.h"
+
 namespace rdh::nodes {
 
 double Viewport::X(double x) const { return (x - (cx - half)) * Scale(); }
@@ -26,19 +28,7 @@ Viewport FitViewport(const Rendering& r, int size) {
   return v;
 }
 
-const char* KindColour(sim::EntityKind kind) {
-  switch (kind) {
-    case sim::EntityKind::kAgent:
-      return "#1f77b4";
-    case sim::EntityKind::kPrey:
-      return "#2ca02c";
-    case sim::EntityKind::kLandmark:
-      return "#999999";
-    case sim::EntityKind::kObstacle:
-      return "#333333";
-  }
-  return "#ff00ff";
-}
+const char* KindColour(sim::EntityKind kind) { return KindRgb(static_cast<int>(kind)).hex; }
 
 namespace {
 
