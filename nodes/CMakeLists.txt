@@ -88,6 +88,7 @@ add_library(rdh_inspect STATIC
   inspect/mcap.cc
   inspect/raw.cc
   inspect/samples.cc
+  inspect/scene.cc
   inspect/select.cc
   inspect/subscribe.cc
   inspect/text.cc

@@ -57,6 +57,7 @@ rdh_test_binary(inspect_tests
   SOURCES
     nodes/inspect/inspect_test.cc
     nodes/inspect/ros_graph_test.cc
+    nodes/inspect/scene_test.cc
     nodes/inspect/topic_machinery_test.cc
   LIBS rdh_inspect)
 rdh_test_binary(run_tests TORCH
