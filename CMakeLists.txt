@@ -33,6 +33,11 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(zstd REQUIRED CONFIG)
 find_path(LZ4_INCLUDE_DIR lz4frame.h REQUIRED)
 find_library(LZ4_LIBRARY lz4 REQUIRED)
+# rdh_topic bridge: the Foxglove WebSocket server (websocketpp over standalone asio, both
+# header-only) and the protocol's JSON.
+find_package(websocketpp REQUIRED CONFIG)
+find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
 if(RDH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

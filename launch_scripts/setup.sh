@@ -15,6 +15,8 @@ JOBS="${RDH_JOBS:-2}"
 # SVG (xmllint) and checks a headless Chromium screenshot of it (libpng); nothing else uses them.
 # clang-format: Scripts.format checks every source against .clang-format.
 # libzstd-dev, liblz4-dev: the compressed chunks of bag record's MCAP files.
+# libwebsocketpp-dev, libasio-dev, nlohmann-json3-dev: rdh_topic bridge's Foxglove WebSocket
+# server (header-only) and the protocol's JSON.
 # libfastrtps-dev, fastddsgen: Fast DDS (ROS 2's default RMW vendor) for the cross-vendor test
 # (Dds.fastdds); nothing in the product links it.
 PACKAGES=(
@@ -27,6 +29,7 @@ PACKAGES=(
   libcli11-dev
   libssl-dev openssl
   libzstd-dev liblz4-dev
+  libwebsocketpp-dev libasio-dev nlohmann-json3-dev
   gnuplot-nox
   libfastrtps-dev fastddsgen
   chromium libxml2-utils libpng-dev

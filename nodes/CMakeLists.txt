@@ -97,6 +97,18 @@ add_library(rdh_inspect STATIC
 target_link_libraries(rdh_inspect PUBLIC rdh_dds yaml-cpp PRIVATE zstd::libzstd_shared ${LZ4_LIBRARY})
 target_include_directories(rdh_inspect PRIVATE ${LZ4_INCLUDE_DIR})
 
+# bridge: the Foxglove WebSocket server of `rdh_topic bridge`, and the live page it serves
+# (bridge/page.html, compiled in). websocketpp 0.8's headers do not compile as C++20, so its one
+# file is built as C++17; its header includes neither websocketpp nor asio.
+file(READ bridge/page.html RDH_LIVE_PAGE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bridge/page.html)
+configure_file(bridge/page_data.cc.in ${CMAKE_CURRENT_BINARY_DIR}/page_data.cc @ONLY)
+add_library(rdh_bridge STATIC bridge/foxglove_server.cc ${CMAKE_CURRENT_BINARY_DIR}/page_data.cc)
+set_source_files_properties(bridge/foxglove_server.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+target_include_directories(rdh_bridge PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${ASIO_INCLUDE_DIR})
+target_link_libraries(rdh_bridge PRIVATE websocketpp::websocketpp nlohmann_json::nlohmann_json)
+target_compile_definitions(rdh_bridge PRIVATE ASIO_STANDALONE)
+
 # tools: one thin main per program, all in build/nodes/ where the launch scripts find them.
 function(rdh_tool name source)
   add_executable(${name} tools/${source})
@@ -111,9 +123,9 @@ rdh_tool(rdh_render render_main.cc rdh_analysis)
 rdh_tool(sim_node sim_node_main.cc rdh_runtime)
 rdh_tool(agent_node agent_node_main.cc rdh_runtime)
 rdh_tool(learner_node learner_node_main.cc rdh_runtime)
-rdh_tool(rdh_topic topic_main.cc rdh_inspect)
+rdh_tool(rdh_topic topic_main.cc rdh_inspect rdh_bridge)
 target_sources(rdh_topic PRIVATE  # one file per verb (or family), over inspect/
-  tools/topic/bag.cc tools/topic/echo.cc tools/topic/info.cc tools/topic/interface.cc
+  tools/topic/bag.cc tools/topic/bridge.cc tools/topic/echo.cc tools/topic/info.cc tools/topic/interface.cc
   tools/topic/list.cc tools/topic/node.cc tools/topic/pub.cc tools/topic/rate.cc
   tools/topic/verb.cc)
 rdh_tool(rdh_security security_main.cc rdh_dds)

@@ -9,6 +9,7 @@
 //   node list / info NAME   the domain's nodes, like `ros2 node`
 //   interface list / show TYPE   the project's message definitions, like `ros2 interface`
 //   bag record / info / play   record to an MCAP file, describe one, play it, like `ros2 bag`
+//   bridge          serve the domain live to Foxglove (its WebSocket protocol) and to a browser
 // TOPIC is a DDS name (rt/agent_0/observation) or a ROS 2 one (/agent_0/observation); --ros2
 // prints ROS 2 names and types (rdhnet_msgs/msg/Observation). Each verb is a file of
 // nodes/tools/topic/; a mistake in what is given exits 2 with one line (nodes/base/main_guard.h).
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   verbs.push_back(topic::MakeFind());
   verbs.push_back(topic::MakePub());
   verbs.push_back(topic::MakeBag());
+  verbs.push_back(topic::MakeBridge());
   verbs.push_back(topic::MakeNode());
   verbs.push_back(topic::MakeInterface());
   std::vector<CLI::App*> commands;

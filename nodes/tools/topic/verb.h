@@ -39,6 +39,7 @@ std::unique_ptr<Verb> MakePub();
 std::unique_ptr<Verb> MakeNode();
 std::unique_ptr<Verb> MakeInterface();
 std::unique_ptr<Verb> MakeBag();
+std::unique_ptr<Verb> MakeBridge();
 
 // The options of every verb that discovers the domain: --wait and --ros2.
 struct Discovering {
