@@ -20,6 +20,7 @@
 #include "nodes/inspect/interfaces.h"
 #include "nodes/inspect/mcap.h"
 #include "nodes/inspect/raw.h"
+#include "nodes/inspect/scene.h"
 #include "nodes/tools/topic/verb.h"
 
 namespace rdh::nodes::topic {
@@ -55,6 +56,10 @@ class Bag : public Verb {
                      "with -a: leave out the topics this regular expression finds in their "
                      "ROS 2 or DDS name (e.g. policy_weights)")
         ->needs(all);
+    record_->add_flag("--scene", scene_,
+                      "also record each world state as a 3-D scene on <ns>/world/scene "
+                      "(visualization_msgs/msg/MarkerArray, as the bridge offers it), which "
+                      "Foxglove's and RViz's 3D panels draw");
     record_->add_option("-o,--output", file_, "the file (default: rdh_<date>-<time>.mcap)");
     record_->add_option("--duration", duration_, "stop after this many seconds");
     record_->add_option("--compression", compression_, "of each chunk: zstd, lz4 or none")
@@ -135,6 +140,7 @@ class Bag : public Verb {
       inspect::Subscription sub;
       uint16_t channel = 0;
       uint32_t sequence = 0;
+      std::optional<uint16_t> scene;  // with --scene, for a world state topic
     };
     std::deque<Recorded> topics;  // stable: the take loop holds indexes into it
     std::vector<dds_entity_t> readers;
@@ -152,6 +158,11 @@ class Bag : public Verb {
       r.channel =
           bag.AddChannel(inspect::Ros2TopicName(r.sub.topic), inspect::Ros2TypeName(r.sub.type),
                          inspect::Ros2MsgSchema(r.sub.type), inspect::Rosbag2QosProfiles(offered));
+      if (scene_ && inspect::InterfaceName(r.sub.type) == "WorldState") {
+        r.scene = bag.AddChannel(inspect::Ros2TopicName(inspect::SceneTopic(r.sub.topic)),
+                                 inspect::kSceneType, inspect::SceneSchema(),
+                                 inspect::Rosbag2QosProfiles(offered));
+      }
       readers.push_back(r.sub.reader);
       recorded.insert(topic);
     };
@@ -214,8 +225,16 @@ class Bag : public Verb {
             readers, slice,
             [&](size_t k, const dds_sample_info_t& info, const ddsi_serdata* d) {
               Recorded& r = topics[k];
-              bag.Write(r.channel, r.sequence++, static_cast<uint64_t>(dds_time()),
-                        static_cast<uint64_t>(info.source_timestamp), inspect::SerializedBytes(d));
+              const uint64_t now = static_cast<uint64_t>(dds_time());
+              const uint64_t stamp = static_cast<uint64_t>(info.source_timestamp);
+              const std::vector<uint8_t> bytes = inspect::SerializedBytes(d);
+              bag.Write(r.channel, r.sequence, now, stamp, bytes);
+              if (r.scene) {
+                if (const auto w = inspect::DecodeWorldState(bytes)) {
+                  bag.Write(*r.scene, r.sequence, now, stamp, inspect::SceneMarkers(*w, stamp));
+                }
+              }
+              ++r.sequence;
               return true;
             },
             [&bag] { bag.Tick(); });
@@ -377,6 +396,7 @@ class Bag : public Verb {
   CLI::App *record_ = nullptr, *info_ = nullptr, *play_ = nullptr, *recover_ = nullptr;
   std::vector<std::string> topics_;
   bool all_ = false;
+  bool scene_ = false;   // record --scene
   std::string exclude_;  // record -x
   std::regex exclude_re_;
   std::string compression_ = "zstd";
