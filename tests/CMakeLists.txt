@@ -89,17 +89,19 @@ rdh_test_binary(runtime_tests TORCH
 add_executable(rdh_fault end_to_end/fault_main.cc)
 target_link_libraries(rdh_fault PRIVATE rdh_runtime)
 foreach(t train_end_to_end topic_tools faults learning many_processes algorithms late_join step_rate
-          stalled_reader multi_host security composed_agents restarts learner_crash one_run soak)
+          stalled_reader multi_host security composed_agents restarts learner_crash one_run soak bridge)
   add_test(NAME Dds.${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/${t}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   # Above the scripts' own limits (train_within), which fail with the logs instead.
   set_tests_properties(Dds.${t} PROPERTIES TIMEOUT 420)
 endforeach()
-# It compares the run's rate before and during a stall: alone, so no neighbour's load skews it.
-set_tests_properties(Dds.stalled_reader PROPERTIES RUN_SERIAL TRUE)
+# They compare the run's rate before and during a stall: alone, so no neighbour's load skews it.
+set_tests_properties(Dds.stalled_reader Dds.bridge PROPERTIES RUN_SERIAL TRUE)
 
 # The official clients' checks (node; setup.sh installs their packages into build/clients/).
-configure_file(clients/mcap_check.mjs ${PROJECT_BINARY_DIR}/clients/mcap_check.mjs COPYONLY)
+foreach(f mcap_check bridge_check page_check)
+  configure_file(clients/${f}.mjs ${PROJECT_BINARY_DIR}/clients/${f}.mjs COPYONLY)
+endforeach()
 
 # Scripts.*: the launch scripts that are not DDS, and the programs' answers to bad input. Scripts.render
 # screenshots an SVG in headless Chromium and reads the PNG's pixels (libpng).
