@@ -6,6 +6,8 @@
 //     what it checks against the run: the world state's steps advance and it has ENTITIES
 //     entities; each agent's observation and action name that agent; the scene of a world state
 //     has one disk per entity at the entity's place and radius; the learner's status names it.
+//   node bridge_check.mjs URL read SECONDS
+//     subscribes to everything and reads it for SECONDS; prints "received N".
 //   node bridge_check.mjs URL stall SECONDS
 //     subscribes to everything, then stops reading for SECONDS (its socket paused, as a stalled
 //     browser tab), then reads again for 2 s; prints "received N" and the status warnings it got.
@@ -150,6 +152,16 @@ async function watch(seconds, ns, agents, entities) {
   check(`no client errors (${state.errors.slice(0, 3).join("; ")})`, state.errors.length === 0);
 }
 
+async function read(seconds) {
+  const state = connect();
+  await state.opened;
+  await sleep(2000);
+  const subs = subscribeAll(state, () => false);
+  await sleep(seconds * 1000);
+  console.log(`received ${[...subs.values()].reduce((n, s) => n + s.count, 0)}`);
+  state.client.close();
+}
+
 async function stall(seconds) {
   const state = connect();
   await state.opened;
@@ -252,12 +264,13 @@ async function latency(seconds, topic) {
 
 try {
   if (mode === "watch") await watch(Number(args[0]), args[1], Number(args[2]), Number(args[3]));
+  else if (mode === "read") await read(Number(args[0]));
   else if (mode === "stall") await stall(Number(args[0]));
   else if (mode === "malformed") await malformed();
   else if (mode === "publish") await publish(args[0]);
   else if (mode === "latency") await latency(Number(args[0]), args[1]);
   else {
-    console.error("usage: node bridge_check.mjs URL watch|stall|malformed|publish|latency ...");
+    console.error("usage: node bridge_check.mjs URL watch|read|stall|malformed|publish|latency ...");
     process.exit(2);
   }
 } catch (e) {

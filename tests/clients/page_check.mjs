@@ -77,7 +77,8 @@ for (let i = 0; i < 400 && frames < Number(framesWanted); i++) {
 }
 if (frames < Number(framesWanted)) done(1, `the page drew ${frames} world states in 40 s`);
 const drawn = await evaluate("window.rdhView.freeze()");
-const bar = await evaluate("document.getElementById('bar').innerText");
+// The bar's text without its colour key (#key).
+const bar = await evaluate("[...document.getElementById('bar').childNodes].filter((n) => n.id !== 'key').map((n) => n.textContent).join(' ')");
 const shot = await call("Page.captureScreenshot", { format: "png" });
 writeFileSync(png, Buffer.from(shot.result.data, "base64"));
 
