@@ -500,24 +500,14 @@ double SimNode::Run() {
   status_.SetState(StopRequested() ? node_state::kStopping : node_state::kDone);
   if (train && !StopRequested()) {
     // Stay until the learner has taken everything (it reports done), at most 60 s.
-    const double until = MonotonicSeconds() + 60.0;
-    while (MonotonicSeconds() < until && !StopRequested()) {
-      ReadLearnerStatus();
-      if (learner_state_ == node_state::kDone || learner_status_.AliveWriters() == 0) break;
-      std::this_thread::sleep_for(kSlice);
-    }
+    AwaitLearnerState({node_state::kDone}, 60.0, /*until_stop=*/true);
   }
   // Stopped while training: what the learner never acknowledged, once it has said its last word
   // (its final status, or its writer gone; at most 5 s), so that env steps = the learner's
   // accepted env steps + these.
   std::string unacked;
   if (train && StopRequested()) {
-    const double until = MonotonicSeconds() + 5.0;
-    while (MonotonicSeconds() < until && learner_status_.AliveWriters() > 0) {
-      ReadLearnerStatus();
-      if (learner_state_ == node_state::kStopping || learner_state_ == node_state::kDone) break;
-      std::this_thread::sleep_for(kSlice);
-    }
+    AwaitLearnerState({node_state::kStopping, node_state::kDone}, 5.0, /*until_stop=*/false);
     ReadLearnerStatus();
     unacked = "; " + std::to_string(UnacknowledgedSteps()) +
               " env steps not acknowledged by the learner (" + std::to_string(UnfinishedSteps()) +
@@ -535,6 +525,19 @@ double SimNode::Run() {
           static_cast<unsigned long long>(missed_), static_cast<unsigned long long>(rejected_),
           unacked.c_str(), resent.c_str(), again.c_str(), unretained.c_str());
   return train ? NAN : eval_mean_;
+}
+
+void SimNode::AwaitLearnerState(std::initializer_list<const char*> states, double seconds,
+                                bool until_stop) {
+  const double until = MonotonicSeconds() + seconds;
+  while (MonotonicSeconds() < until && !(until_stop && StopRequested())) {
+    ReadLearnerStatus();
+    if (learner_status_.AliveWriters() == 0) return;
+    for (const char* s : states) {
+      if (learner_state_ == s) return;
+    }
+    std::this_thread::sleep_for(kSlice);
+  }
 }
 
 }  // namespace rdh::nodes

@@ -7,6 +7,7 @@
 // more than runtime.max_episode_lag training episodes.
 #include <cstdint>
 #include <deque>
+#include <initializer_list>
 #include <memory>
 #include <vector>
 
@@ -80,6 +81,10 @@ class SimNode {
   // it lacks.
   void TrackLearner(bool alive);
   void ReadLearnerStatus();  // takes the learner's latest status into learner_
+  // Reads the learner's status every slice until it is in one of `states`, its writers are
+  // gone or `seconds` have passed; with `until_stop`, also until a stop is requested.
+  void AwaitLearnerState(std::initializer_list<const char*> states, double seconds,
+                         bool until_stop);
   // Training env steps sent and not acknowledged: in the kept episodes newer than the learner's
   // last (see max_episode_lag), the unfinished one included.
   int64_t UnacknowledgedSteps() const;
