@@ -5,7 +5,8 @@
 # `vcs import` into an empty SRC_DIR where vcstool and the network are there; otherwise check them
 # out yourself at those paths). It installs the Debian packages the build needs, builds with colcon
 # (Release, BUILD_TESTING=OFF, only what rclcpp, rclpy, ros2cli's topic/node/interface/run verbs,
-# rmw_cyclonedds_cpp over Debian's Cyclone DDS, rosbag2 with MCAP storage and sros2 need), then
+# rmw_cyclonedds_cpp over Debian's Cyclone DDS, rosbag2 with MCAP storage, sros2 and
+# visualization_msgs (the type of the bridge's scene) need), then
 # builds idl/rdhnet_msgs with rosidl, and the tests' rclcpp node, in an overlay, PREFIX/rdh_overlay.
 # Afterwards
 #   RDH_ROS2_SETUP=PREFIX/rdh_setup.bash ./launch_scripts/test.sh -L ros2
@@ -17,7 +18,7 @@
 # Environment: RDH_JOBS (default 2) parallel packages and compile jobs; RDH_ROS2_BUILD_DIR (default
 # PREFIX.build) for colcon's build and log folders.
 set -euo pipefail
-usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 (($# == 2)) || usage
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
@@ -105,7 +106,7 @@ CMAKE
 
 targets=(
   rclcpp rclpy ros2cli ros2topic ros2node ros2interface ros2pkg ros2run ros2bag rosbag2_storage_mcap
-  rosbag2_transport rmw_cyclonedds_cpp sros2 rosidl_default_generators
+  rosbag2_transport rmw_cyclonedds_cpp sros2 rosidl_default_generators visualization_msgs
 )
 # Packages that only the targets' own tests use (--packages-up-to follows test dependencies too).
 test_only=(
