@@ -50,4 +50,18 @@ void ThrowNotFound(const TopicArg& arg, double wait, const std::string& what) {
                    "; see `rdh_topic list`");
 }
 
+TopicFilter::TopicFilter(const std::string& option, const std::string& regex) {
+  if (regex.empty()) return;
+  try {
+    regex_.emplace(regex, std::regex::ECMAScript);
+  } catch (const std::regex_error& e) {
+    throw InputError(option + " '" + regex + "': not a regular expression (" + e.what() + ")");
+  }
+}
+
+bool TopicFilter::Excludes(const std::string& dds_topic) const {
+  return regex_ && (std::regex_search(dds_topic, *regex_) ||
+                    std::regex_search(Ros2TopicName(dds_topic), *regex_));
+}
+
 }  // namespace rdh::nodes::inspect

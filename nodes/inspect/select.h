@@ -3,6 +3,8 @@
 // is a DDS one (rt/world/state), a ROS 2 one (/world/state, world/state), or a plain DDS topic
 // (ddsperf's KS); ROS 2's mapping decides between them only when no topic of exactly the name
 // given exists.
+#include <optional>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -38,5 +40,18 @@ std::string AfterWait(double wait);
 // domain does not have; `what` says what was missing ("has no publisher in").
 [[noreturn]] void ThrowNotFound(const TopicArg& arg, double wait,
                                 const std::string& what = "not found in");
+
+// The topics a -x/--exclude REGEX leaves out (bag record -a, bridge): those whose DDS or ROS 2
+// name it finds. Empty: none.
+class TopicFilter {
+ public:
+  TopicFilter() = default;
+  // Throws InputError naming `option` (e.g. "bag record --exclude") for a bad expression.
+  TopicFilter(const std::string& option, const std::string& regex);
+  bool Excludes(const std::string& dds_topic) const;
+
+ private:
+  std::optional<std::regex> regex_;
+};
 
 }  // namespace rdh::nodes::inspect

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <regex>
 #include <set>
 #include <thread>
 
@@ -93,14 +92,7 @@ class Bag : public Verb {
 
   void Prepare() override {
     inspect::ParseMcapCompression(compression_);  // a bad name fails before anything starts
-    if (!exclude_.empty()) {
-      try {
-        exclude_re_ = std::regex(exclude_, std::regex::ECMAScript);
-      } catch (const std::regex_error& e) {
-        throw InputError("bag record --exclude '" + exclude_ + "': not a regular expression (" +
-                         e.what() + ")");
-      }
-    }
+    filter_ = inspect::TopicFilter("bag record --exclude", exclude_);
   }
 
   bool UsesDds() const override { return !*info_ && !*recover_; }
@@ -146,10 +138,6 @@ class Bag : public Verb {
     std::vector<dds_entity_t> readers;
     std::set<std::string> recorded;  // DDS names
     std::vector<bool> named(wanted.size(), false);
-    const auto excluded = [&](const std::string& topic) {
-      return !exclude_.empty() && (std::regex_search(topic, exclude_re_) ||
-                                   std::regex_search(inspect::Ros2TopicName(topic), exclude_re_));
-    };
     const auto add = [&](const std::string& topic, const std::vector<Endpoint>& writers) {
       Recorded& r = topics.emplace_back();
       r.sub = inspect::ReaderFor(p, topic, writers, {true, ""});  // the bytes, whatever the type
@@ -174,7 +162,7 @@ class Bag : public Verb {
         for (const Endpoint& e : endpoints) {
           // ros_discovery_info is the ROS 2 graph, discovery data that ros2 bag leaves out too.
           if (e.writer && e.topic != dds::kRosDiscoveryTopic && !recorded.count(e.topic) &&
-              !excluded(e.topic)) {
+              !filter_.Excludes(e.topic)) {
             names.insert(e.topic);
           }
         }
@@ -398,7 +386,7 @@ class Bag : public Verb {
   bool all_ = false;
   bool scene_ = false;   // record --scene
   std::string exclude_;  // record -x
-  std::regex exclude_re_;
+  inspect::TopicFilter filter_;
   std::string compression_ = "zstd";
   size_t chunk_size_ = 4 << 20;
   std::string output_;   // recover -o

@@ -12,7 +12,6 @@
 #include <deque>
 #include <map>
 #include <mutex>
-#include <regex>
 #include <set>
 #include <thread>
 
@@ -98,14 +97,7 @@ class Bridge : public Verb {
       throw InputError("bridge --address '" + address_ +
                        "': not an IPv4 or IPv6 address (127.0.0.1, 0.0.0.0, ::1)");
     }
-    if (!exclude_.empty()) {
-      try {
-        exclude_re_ = std::regex(exclude_, std::regex::ECMAScript);
-      } catch (const std::regex_error& e) {
-        throw InputError("bridge --exclude '" + exclude_ + "': not a regular expression (" +
-                         e.what() + ")");
-      }
-    }
+    filter_ = inspect::TopicFilter("bridge --exclude", exclude_);
   }
 
   int Run(dds::Participant* participant) override {
@@ -158,14 +150,10 @@ class Bridge : public Verb {
       Say(line);
     };
     const inspect::DiscoveryWatch watch(p);
-    const auto excluded = [&](const std::string& topic) {
-      return !exclude_.empty() && (std::regex_search(topic, exclude_re_) ||
-                                   std::regex_search(inspect::Ros2TopicName(topic), exclude_re_));
-    };
     while (!StopRequested()) {
       std::map<std::string, std::vector<Endpoint>> writers;  // what has a publisher now
       for (const Endpoint& e : watch.Endpoints()) {
-        if (e.writer && e.topic != dds::kRosDiscoveryTopic && !excluded(e.topic)) {
+        if (e.writer && e.topic != dds::kRosDiscoveryTopic && !filter_.Excludes(e.topic)) {
           writers[e.topic].push_back(e);
         }
       }
@@ -227,7 +215,7 @@ class Bridge : public Verb {
   double queue_mib_ = 8;
   bool client_publish_ = false;
   std::string exclude_;
-  std::regex exclude_re_;
+  inspect::TopicFilter filter_;
 };
 
 }  // namespace
