@@ -80,12 +80,6 @@ check "at least half of them were seen uncovered and probed ($probed), every age
 check "a background spot was probed" grep -q '^background' "$WORK/page.out"
 
 # A client that stops reading: the run keeps its rate.
-steps() { status sim env_steps; }
-rate_over() {  # rate_over SECONDS: env steps per second over that long
-  local s0 t0 s1 t1
-  s0=$(steps); t0=$(date +%s%N); sleep "$1"; s1=$(steps); t1=$(date +%s%N)
-  awk -v a="$s0" -v b="$s1" -v t="$((t1 - t0))" 'BEGIN { printf "%.1f", (b - a) / (t / 1e9) }'
-}
 before=$(rate_over 10)
 node "$CHECK" "$URL" stall 14 > "$WORK/stall.out" 2>&1 &
 STALL=$!

@@ -45,6 +45,12 @@ wait_for() {
 at_least() { test "$(grep -c -- "$3" "$2" 2>/dev/null)" -ge "$1"; }
 # A field of a latched status: status NODE FIELD
 status() { "$TOPIC" echo "rt/$NS/$1/status" -n 1 --duration 5 | sed -n "s/^$2: //p" | tr -d "'"; }
+# rate_over SECONDS: the simulator's env steps per second over that long (from its status).
+rate_over() {
+  local s0 t0 s1 t1
+  s0=$(status sim env_steps); t0=$(date +%s%N); sleep "$1"; s1=$(status sim env_steps); t1=$(date +%s%N)
+  awk -v a="$s0" -v b="$s1" -v t="$((t1 - t0))" 'BEGIN { printf "%.1f", (b - a) / (t / 1e9) }'
+}
 # A train.sh run that must end on its own: stopped with SIGINT after SECONDS, and then its exit
 # status is timeout's 124, so a hang fails the test with the logs instead of hitting ctest's limit.
 train_within() { local s="$1"; shift; timeout -s INT "$s" "$SRC/launch_scripts/train.sh" "$@"; }

@@ -10,12 +10,6 @@ start_train "${SMALL[@]}" --set learner.t_max=1000000 --set learner.eval_interva
 L="$WORK/run/logs"
 check "the system runs" wait_for 60 grep -q "running" "$L/sim.log"
 sleep 5
-steps() { status sim env_steps; }
-rate_over() {  # rate_over SECONDS: env steps per second over that long
-  local s0 t0 s1 t1
-  s0=$(steps); t0=$(date +%s%N); sleep "$1"; s1=$(steps); t1=$(date +%s%N)
-  awk -v a="$s0" -v b="$s1" -v t="$((t1 - t0))" 'BEGIN { printf "%.1f", (b - a) / (t / 1e9) }'
-}
 before=$(rate_over 20)
 "$TOPIC" bw "rt/$NS/learner/transitions" --duration 5 | tail -1
 echo "before the stall: $before env steps/s"

@@ -25,6 +25,7 @@
 #include "nodes/inspect/mcap.h"
 #include "nodes/inspect/raw.h"
 #include "nodes/inspect/samples.h"
+#include "tests/nodes/inspect/raw_sample.h"
 
 namespace rdh::nodes::inspect {
 namespace {
@@ -164,29 +165,13 @@ std::vector<uint8_t> RawRoundTrip(dds_data_representation_id_t representation) {
   dds_delete_qos(q);
   EXPECT_GT(reader, 0) << dds_strretcode(reader);
   EXPECT_GT(writer, 0) << dds_strretcode(writer);
-  dds_publication_matched_status_t matched{};
-  for (int i = 0; i < 500 && matched.current_count == 0; ++i) {
-    dds_get_publication_matched_status(writer, &matched);
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  EXPECT_EQ(matched.current_count, 1u) << "the raw reader matches a typed writer by type name";
+  EXPECT_EQ(AwaitMatch(writer), 1u) << "the raw reader matches a typed writer by type name";
 
   msg::Action a{};
   a.agent = 3, a.episode = 11, a.step = 24, a.policy_version = 0x0102030405060708ull;
   a.force[0] = 0.5f, a.force[1] = -1.0f;
   EXPECT_EQ(dds_write(writer, &a), DDS_RETCODE_OK);
-  std::vector<uint8_t> bytes;
-  for (int i = 0; i < 500 && bytes.empty(); ++i) {
-    ddsi_serdata* d = nullptr;
-    dds_sample_info_t info;
-    if (dds_takecdr(reader, &d, 1, &info, 0) == 1) {
-      if (info.valid_data) bytes = SerializedBytes(d);
-      ddsi_serdata_unref(d);
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }
-  return bytes;
+  return TakeRawBytes(reader);
 }
 
 // Checks the Action's fields in `bytes`, policy_version at `version_at`.

@@ -3,19 +3,17 @@
 // Jazzy's Marker layout, and bytes that are not a world state refused.
 #include "nodes/inspect/scene.h"
 
-#include <dds/ddsi/ddsi_serdata.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstring>
-#include <thread>
 #include <vector>
 
 #include "nodes/base/palette.h"
 #include "nodes/dds/dds.h"
 #include "nodes/inspect/cdr.h"
 #include "nodes/inspect/raw.h"
+#include "tests/nodes/inspect/raw_sample.h"
 
 namespace rdh::nodes::inspect {
 namespace {
@@ -36,12 +34,7 @@ std::vector<uint8_t> CycloneWorldState() {
       writer_side.handle(), writer_side.Topic(dds::MsgType<msg::WorldState>::descriptor(), topic),
       q, nullptr);
   dds_delete_qos(q);
-  dds_publication_matched_status_t matched{};
-  for (int i = 0; i < 500 && matched.current_count == 0; ++i) {
-    dds_get_publication_matched_status(writer, &matched);
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  EXPECT_EQ(matched.current_count, 1u);
+  EXPECT_EQ(AwaitMatch(writer), 1u);
   std::vector<msg::Entity> entities(3);
   entities[0] = {0, 0.25, -0.5, 0.1, 0.2, 0.15};  // agent
   entities[1] = {2, -1.0, 0.75, 0.0, 0.0, 0.05};  // landmark
@@ -50,18 +43,7 @@ std::vector<uint8_t> CycloneWorldState() {
   w.episode = 12, w.step = 7, w.test = true, w.reward = -1.5, w.episode_return = -9.25;
   dds::Borrow(w.entities, entities);
   EXPECT_EQ(dds_write(writer, &w), DDS_RETCODE_OK);
-  std::vector<uint8_t> bytes;
-  for (int i = 0; i < 500 && bytes.empty(); ++i) {
-    ddsi_serdata* d = nullptr;
-    dds_sample_info_t info;
-    if (dds_takecdr(reader, &d, 1, &info, 0) == 1) {
-      if (info.valid_data) bytes = SerializedBytes(d);
-      ddsi_serdata_unref(d);
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }
-  return bytes;
+  return TakeRawBytes(reader);
 }
 
 TEST(Scene, ReadsTheWorldStateCycloneWrites) {
