@@ -16,6 +16,7 @@ policy::ActorConfig AgentActorConfig(const ActorCriticConfig& c, int num_agents,
   a.num_agents = num_agents;  // one-hot id, as the COMIX utility
   a.action_dim = action_dim;
   a.hidden = c.hidden;
+  a.rdhnet = c.rdhnet_actor;
   return a;
 }
 
@@ -227,6 +228,11 @@ void ActorCritic::Save(torch::serialize::OutputArchive& archive) const {
   archive.write("actor_optimizer", actor_opt);
   archive.write("critic_optimizer", critic_opt);
   archive.write("learner.steps", torch::tensor({steps_}));
+  // RDHNet's actor draws random references (policy.references: random) from its own generators.
+  auto* self = const_cast<ActorCritic*>(this);  // reading a generator's state changes nothing
+  if (auto* g = self->actor_->random_generator()) archive.write("actor.rng", g->get_state());
+  if (auto* g = self->target_actor_->random_generator())
+    archive.write("target_actor.rng", g->get_state());
 }
 
 void ActorCritic::Load(torch::serialize::InputArchive& archive) {
@@ -240,6 +246,9 @@ void ActorCritic::Load(torch::serialize::InputArchive& archive) {
   actor_opt_->load(actor_opt);
   critic_opt_->load(critic_opt);
   steps_ = ReadTensor(archive, "learner.steps")[0].item<int64_t>();
+  if (auto* g = actor_->random_generator()) g->set_state(ReadTensor(archive, "actor.rng"));
+  if (auto* g = target_actor_->random_generator())
+    g->set_state(ReadTensor(archive, "target_actor.rng"));
 }
 
 }  // namespace rdh::learner

@@ -38,7 +38,9 @@ struct ActorCriticConfig {
   int target_update_interval = 200;
   int mixer_embed = 64;                    // FACMAC's mixing width
   std::vector<int64_t> hidden = {64, 64};  // actor and critic hidden widths
-  void Validate() const;                   // throws std::invalid_argument
+  // With it the actor is RDHNet's, equivariant (policy::ActorImpl); the critics stay MLPs.
+  std::optional<policy::RdhNetConfig> rdhnet_actor;
+  void Validate() const;  // throws std::invalid_argument
 };
 
 // The actor every agent runs for this configuration (the learner's own, for the agent processes).

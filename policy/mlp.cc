@@ -95,11 +95,29 @@ void ActorConfig::Validate() const {
 
 ActorImpl::ActorImpl(ActorConfig config) : config_(std::move(config)) {
   config_.Validate();
+  if (config_.rdhnet) {
+    Require(config_.action_dim == 2, "ActorConfig.action_dim must be 2 for the RDHNet actor",
+            config_.action_dim);
+    encoder_ = register_module("rdhnet", RdhNet(*config_.rdhnet));
+    force_ = register_module("force", torch::nn::Linear(config_.rdhnet->head_hidden, 2));
+    return;
+  }
   mlp_ = register_module(
       "mlp", Mlp(config_.obs_dim + config_.num_agents, config_.hidden, config_.action_dim));
 }
 
 torch::Tensor ActorImpl::forward(const ObsBatch& obs) {
+  if (encoder_) {
+    const Encoding enc = encoder_->Encode(obs);  // invariant, per reference [B, K, ...]
+    const torch::Tensor u = force_->forward(torch::relu(enc.hidden));  // [B, K, 2] in k's frame
+    const torch::Tensor along = u.select(-1, 0), across = u.select(-1, 1);
+    const torch::Tensor c = enc.ref_cos, s = enc.ref_sin, w = enc.ref_weight;  // [B, K]
+    const torch::Tensor world = torch::stack(
+        {((c * along - s * across) * w).sum(1), ((s * along + c * across) * w).sum(1)}, -1);
+    // |a| -> tanh(|a|), the direction kept; 1e-12 keeps the norm's gradient finite at 0.
+    const torch::Tensor norm = (world.pow(2).sum(-1, true) + 1e-12).sqrt();
+    return world * (torch::tanh(norm) / norm);
+  }
   torch::Tensor x = obs.flat;
   if (config_.num_agents > 0) {
     x = torch::cat({x, OneHot(obs.agent_id, config_.num_agents, x.options())}, -1);
@@ -109,6 +127,10 @@ torch::Tensor ActorImpl::forward(const ObsBatch& obs) {
 
 std::string ActorImpl::Architecture() const {
   std::ostringstream s;
+  if (encoder_) {
+    s << "actor/rdhnet " << encoder_->Architecture() << " force=" << config_.rdhnet->head_hidden;
+    return s.str();
+  }
   s << "actor/1 obs=" << config_.obs_dim << " ids=" << config_.num_agents
     << " act=" << config_.action_dim << " hidden=" << Widths(config_.hidden);
   return s.str();

@@ -4,8 +4,10 @@
 #include <torch/nn/modules/container/modulelist.h>
 #include <torch/nn/modules/linear.h>
 
+#include <optional>
 #include <vector>
 
+#include "policy/rdhnet.h"
 #include "policy/utility.h"
 
 namespace rdh::policy {
@@ -54,19 +56,34 @@ struct ActorConfig {
   int num_agents = 0;  // one-hot agent id width; 0 = none
   int action_dim = 2;
   std::vector<int64_t> hidden = {64, 64};
+  // With it, the actor is RDHNet's (see ActorImpl) and the MLP fields above are not used.
+  std::optional<RdhNetConfig> rdhnet;
   void Validate() const;
 };
 
-// The deterministic policy mu(o) = tanh(MLP([obs, one-hot id])) of FACMAC, MADDPG and IDDPG.
+// The deterministic policy of FACMAC, MADDPG and IDDPG, one of two:
+// - mu(o) = tanh(MLP([obs, one-hot id])), each action component in (-1, 1) (the paper's);
+// - RDHNet's actor, equivariant by construction: RDHNet's invariant encoding of o for each
+//   reference entity k (RdhNetImpl::Encode, the utility's own encoder), a linear force head on
+//   it giving the force in k's frame (along and across the direction to k), each turned back
+//   into the world frame by k's bearing and averaged with the references' weights. Turning the
+//   world turns the force by the same angle. Its length is squashed by tanh (the direction
+//   kept), so the force lies in the unit disk, the largest set of forces inside the action box
+//   that turns with the world. The agents share it with no agent id, as the RDHNet utility.
 class ActorImpl : public torch::nn::Module {
  public:
   explicit ActorImpl(ActorConfig config);
-  torch::Tensor forward(const ObsBatch& obs);  // -> [B, action_dim] in (-1, 1)
+  torch::Tensor forward(const ObsBatch& obs);  // -> [B, action_dim], in the action box
   std::string Architecture() const;
+  bool is_rdhnet() const { return static_cast<bool>(encoder_); }
+  // The generator of the RDHNet actor's random references (a checkpoint's part), else null.
+  at::Generator* random_generator() { return encoder_ ? &encoder_->generator() : nullptr; }
 
  private:
   ActorConfig config_;
   Mlp mlp_{nullptr};
+  RdhNet encoder_{nullptr};           // the RDHNet actor: encoder and force head
+  torch::nn::Linear force_{nullptr};  // Linear(head_hidden, 2)
 };
 TORCH_MODULE(Actor);
 

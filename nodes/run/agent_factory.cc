@@ -11,25 +11,44 @@
 
 namespace rdh::nodes {
 
+namespace {
+
+// RDHNet as the policy section configures it, for the utility and for the actor alike.
+policy::RdhNetConfig RdhNetConfigOf(const PolicySection& p, const PolicyLayout& layout,
+                                    uint64_t seed) {
+  policy::RdhNetConfig c;
+  c.entity_classes = layout.entity_classes;
+  c.references = p.references;
+  c.num_references = p.num_references;
+  c.static_velocity = p.static_velocity;
+  c.static_velocity_scale = p.static_velocity_scale;
+  for (size_t k = 0; k < layout.class_kinds.size(); ++k) {
+    const sim::EntityKind kind = layout.class_kinds[k];
+    if (kind == sim::EntityKind::kLandmark || kind == sim::EntityKind::kObstacle) {
+      c.static_classes.push_back(static_cast<int>(k));
+    }
+  }
+  c.authors_compat = p.authors_compat;
+  c.fold_head = p.fold_head;
+  c.seed = seed;
+  return c;
+}
+
+// The actor-critic settings of a run: its actor RDHNet's when policy.network is rdhnet.
+learner::ActorCriticConfig ActorCriticOf(const RunConfig& c, const PolicyLayout& layout) {
+  learner::ActorCriticConfig a = c.learner.actor_critic;
+  if (c.policy.network == NetworkKind::kRdhNet)
+    a.rdhnet_actor = RdhNetConfigOf(c.policy, layout, c.seed);
+  return a;
+}
+
+}  // namespace
+
 learner::UtilityFactory MakeUtilityFactory(const PolicySection& p, const PolicyLayout& layout,
                                            uint64_t seed) {
   switch (p.network) {
     case NetworkKind::kRdhNet: {
-      policy::RdhNetConfig c;
-      c.entity_classes = layout.entity_classes;
-      c.references = p.references;
-      c.num_references = p.num_references;
-      c.static_velocity = p.static_velocity;
-      c.static_velocity_scale = p.static_velocity_scale;
-      for (size_t k = 0; k < layout.class_kinds.size(); ++k) {
-        const sim::EntityKind kind = layout.class_kinds[k];
-        if (kind == sim::EntityKind::kLandmark || kind == sim::EntityKind::kObstacle) {
-          c.static_classes.push_back(static_cast<int>(k));
-        }
-      }
-      c.authors_compat = p.authors_compat;
-      c.fold_head = p.fold_head;
-      c.seed = seed;
+      const policy::RdhNetConfig c = RdhNetConfigOf(p, layout, seed);
       return [c] { return std::make_shared<policy::RdhNetImpl>(c); };
     }
     case NetworkKind::kMlp: {
@@ -56,7 +75,7 @@ learner::UtilityFactory SeededUtilityFactory(const RunConfig& c, const PolicyLay
 policy::PolicyFactory MakePolicyFactory(const RunConfig& c, const PolicyLayout& layout) {
   if (c.learner.actor_critic_algorithm()) {
     const policy::ActorConfig a =
-        learner::AgentActorConfig(c.learner.actor_critic, layout.num_agents, layout.flat_dim);
+        learner::AgentActorConfig(ActorCriticOf(c, layout), layout.num_agents, layout.flat_dim);
     return [a] { return std::make_shared<policy::AgentPolicy>(policy::Actor(a)); };
   }
   const learner::UtilityFactory make = MakeUtilityFactory(c.policy, layout, c.seed);
@@ -68,7 +87,7 @@ std::unique_ptr<learner::Algorithm> MakeAlgorithm(const RunConfig& c, const Poli
                                                   const sim::Env& env) {
   if (c.learner.actor_critic_algorithm()) {
     torch::manual_seed(seeds::InitialWeights(c.seed));
-    return std::make_unique<learner::ActorCritic>(c.learner.actor_critic, env.num_agents(),
+    return std::make_unique<learner::ActorCritic>(ActorCriticOf(c, layout), env.num_agents(),
                                                   env.flat_obs_dim(), env.state_dim());
   }
   return std::make_unique<learner::Comix>(c.learner.comix, SeededUtilityFactory(c, layout),

@@ -109,6 +109,12 @@ std::shared_ptr<policy::AgentPolicy> LoadTransferPolicy(const RunConfig& run,
                                                         const RunConfig& target,
                                                         const std::filesystem::path& model,
                                                         bool untrained) {
+  if (run.learner.actor_critic_algorithm() && run.policy.network == NetworkKind::kRdhNet) {
+    throw ConfigError(
+        "RDHNet's actor (learner.algorithm " + std::string(AlgorithmName(run.learner.algorithm)) +
+        ", policy.network rdhnet) is not transferred to another task yet; RDHNet and HPN "
+        "utilities (comix, covdn) are");
+  }
   if (run.learner.actor_critic_algorithm() || run.policy.network == NetworkKind::kMlp) {
     throw ConfigError(
         "a " +

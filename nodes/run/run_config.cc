@@ -120,10 +120,11 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
   }
   close_open();
   Derive(c);
-  if (c.learner.actor_critic_algorithm() && c.policy.network != NetworkKind::kMlp) {
-    throw ConfigError(source + ": policy.network must be mlp for learner.algorithm " +
+  if (c.learner.actor_critic_algorithm() && c.policy.network == NetworkKind::kHpn) {
+    throw ConfigError(source + ": policy.network must be mlp or rdhnet for learner.algorithm " +
                       AlgorithmName(c.learner.algorithm) +
-                      " (its actor is an MLP, docs/configuration.md), got " +
+                      " (its actor: an MLP, or RDHNet's equivariant one; docs/configuration.md), "
+                      "got " +
                       std::string(NetworkKindName(c.policy.network)));
   }
   sections.at("").RejectUnknownKeys();

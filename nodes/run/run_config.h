@@ -19,7 +19,8 @@ enum class NetworkKind { kRdhNet, kMlp, kHpn };
 std::string_view NetworkKindName(NetworkKind k);
 
 // comix (QMIX mixer) | covdn (sum mixer): a utility maximised by CEM (policy.network any);
-// facmac | maddpg | iddpg: a deterministic actor (policy.network: mlp).
+// facmac | maddpg | iddpg: a deterministic actor (policy.network: mlp, or rdhnet for RDHNet's
+// equivariant actor, policy::ActorImpl).
 enum class Algorithm { kComix, kCovdn, kFacmac, kMaddpg, kIddpg };
 // Each algorithm with its name in configurations (learner.algorithm), in this order.
 const std::vector<std::pair<Algorithm, std::string>>& AlgorithmNames();

@@ -113,6 +113,89 @@ TEST(RdhNetTest, RotationAndTranslationLeaveQUnchangedForEveryReferenceChoice) {
   }
 }
 
+// RDHNet's actor (ActorImpl with an RdhNetConfig) for `env`'s layout.
+Actor MakeRdhActor(const sim::Env& env, ReferenceMode refs, int k) {
+  const nodes::PolicyLayout layout = nodes::MakePolicyLayout(env);
+  ActorConfig a;
+  a.obs_dim = layout.flat_dim;
+  a.num_agents = layout.num_agents;
+  RdhNetConfig c;
+  c.entity_classes = layout.entity_classes;
+  c.static_classes = StaticClasses(layout);
+  c.references = refs;
+  c.num_references = k;
+  a.rdhnet = c;
+  return Actor(a);
+}
+
+TEST(RdhActorTest, RotatingTheWorldRotatesTheForce) {
+  // Every reference choice, every task: the force of the turned and shifted world is the force
+  // turned by the same angle, to float precision; and the force lies in the unit disk.
+  sim::Rng angles(321);
+  for (const RefCase& r : {kRefCases[0], kRefCases[1]}) {
+    for (const auto& task : Tasks()) {
+      for (int w = 0; w < 10; ++w) {
+        const sim::Env env = RandomWorld(task.scenario, task.agents, 2000 + w);
+        Actor actor = MakeRdhActor(env, r.mode, std::max(r.k, 1));
+        torch::NoGradGuard no_grad;
+        const double angle = angles.Uniform(0, 2 * std::numbers::pi);
+        const sim::Env turned = Transformed(env, angle, sim::Vec2(angles.Uniform(-3, 3), 1.5));
+        const torch::Tensor a = actor->forward(AllAgents(env));
+        const torch::Tensor ar = actor->forward(AllAgents(turned));
+        EXPECT_LT(MaxRelativeDiff(RotateActions(a, angle), ar), 1e-5)
+            << r.name << " " << task.scenario << " world " << w;
+        EXPECT_LE(a.norm(2, 1).max().item<double>(), 1.0);
+        EXPECT_GT(a.abs().max().item<double>(), 1e-4) << "the force is not trivially zero";
+      }
+    }
+  }
+}
+
+TEST(RdhActorTest, EquivarianceIsExactInDoublePrecisionAndTheMlpActorHasNone) {
+  const sim::Env env = RandomWorld("predator_prey", 3, 78);
+  const double angle = 2.2;
+  const sim::Env turned = Transformed(env, angle, sim::Vec2(1, 2));
+  Actor actor = MakeRdhActor(env, ReferenceMode::kAll, 1);
+  actor->to(torch::kFloat64);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor a = actor->forward(AllAgents(env, torch::kFloat64));
+  EXPECT_LT(
+      MaxRelativeDiff(RotateActions(a, angle), actor->forward(AllAgents(turned, torch::kFloat64))),
+      1e-12);
+  // The negative control: the MLP actor of the paper's baselines turns with nothing.
+  ActorConfig m;
+  m.obs_dim = nodes::MakePolicyLayout(env).flat_dim;
+  m.num_agents = 3;
+  Actor mlp(m);
+  mlp->to(torch::kFloat64);
+  const torch::Tensor b = mlp->forward(AllAgents(env, torch::kFloat64));
+  EXPECT_GT(
+      MaxRelativeDiff(RotateActions(b, angle), mlp->forward(AllAgents(turned, torch::kFloat64))),
+      1e-3);
+}
+
+TEST(RdhActorTest, PermutingEntitiesOfAClassLeavesTheForceAndGradientsFlow) {
+  const sim::Env env = RandomWorld("navigation", 3, 79);
+  Actor actor = MakeRdhActor(env, ReferenceMode::kAll, 1);
+  ObsBatch obs = AllAgents(env);
+  const torch::Tensor a = actor->forward(obs);
+  // The landmarks (the last 3 entities of cn3's layout) in another order.
+  ObsBatch swapped = obs;
+  const torch::Tensor order = torch::tensor({0, 1, 4, 2, 3}, torch::kInt64);
+  swapped.entity_pos = obs.entity_pos.index_select(1, order);
+  swapped.entity_vel = obs.entity_vel.index_select(1, order);
+  EXPECT_LT(MaxRelativeDiff(a.detach(), actor->forward(swapped).detach()), 1e-5);
+  // The actor loss reaches the encoder and the force head; Architecture names both.
+  a.pow(2).sum().backward();
+  int with_grad = 0;
+  for (const auto& p : actor->named_parameters()) {
+    if (p.value().grad().defined() && p.value().grad().abs().sum().item<double>() > 0) ++with_grad;
+  }
+  EXPECT_GT(with_grad, 4);
+  EXPECT_EQ(actor->Architecture().rfind("actor/rdhnet rdhnet/1 classes=[0,0,1,1,1]", 0), 0u)
+      << actor->Architecture();
+}
+
 TEST(RdhNetTest, AuthorsCompatModeIsNotExactlyRotationInvariant) {
   // Their raw relative velocity is expressed in world axes.
   EXPECT_GT(WorstRotationChange(kRefCases[0], /*compat=*/true), 1e-3);

@@ -218,10 +218,9 @@ TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
             "test.yaml: policy.cem.elites must be <= policy.cem.samples (4), got 6");
   EXPECT_EQ(ErrorOf("learner:\n  gamma: 1.5\n"),
             "test.yaml: learner.gamma must be in [0, 1], got '1.5'");
-  EXPECT_EQ(
-      ErrorOf("learner:\n  algorithm: facmac\n"),
-      "test.yaml: policy.network must be mlp for learner.algorithm facmac (its actor is an MLP, "
-      "docs/configuration.md), got rdhnet");
+  EXPECT_EQ(ErrorOf("policy:\n  network: hpn\nlearner:\n  algorithm: facmac\n"),
+            "test.yaml: policy.network must be mlp or rdhnet for learner.algorithm facmac (its "
+            "actor: an MLP, or RDHNet's equivariant one; docs/configuration.md), got hpn");
   EXPECT_EQ(ErrorOf("policy:\n  network: mlp\nlearner:\n  algorithm: iddpg\n  critic_lr: 0\n"),
             "test.yaml: learner.critic_lr must be in [1e-12, 10], got '0'");
 }
