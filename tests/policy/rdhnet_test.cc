@@ -31,15 +31,21 @@ std::vector<int> StaticClasses(const nodes::PolicyLayout& layout) {
   return out;
 }
 
-RdhNet MakeNet(const sim::Env& env, ReferenceMode refs, int k, bool compat = false,
-               StaticVelocity static_velocity = StaticVelocity::kZero) {
+// RDHNet for `env`'s layout, with these references.
+RdhNetConfig ConfigFor(const sim::Env& env, ReferenceMode refs, int k) {
   const nodes::PolicyLayout layout = nodes::MakePolicyLayout(env);
   RdhNetConfig c;
   c.entity_classes = layout.entity_classes;
   c.static_classes = StaticClasses(layout);
-  c.static_velocity = static_velocity;
   c.references = refs;
   c.num_references = k;
+  return c;
+}
+
+RdhNet MakeNet(const sim::Env& env, ReferenceMode refs, int k, bool compat = false,
+               StaticVelocity static_velocity = StaticVelocity::kZero) {
+  RdhNetConfig c = ConfigFor(env, refs, k);
+  c.static_velocity = static_velocity;
   c.authors_compat = compat;
   return RdhNet(c);
 }
@@ -119,12 +125,7 @@ Actor MakeRdhActor(const sim::Env& env, ReferenceMode refs, int k) {
   ActorConfig a;
   a.obs_dim = layout.flat_dim;
   a.num_agents = layout.num_agents;
-  RdhNetConfig c;
-  c.entity_classes = layout.entity_classes;
-  c.static_classes = StaticClasses(layout);
-  c.references = refs;
-  c.num_references = k;
-  a.rdhnet = c;
+  a.rdhnet = ConfigFor(env, refs, k);
   return Actor(a);
 }
 
