@@ -2,12 +2,9 @@
 // (basic<concurrency, names>(...)), which C++20 no longer allows.
 #include "nodes/bridge/foxglove_server.h"
 
-#include <atomic>
 #include <chrono>
-#include <cstring>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <stdexcept>
 #include <thread>
 #include <websocketpp/config/asio_no_tls.hpp>
@@ -22,8 +19,8 @@ using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kSubprotocol = "foxglove.websocket.v1";
-constexpr uint8_t kMessageData = 1;  // server binary opcode, and the client's publish opcode
-constexpr int kInfo = 0, kWarning = 1, kError = 2;  // status levels
+constexpr uint8_t kMessageData = 1;      // server binary opcode, and the client's publish opcode
+constexpr int kWarning = 1, kError = 2;  // status levels (0: info)
 constexpr auto kWarnEvery = std::chrono::seconds(2);
 
 Json ChannelJson(const Channel& c) {

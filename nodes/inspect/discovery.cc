@@ -168,6 +168,10 @@ Discovery Discovered(const dds_guid_t& self, dds_entity_t parts, dds_entity_t pu
 std::string Ros2TopicName(const std::string& dds) {
   return dds.rfind("rt/", 0) == 0 ? dds.substr(2) : dds;
 }
+std::string DdsTopicOf(const std::string& ros2_or_dds) {
+  return ros2_or_dds.rfind('/', 0) == 0 ? DdsTopicName(ros2_or_dds) : ros2_or_dds;
+}
+
 std::string DdsTopicName(const std::string& name) {
   if (name.rfind("rt/", 0) == 0) return name;
   return "rt/" + (name.rfind('/', 0) == 0 ? name.substr(1) : name);

@@ -62,6 +62,9 @@ struct Discovery {
 // DDS names to ROS 2's and back: rt/a/b <-> /a/b, rdhnet_msgs::msg::dds_::T_ <-> rdhnet_msgs/msg/T.
 std::string Ros2TopicName(const std::string& dds);
 std::string DdsTopicName(const std::string& name);
+// The DDS topic of a name as a bag or a Foxglove client gives it: a ROS 2 name (/a/b) maps to
+// rt/a/b; any other (a plain DDS topic such as ddsperf's KS) is already one.
+std::string DdsTopicOf(const std::string& ros2_or_dds);
 std::string Ros2TypeName(const std::string& dds);
 std::string DdsTypeName(const std::string& ros2);  // rdhnet_msgs/msg/T -> ...::dds_::T_
 

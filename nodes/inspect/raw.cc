@@ -190,6 +190,14 @@ const ddsi_sertype_ops kSertypeOps = {
 
 }  // namespace
 
+dds_entity_t CreateRawWriter(dds::Participant& p, const std::string& topic,
+                             const std::string& type_name, dds::Profile profile, int depth) {
+  const dds_entity_t t = CreateRawTopic(p.handle(), topic, type_name, false);
+  dds::Qos qos(profile, dds::Endpoint::kWriter, depth);
+  qos.SetTypeHash(type_name.c_str());
+  return dds::Check(dds_create_writer(p.handle(), t, qos.get(), nullptr), "writer on " + topic);
+}
+
 dds_entity_t CreateRawTopic(dds_entity_t participant, const std::string& name,
                             const std::string& type_name, bool keyed) {
   auto* type = new ddsi_sertype();

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "nodes/dds/dds.h"
+
 struct ddsi_serdata;
 
 namespace rdh::nodes::inspect {
@@ -21,6 +23,12 @@ namespace rdh::nodes::inspect {
 // Throws std::runtime_error naming the topic on failure.
 dds_entity_t CreateRawTopic(dds_entity_t participant, const std::string& name,
                             const std::string& type_name, bool keyed);
+
+// A writer of raw samples on `topic` (a DDS name) of type `type_name` (a DDS type name), with a
+// QoS of `profile` and history `depth`, matching readers by type name as CreateRawTopic's do:
+// what bag play and the bridge's client publishing write through. Throws naming the topic.
+dds_entity_t CreateRawWriter(dds::Participant& p, const std::string& topic,
+                             const std::string& type_name, dds::Profile profile, int depth);
 
 // Writes `bytes` (a serialized sample, encapsulation header included, as SerializedBytes gives
 // them) with a writer on a raw topic. Returns what dds_write returns.

@@ -273,16 +273,10 @@ class Bag : public Verb {
                      ch.topic.c_str());
         continue;
       }
-      // A ROS 2 name goes back to its DDS name; a plain DDS topic was recorded as it is.
-      const std::string topic =
-          ch.topic.rfind('/', 0) == 0 ? inspect::DdsTopicName(ch.topic) : ch.topic;
-      const std::string type = inspect::DdsTypeName(ch.type);
-      const dds_entity_t t = inspect::CreateRawTopic(p.handle(), topic, type, false);
-      dds::Qos qos(dds::Profile::kRos2Latched, dds::Endpoint::kWriter, 100);
-      qos.SetTypeHash(type.c_str());
-      writers[ch.id] = {
-          dds::Check(dds_create_writer(p.handle(), t, qos.get(), nullptr), "writer on " + topic),
-          topic};
+      const std::string topic = inspect::DdsTopicOf(ch.topic);
+      writers[ch.id] = {inspect::CreateRawWriter(p, topic, inspect::DdsTypeName(ch.type),
+                                                 dds::Profile::kRos2Latched, 100),
+                        topic};
     }
     // Discovery first, so that readers already running match before the first sample.
     const double until = MonotonicSeconds() + d_.wait;

@@ -12,20 +12,16 @@
 #include <deque>
 #include <map>
 #include <mutex>
-#include <set>
 #include <thread>
 
 #include "nodes/base/input_error.h"
 #include "nodes/base/process.h"
 #include "nodes/bridge/foxglove_server.h"
+#include "nodes/bridge/page.h"
 #include "nodes/inspect/interfaces.h"
 #include "nodes/inspect/raw.h"
 #include "nodes/inspect/scene.h"
 #include "nodes/tools/topic/verb.h"
-
-namespace rdh::nodes::bridge {
-const std::string& LivePage();  // nodes/bridge/page.html, compiled in
-}
 
 namespace rdh::nodes::topic {
 namespace {
@@ -43,17 +39,14 @@ class ClientPublishers {
  public:
   explicit ClientPublishers(dds::Participant& p) : p_(p) {}
   void Publish(const bridge::ClientMessage& m) {
-    const std::string topic = m.topic.rfind('/', 0) == 0 ? inspect::DdsTopicName(m.topic) : m.topic;
-    const std::string type = inspect::DdsTypeName(m.schema_name);
+    const std::string topic = inspect::DdsTopicOf(m.topic);
     std::lock_guard<std::mutex> lock(mu_);
     auto it = writers_.find(topic);
     if (it == writers_.end()) {
-      const dds_entity_t t = inspect::CreateRawTopic(p_.handle(), topic, type, false);
-      dds::Qos qos(dds::Profile::kRos2Default, dds::Endpoint::kWriter, 10);
-      qos.SetTypeHash(type.c_str());
       it = writers_
-               .emplace(topic, dds::Check(dds_create_writer(p_.handle(), t, qos.get(), nullptr),
-                                          "writer on " + topic))
+               .emplace(topic,
+                        inspect::CreateRawWriter(p_, topic, inspect::DdsTypeName(m.schema_name),
+                                                 dds::Profile::kRos2Default, 10))
                .first;
       Say("a client publishes on " + m.topic + " (" + m.schema_name + ")");
     }
