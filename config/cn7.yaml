@@ -10,7 +10,7 @@ sim:
   frame: world
 policy:
   network: rdhnet       # RDHNet utility inside COMIX
-  references: random    # as the authors ran it: 1 random reference entities per forward call
+  references: random    # as the authors ran it: 1 random reference entity per forward call
   num_references: 1
 learner:
   algorithm: comix      # QMIX mixer, CEM targets

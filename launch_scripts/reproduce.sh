@@ -10,7 +10,9 @@
 # Defaults: cn3 and pp3, all seven algorithms (rdhnet comix covdn facmac maddpg iddpg hpn), seeds
 # 0 1 2, 10000 env steps per run, two runs at a time, results/reproduce. --paper trains 500000 env
 # steps per run (the authors' usual budget). rdhnet_relative and rdhnet_direction are RDHNet
-# with that policy.static_velocity input (rdhnet has the default, zero). Resumable: a run that reached the budget is not redone, a
+# with that policy.static_velocity input (rdhnet has the default, zero); facmac_rdhnet,
+# maddpg_rdhnet and iddpg_rdhnet are those algorithms with RDHNet's encoder as the actor
+# (config/<task>_<alg>_rdhnet.yaml). Resumable: a run that reached the budget is not redone, a
 # stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C stops every run with
 # a checkpoint. --list prints one self-contained command per run (to spread them over machines;
 # run them from the repository root, then rerun without --list, or rdh_report, on the collected
@@ -23,7 +25,7 @@ BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
 tasks="cn3 pp3" algs="rdhnet comix covdn facmac maddpg iddpg hpn" seeds="0 1 2"
 steps=10000 jobs=2 out="$ROOT/results/reproduce" eval_episodes=50 sets=() list=0 status=0 report=1
 out_given=""
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,/^set -uo pipefail/{/^#/p}' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while (($#)); do
   case "$1" in
     --tasks) tasks="$2"; shift 2 ;;

@@ -100,6 +100,16 @@ const std::vector<FixedRow>& FixedRows() {
        {"MADDPG", "MADDPG", "MADDPG", 13, 6, A::kNone, false}},
       {Algorithm::kIddpg, NetworkKind::kMlp, {"IDDPG", "IDDPG", "IDDPG", 14, 7, A::kNone, false}},
       {Algorithm::kComix, NetworkKind::kHpn, {"HPN", "COMIX+HPN", "", 15, 8, A::kHpn, false}},
+      // RDHNet's encoder as the actor of the actor-critic baselines (the paper's future work).
+      {Algorithm::kFacmac,
+       NetworkKind::kRdhNet,
+       {"FACMAC (RDHNet actor)", "FACMAC+RDHNet", "", 16, 10, A::kNone, false}},
+      {Algorithm::kMaddpg,
+       NetworkKind::kRdhNet,
+       {"MADDPG (RDHNet actor)", "MADDPG+RDHNet", "", 17, 11, A::kNone, false}},
+      {Algorithm::kIddpg,
+       NetworkKind::kRdhNet,
+       {"IDDPG (RDHNet actor)", "IDDPG+RDHNet", "", 18, 12, A::kNone, false}},
   };
   return rows;
 }
@@ -352,7 +362,7 @@ ReportRow ReportRowOf(const RunConfig& c) {
   const Algorithm a = c.learner.algorithm;
   const NetworkKind net = c.policy.network;
   for (const FixedRow& f : FixedRows()) {
-    if (f.algorithm != a || (!IsActorCritic(a) && f.network != net)) continue;
+    if (f.algorithm != a || f.network != net) continue;
     if (!f.row.rdhnet) return f.row;
     // RDHNet with an input other than the default is a row of its own (reproduce.sh
     // rdhnet_<input>).
@@ -582,7 +592,7 @@ ReportModel BuildModel(const std::vector<RunRecord>& runs, int64_t budget) {
            std::tie(b->scenario_index, b->num_agents, b->task);
   });
   for (const RunRecord* r : by_task) m.tasks.push_back(r->task);
-  int next_color = 10;  // after the fixed rows' colours (FixedRows, ReportRowOf)
+  int next_color = 13;  // after the fixed rows' colours (FixedRows, ReportRowOf)
   for (ReportRow& row : m.rows) {
     if (row.color == 0) row.color = next_color++;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -49,12 +50,21 @@ struct Series {
   int color = 1;
 };
 
+// gnuplot's own 8 line colours for indices 1-8; from 9 on they would repeat, so later rows get
+// colours of their own (cycling past the list's end).
+std::string LineColor(int color) {
+  static const char* const kMore[] = {"#17becf", "#8c564b", "#bcbd22", "#e377c2",
+                                      "#7f7f7f", "#1f3a93", "#ff7f0e", "#2ca02c"};
+  if (color <= 8) return " lc " + std::to_string(color);
+  return std::string(" lc rgb '") + kMore[(color - 9) % std::size(kMore)] + "'";
+}
+
 // One panel: a line per row with a +-1 std band over seeds.
 void PlotPanel(std::ostream& gp, const std::string& title, const std::vector<Series>& series) {
   gp << "set title '" << title << "'\n";
   gp << "plot ";
   for (size_t i = 0; i < series.size(); ++i) {
-    const std::string lc = " lc " + std::to_string(series[i].color);
+    const std::string lc = LineColor(series[i].color);
     if (i) gp << ", \\\n     ";
     gp << Quoted(series[i].data)
        << " using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder" << lc

@@ -195,6 +195,15 @@ TEST(ReportRowTest, EachPresetHasItsRow) {
                 .label,
             "RDHNet (direction x0.5 vel.)");
   EXPECT_EQ(ReportRowOf(Config("cn3", {"learner.algorithm=covdn"})).label, "covdn+rdhnet");
+  // RDHNet's actor is a row of its own beside the MLP actor of the same algorithm.
+  for (const char* a : {"facmac", "maddpg", "iddpg"}) {
+    const ReportRow mlp = ReportRowOf(Config(std::string("pp6_") + a));
+    const ReportRow actor = ReportRowOf(Config(std::string("pp6_") + a + "_rdhnet"));
+    EXPECT_EQ(actor.label, mlp.label + " (RDHNet actor)") << a;
+    EXPECT_EQ(actor.paper, "") << a;  // the paper leaves it as future work
+    EXPECT_NE(actor.color, mlp.color) << a;
+    EXPECT_FALSE(actor.rdhnet) << a;
+  }
 }
 
 TEST(ReportModelTest, TasksByScenarioAndTeamRowsByOrderColoursDistinct) {

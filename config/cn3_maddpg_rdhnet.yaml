@@ -1,0 +1,19 @@
+# Cooperative navigation with 3 agents and 3 landmarks (Table 1 row cn3): the authors' reward,
+# MADDPG with RDHNet's invariant encoder as its actor: per reference a force in that reference's
+# frame, turned back into the world's and averaged by the references' weights, so turning the
+# world turns the action. The critics stay as in the MLP preset (cn3_maddpg.yaml).
+seed: 0
+sim:
+  scenario: navigation
+  num_agents: 3
+  num_obstacles: 0
+  reward: authors
+  episode_limit: 25
+  frame: world
+policy:
+  network: rdhnet       # RDHNet's encoder as the actor (the utility's inputs in cn3.yaml)
+  references: random    # as the task's RDHNet utility: 3 random reference entities per forward call
+  num_references: 3
+learner:
+  algorithm: maddpg
+  t_max: 500000
