@@ -84,6 +84,23 @@ check "the same --set with the variant runs" test $? = 0
 check "with its input and scale" grep -q "static_velocity_scale: 0.5" \
   "$WORK/variant/cn3_rdhnet_relative/seed0/config.yaml"
 
+# RDHNet's actor is an algorithm of its own (its preset), a row of its own in the report, and its
+# actions stay in the unit disk (bench/action_stats.sh, on these runs and the MLP ones above).
+"$R" --tasks cn3 --algs iddpg_rdhnet --seeds 0 --steps 50 --eval-episodes 1 --set learner.batch_size=2 \
+  --set learner.eval_interval=25 --set learner.eval_episodes=1 --out "$WORK/actor" > "$WORK/actor.out" 2>&1
+check "RDHNet's actor runs" test $? = 0 -a "$(cat "$WORK/actor/cn3_iddpg_rdhnet/seed0/done" 2>/dev/null)" = 50
+check "as its own row" grep -q "^| task | IDDPG (RDHNet actor) |$" "$WORK/actor/report/report.md"
+"$SRC/bench/action_stats.sh" --episodes 2 "$WORK/actor" "$WORK/out" > "$WORK/stats.out" 2>&1
+check "action_stats.sh exits 0" test $? = 0
+check "one row per run" test "$(grep -c $'^/.*/seed[01]\t' "$WORK/stats.out")" = 5
+check "per algorithm the runs counted" grep -q $'^cn3_iddpg\t2\t' "$WORK/stats.out"
+check "RDHNet's actor inside the unit disk" \
+  awk -F'\t' '$1 ~ /cn3_iddpg_rdhnet\/seed/ { n++; if ($2 < 0 || $2 > 1.0005) bad = 1 } END { exit !(n == 1 && !bad) }' "$WORK/stats.out"
+check "the MLP actors' inside the box" \
+  awk -F'\t' '$1 ~ /cn3_(comix|iddpg)\/seed/ { n++; if ($2 < 0 || $2 > 1.4143) bad = 1 } END { exit !(n == 4 && !bad) }' "$WORK/stats.out"
+"$SRC/bench/action_stats.sh" "$WORK/nowhere" > "$WORK/stats_bad.out" 2>&1
+check "a missing folder is refused (exit 2)" test $? = 2 -a -n "$(grep "no folder $WORK/nowhere" "$WORK/stats_bad.out")"
+
 # A signal stops every run with a checkpoint, and the script exits 130 once they have.
 set -m
 "$R" --tasks cn3 --algs comix --seeds "0 1" --steps 1000000 --out "$WORK/long" > "$WORK/long.out" 2>&1 &

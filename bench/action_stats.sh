@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Do the greedy actions sit on the bound of the action set? For every run folder (config.yaml and
+# model.rdhw) at or under each DIR: EPISODES greedy episodes of its final weights with
+# `rdh_rollout --stats`, one row per run with the mean |action| over agents and steps, the mean
+# distance of the agents from the origin and the mean return; then per task and algorithm the
+# range over seeds. An MLP actor's actions fill the box [-1, 1]^2 (|a| up to sqrt 2 = 1.414 at a
+# corner); RDHNet's actor's fill the unit disk (|a| up to 1); CEM's the box.
+#   bench/action_stats.sh [--episodes N=10] [--out OUT.tsv] DIR...
+set -uo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
+episodes=10 out="" dirs=()
+while (($#)); do
+  case "$1" in
+    --episodes) episodes="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2 ;;
+    *) dirs+=("$1"); shift ;;
+  esac
+done
+[[ "$episodes" =~ ^[1-9][0-9]*$ ]] ||
+  { echo "action_stats.sh: --episodes must be a positive integer, got '$episodes'" >&2; exit 2; }
+((${#dirs[@]})) || { echo "action_stats.sh: name at least one run folder or folder of runs" >&2; exit 2; }
+for d in "${dirs[@]}"; do
+  [[ -d "$d" ]] || { echo "action_stats.sh: no folder $d" >&2; exit 2; }
+done
+[[ -x "$BIN/rdh_rollout" ]] || { echo "action_stats.sh: no $BIN/rdh_rollout (build first)" >&2; exit 1; }
+
+mapfile -t runs < <(find "${dirs[@]}" -name model.rdhw -printf '%h\n' | sort)
+((${#runs[@]})) || { echo "action_stats.sh: no run folder (model.rdhw) under ${dirs[*]}" >&2; exit 1; }
+rows="$(mktemp)"
+trap 'rm -f "$rows"' EXIT
+echo -e "run\tmean_abs_action\tmean_distance_m\tmean_return" > "$rows"
+for r in "${runs[@]}"; do
+  [[ -f "$r/config.yaml" ]] || { echo "action_stats.sh: $r has model.rdhw but no config.yaml" >&2; exit 1; }
+  if ! text="$("$BIN/rdh_rollout" --model "$r/model.rdhw" --config "$r/config.yaml" \
+                 --episodes "$episodes" --stats 2>&1)"; then
+    echo "action_stats.sh: rdh_rollout failed on $r:" >&2
+    echo "$text" | tail -n 3 >&2
+    exit 1
+  fi
+  # "episode K agents: mean speed S m/s, mean |action| A, mean distance from the origin D m"
+  echo "$text" | awk -v run="$r" '
+    /agents: mean speed/ { for (i = 1; i <= NF; i++) {
+                             if ($i == "|action|") { a += $(i + 1) + 0 }
+                             if ($i == "origin") { d += $(i + 1) + 0 } }
+                           n++ }
+    /^mean return over/ { ret = $NF }
+    END { if (n == 0 || ret == "") exit 1
+          printf "%s\t%.3f\t%.3f\t%s\n", run, a / n, d / n, ret }' >> "$rows" ||
+    { echo "action_stats.sh: no --stats lines from rdh_rollout on $r" >&2; exit 1; }
+done
+[[ -n "$out" ]] && { mkdir -p "$(dirname "$out")"; cp "$rows" "$out"; }
+cat "$rows"
+# Per task and algorithm (the run folder's parent, as reproduce.sh lays them out): the range.
+echo
+echo -e "group\truns\tmean_abs_action\tmean_distance_m\tmean_return"
+awk -F'\t' 'NR > 1 { g = $1; sub(/\/[^\/]*$/, "", g); sub(/.*\//, "", g)
+                     n[g]++
+                     if (!(g in amin) || $2 < amin[g]) amin[g] = $2; if ($2 > amax[g]) amax[g] = $2
+                     if (!(g in dmin) || $3 < dmin[g]) dmin[g] = $3; if ($3 > dmax[g]) dmax[g] = $3
+                     s[g] += $4 }
+            END { for (g in n) printf "%s\t%d\t%.2f-%.2f\t%.1f-%.1f\t%.2f\n", g, n[g], amin[g], amax[g],
+                                      dmin[g], dmax[g], s[g] / n[g] }' "$rows" | sort
