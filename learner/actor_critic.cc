@@ -56,6 +56,9 @@ ActorCritic::ActorCritic(const ActorCriticConfig& config, int num_agents, int ob
   if (config_.kind == ActorCriticKind::kMaddpg) {
     central_ = policy::CentralCritic(state_dim, num_agents, action_dim, config_.hidden);
     target_central_ = policy::CentralCritic(state_dim, num_agents, action_dim, config_.hidden);
+  } else if (config_.rdhnet_critic) {
+    critic_ = std::make_shared<policy::RdhNetImpl>(*config_.rdhnet_critic);
+    target_critic_ = std::make_shared<policy::RdhNetImpl>(*config_.rdhnet_critic);
   } else {
     policy::MlpUtilityConfig c;
     c.obs_dim = obs_dim;
@@ -102,7 +105,7 @@ torch::Tensor ActorCritic::Value(bool target, const policy::ObsBatch& obs,
   const int64_t n = num_agents_;
   switch (config_.kind) {
     case ActorCriticKind::kFacmac: {
-      policy::MlpUtilityImpl& q_net = target ? *target_critic_ : *critic_;
+      policy::UtilityNet& q_net = target ? *target_critic_ : *critic_;
       MixerImpl& mix = target ? *target_mixer_ : *mixer_;
       const torch::Tensor q = q_net.Forward(obs, actions).view({b * t, n});
       return mix.Mix(q, state).view({b, t});
@@ -112,7 +115,7 @@ torch::Tensor ActorCritic::Value(bool target, const policy::ObsBatch& obs,
       return q_net.forward(state, actions.view({b * t, n, action_dim_})).view({b, t});
     }
     case ActorCriticKind::kIddpg: {
-      policy::MlpUtilityImpl& q_net = target ? *target_critic_ : *critic_;
+      policy::UtilityNet& q_net = target ? *target_critic_ : *critic_;
       return q_net.Forward(obs, actions).view({b, t, n});
     }
   }
@@ -233,6 +236,11 @@ void ActorCritic::Save(torch::serialize::OutputArchive& archive) const {
   if (auto* g = self->actor_->random_generator()) archive.write("actor.rng", g->get_state());
   if (auto* g = self->target_actor_->random_generator())
     archive.write("target_actor.rng", g->get_state());
+  if (critic_) {
+    if (auto* g = critic_->random_generator()) archive.write("critic.rng", g->get_state());
+    if (auto* g = target_critic_->random_generator())
+      archive.write("target_critic.rng", g->get_state());
+  }
 }
 
 void ActorCritic::Load(torch::serialize::InputArchive& archive) {
@@ -249,6 +257,11 @@ void ActorCritic::Load(torch::serialize::InputArchive& archive) {
   if (auto* g = actor_->random_generator()) g->set_state(ReadTensor(archive, "actor.rng"));
   if (auto* g = target_actor_->random_generator())
     g->set_state(ReadTensor(archive, "target_actor.rng"));
+  if (critic_) {
+    if (auto* g = critic_->random_generator()) g->set_state(ReadTensor(archive, "critic.rng"));
+    if (auto* g = target_critic_->random_generator())
+      g->set_state(ReadTensor(archive, "target_critic.rng"));
+  }
 }
 
 }  // namespace rdh::learner

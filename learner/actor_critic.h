@@ -9,7 +9,9 @@
 //   IDDPG:  per-agent critics Q_i(o_i, a_i) trained on the team reward, no mixer.
 // Each adds action_reg * mean(mu^2) to the actor loss. Every Train() is one critic step on the TD
 // error, then one actor step through the updated critic (the order of FACMAC's code), then a soft
-// (or hard) update of every target network.
+// (or hard) update of every target network. RDHNet can be the actor (rdhnet_actor: equivariant,
+// the force in each reference's frame turned back) and FACMAC's and IDDPG's per-agent critic
+// (rdhnet_critic: the invariant utility COMIX maximises, here followed along its gradient).
 #include <torch/optim/adam.h>
 
 #include <memory>
@@ -38,8 +40,10 @@ struct ActorCriticConfig {
   int target_update_interval = 200;
   int mixer_embed = 64;                    // FACMAC's mixing width
   std::vector<int64_t> hidden = {64, 64};  // actor and critic hidden widths
-  // With it the actor is RDHNet's, equivariant (policy::ActorImpl); the critics stay MLPs.
+  // With it the actor is RDHNet's, equivariant (policy::ActorImpl).
   std::optional<policy::RdhNetConfig> rdhnet_actor;
+  // With it the per-agent critic (FACMAC, IDDPG) is RDHNet's invariant utility, not an MLP.
+  std::optional<policy::RdhNetConfig> rdhnet_critic;
   void Validate() const;  // throws std::invalid_argument
 };
 
@@ -76,7 +80,7 @@ class ActorCritic : public Algorithm {
   // mixer (FACMAC).
   std::vector<torch::nn::Module*> critic_modules();
   MixerImpl* mixer() { return mixer_.get(); }
-  policy::MlpUtilityImpl* agent_critic() { return critic_ ? critic_.get() : nullptr; }
+  policy::UtilityNet* agent_critic() { return critic_ ? critic_.get() : nullptr; }
   policy::CentralCriticImpl* central_critic() { return central_ ? central_.get() : nullptr; }
 
  private:
@@ -95,7 +99,7 @@ class ActorCritic : public Algorithm {
   ActorCriticConfig config_;
   int num_agents_, action_dim_;
   policy::Actor actor_{nullptr}, target_actor_{nullptr};
-  std::shared_ptr<policy::MlpUtilityImpl> critic_, target_critic_;    // FACMAC, IDDPG
+  std::shared_ptr<policy::UtilityNet> critic_, target_critic_;        // FACMAC, IDDPG
   policy::CentralCritic central_{nullptr}, target_central_{nullptr};  // MADDPG
   std::shared_ptr<MixerImpl> mixer_, target_mixer_;                   // FACMAC
   std::vector<torch::Tensor> actor_params_, critic_params_;

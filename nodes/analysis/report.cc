@@ -81,8 +81,9 @@ std::vector<double> Last5s(const std::vector<const RunRecord*>& rs) {
 // own (ReportRowOf). Colours follow this order, so a row keeps its colour in every report.
 struct FixedRow {
   Algorithm algorithm;
-  NetworkKind network;  // ignored for the actor-critic algorithms (their actor is an MLP)
+  NetworkKind network;  // the utility (COMIX, COVDN) or the actor (FACMAC, MADDPG, IDDPG)
   ReportRow row;
+  NetworkKind critic = NetworkKind::kMlp;  // FACMAC's and IDDPG's per-agent critic
 };
 const std::vector<FixedRow>& FixedRows() {
   using A = ReportRow::Ablation;
@@ -110,6 +111,14 @@ const std::vector<FixedRow>& FixedRows() {
       {Algorithm::kIddpg,
        NetworkKind::kRdhNet,
        {"IDDPG (RDHNet actor)", "IDDPG+RDHNet", "", 18, 12, A::kNone, false}},
+      {Algorithm::kFacmac,
+       NetworkKind::kRdhNet,
+       {"FACMAC (RDHNet actor, critic)", "FACMAC+RDHNet x2", "", 19, 13, A::kNone, false},
+       NetworkKind::kRdhNet},
+      {Algorithm::kIddpg,
+       NetworkKind::kRdhNet,
+       {"IDDPG (RDHNet actor, critic)", "IDDPG+RDHNet x2", "", 20, 14, A::kNone, false},
+       NetworkKind::kRdhNet},
   };
   return rows;
 }
@@ -362,7 +371,7 @@ ReportRow ReportRowOf(const RunConfig& c) {
   const Algorithm a = c.learner.algorithm;
   const NetworkKind net = c.policy.network;
   for (const FixedRow& f : FixedRows()) {
-    if (f.algorithm != a || f.network != net) continue;
+    if (f.algorithm != a || f.network != net || f.critic != c.learner.critic) continue;
     if (!f.row.rdhnet) return f.row;
     // RDHNet with an input other than the default is a row of its own (reproduce.sh
     // rdhnet_<input>).
@@ -384,7 +393,9 @@ ReportRow ReportRowOf(const RunConfig& c) {
                                                                                        : 0;
     return {label.str(), label.str(), "", 1, color, ReportRow::Ablation::kNone, false};
   }
-  const std::string label = AlgorithmName(a) + "+" + std::string(NetworkKindName(net));
+  std::string label = AlgorithmName(a) + "+" + std::string(NetworkKindName(net));
+  if (c.learner.critic != NetworkKind::kMlp)
+    label += " (" + std::string(NetworkKindName(c.learner.critic)) + " critic)";
   return {label, label, "", 100, 0, ReportRow::Ablation::kNone, false};
 }
 
@@ -592,7 +603,7 @@ ReportModel BuildModel(const std::vector<RunRecord>& runs, int64_t budget) {
            std::tie(b->scenario_index, b->num_agents, b->task);
   });
   for (const RunRecord* r : by_task) m.tasks.push_back(r->task);
-  int next_color = 13;  // after the fixed rows' colours (FixedRows, ReportRowOf)
+  int next_color = 15;  // after the fixed rows' colours (FixedRows, ReportRowOf)
   for (ReportRow& row : m.rows) {
     if (row.color == 0) row.color = next_color++;
   }

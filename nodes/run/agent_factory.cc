@@ -34,11 +34,14 @@ policy::RdhNetConfig RdhNetConfigOf(const PolicySection& p, const PolicyLayout& 
   return c;
 }
 
-// The actor-critic settings of a run: its actor RDHNet's when policy.network is rdhnet.
+// The actor-critic settings of a run: its actor RDHNet's when policy.network is rdhnet, its
+// per-agent critic RDHNet's when learner.critic is (drawing its own random references).
 learner::ActorCriticConfig ActorCriticOf(const RunConfig& c, const PolicyLayout& layout) {
   learner::ActorCriticConfig a = c.learner.actor_critic;
   if (c.policy.network == NetworkKind::kRdhNet)
     a.rdhnet_actor = RdhNetConfigOf(c.policy, layout, c.seed);
+  if (c.learner.critic == NetworkKind::kRdhNet)
+    a.rdhnet_critic = RdhNetConfigOf(c.policy, layout, seeds::CriticReferences(c.seed));
   return a;
 }
 

@@ -299,6 +299,9 @@ std::vector<ConfigKey> MakeKeys() {
                    "RDHNet: targets' CEM on the fused path (same values, faster)"));
   k.push_back(Real("learner", "critic_lr", RDH_MEMBER(learner.actor_critic.critic_lr), 1e-12, 10.0,
                    "actor-critic: the critic's learning rate"));
+  k.push_back(Enum("learner", "critic", RDH_MEMBER(learner.critic),
+                   NamesOf({NetworkKind::kMlp, NetworkKind::kRdhNet}, NetworkKindName),
+                   "facmac, iddpg: the per-agent critic, an MLP or RDHNet's utility"));
   k.push_back(Real("learner", "action_reg", RDH_MEMBER(learner.actor_critic.action_reg), 0.0, 1e6,
                    "actor-critic: weight of the actor's action regulariser"));
   k.push_back(

@@ -127,6 +127,15 @@ RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& source
                       "got " +
                       std::string(NetworkKindName(c.policy.network)));
   }
+  if (c.learner.critic != NetworkKind::kMlp && c.learner.algorithm != Algorithm::kFacmac &&
+      c.learner.algorithm != Algorithm::kIddpg) {
+    throw ConfigError(source + ": learner.critic " +
+                      std::string(NetworkKindName(c.learner.critic)) +
+                      " needs a per-agent critic, learner.algorithm facmac or iddpg (MADDPG's "
+                      "critic is one MLP on the state and every action; COMIX's utility is "
+                      "policy.network), got " +
+                      AlgorithmName(c.learner.algorithm));
+  }
   sections.at("").RejectUnknownKeys();
   try {
     c.env.Validate();

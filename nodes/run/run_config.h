@@ -51,6 +51,9 @@ struct LearnerSection {
   // its own.
   learner::ActorCriticConfig actor_critic;
   bool actor_critic_algorithm() const { return IsActorCritic(algorithm); }
+  // FACMAC and IDDPG: the per-agent critic Q_i(o_i, a_i), an MLP or RDHNet's invariant utility
+  // (with the policy section's RDHNet settings). MADDPG's critic is always the central MLP.
+  NetworkKind critic = NetworkKind::kMlp;
   int batch_size = 32;                  // episodes per gradient step
   int buffer_size = 5000;               // episodes kept
   int64_t t_max = 500000;               // env steps of training

@@ -28,6 +28,8 @@ inline uint64_t AgentActing(uint64_t seed, int agent) { return seed * 1000003 + 
 inline uint64_t References(uint64_t seed, int agent = 0) { return seed * 7919 + agent; }
 // rdh_rollout's random actions (--policy random).
 inline uint64_t RandomActions(uint64_t seed) { return seed ^ 0x5eed; }
+// RDHNet as the actor-critic's critic: its random references (learner.critic: rdhnet).
+inline uint64_t CriticReferences(uint64_t seed) { return seed ^ 0xc417ULL; }
 
 // Seeds `policy`'s reference stream (a no-op for networks that draw none).
 void SeedReferences(policy::AgentPolicy& policy, uint64_t seed);

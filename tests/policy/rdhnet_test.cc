@@ -5,6 +5,7 @@
 
 #include <numbers>
 
+#include "learner/actor_critic.h"
 #include "policy/hpn.h"
 #include "policy/mlp.h"
 #include "tests/policy/worlds.h"
@@ -195,6 +196,39 @@ TEST(RdhActorTest, PermutingEntitiesOfAClassLeavesTheForceAndGradientsFlow) {
   EXPECT_GT(with_grad, 4);
   EXPECT_EQ(actor->Architecture().rfind("actor/rdhnet rdhnet/1 classes=[0,0,1,1,1]", 0), 0u)
       << actor->Architecture();
+}
+
+// RDHNet as FACMAC's and IDDPG's critic (learner.critic: rdhnet): the learner's per-agent critic
+// is RDHNet's utility, so Q_i is unchanged when the world and the action turn together, and the
+// actor's loss reaches RDHNet's actor through it.
+TEST(RdhCriticTest, TheCriticIsRdhNetInvariantAndTheActorLearnsThroughIt) {
+  const sim::Env env = RandomWorld("predator_prey", 3, 81);
+  const nodes::PolicyLayout layout = nodes::MakePolicyLayout(env);
+  for (const auto kind : {learner::ActorCriticKind::kFacmac, learner::ActorCriticKind::kIddpg}) {
+    learner::ActorCriticConfig c;
+    c.kind = kind;
+    c.rdhnet_actor = c.rdhnet_critic = ConfigFor(env, ReferenceMode::kAll, 1);
+    learner::ActorCritic ac(c, env.num_agents(), layout.flat_dim, env.state_dim());
+    UtilityNet& critic = *ac.agent_critic();
+    EXPECT_EQ(critic.Architecture(), RdhNet(*c.rdhnet_critic)->Architecture());
+    const double angle = 0.9;
+    const sim::Env turned = Transformed(env, angle, sim::Vec2(-1, 2));
+    const torch::Tensor a = RandomActions(env.num_agents(), 5);
+    {
+      torch::NoGradGuard no_grad;
+      EXPECT_LT(MaxRelativeDiff(critic.Forward(AllAgents(env), a),
+                                critic.Forward(AllAgents(turned), RotateActions(a, angle))),
+                1e-5);
+    }
+    const ObsBatch obs = AllAgents(env);
+    (-critic.Forward(obs, ac.actor().forward(obs)).sum()).backward();
+    int with_grad = 0;
+    for (const auto& p : ac.actor().named_parameters()) {
+      if (p.value().grad().defined() && p.value().grad().abs().sum().item<double>() > 0)
+        ++with_grad;
+    }
+    EXPECT_GT(with_grad, 4) << learner::ActorCriticKindName(kind);
+  }
 }
 
 TEST(RdhNetTest, AuthorsCompatModeIsNotExactlyRotationInvariant) {

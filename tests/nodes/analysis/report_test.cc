@@ -204,6 +204,15 @@ TEST(ReportRowTest, EachPresetHasItsRow) {
     EXPECT_NE(actor.color, mlp.color) << a;
     EXPECT_FALSE(actor.rdhnet) << a;
   }
+  // And RDHNet as the critic too: a third row.
+  for (const char* a : {"facmac", "iddpg"}) {
+    const ReportRow both = ReportRowOf(Config(std::string("pp6_") + a + "_rdhnet_critic"));
+    const ReportRow actor = ReportRowOf(Config(std::string("pp6_") + a + "_rdhnet"));
+    EXPECT_EQ(both.label, actor.label.substr(0, actor.label.size() - 1) + ", critic)") << a;
+    EXPECT_NE(both.color, actor.color) << a;
+  }
+  EXPECT_EQ(ReportRowOf(Config("cn3_facmac", {"learner.critic=rdhnet"})).label,
+            "facmac+mlp (rdhnet critic)");
 }
 
 TEST(ReportModelTest, TasksByScenarioAndTeamRowsByOrderColoursDistinct) {

@@ -223,6 +223,18 @@ TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
             "actor: an MLP, or RDHNet's equivariant one; docs/configuration.md), got hpn");
   EXPECT_EQ(ErrorOf("policy:\n  network: mlp\nlearner:\n  algorithm: iddpg\n  critic_lr: 0\n"),
             "test.yaml: learner.critic_lr must be in [1e-12, 10], got '0'");
+  // RDHNet as the critic: FACMAC's and IDDPG's per-agent critic only.
+  EXPECT_EQ(
+      ErrorOf("learner:\n  algorithm: maddpg\n  critic: rdhnet\n"),
+      "test.yaml: learner.critic rdhnet needs a per-agent critic, learner.algorithm facmac or "
+      "iddpg (MADDPG's critic is one MLP on the state and every action; COMIX's utility is "
+      "policy.network), got maddpg");
+  EXPECT_NE(ErrorOf("learner:\n  critic: rdhnet\n"), "");  // COMIX (the default)
+  EXPECT_EQ(ErrorOf("learner:\n  algorithm: iddpg\n  critic: hpn\n"),
+            "test.yaml: learner.critic must be one of {mlp, rdhnet}, got 'hpn'");
+  EXPECT_EQ(ErrorOf("learner:\n  algorithm: iddpg\n  critic: rdhnet\n"), "");
+  EXPECT_EQ(ErrorOf("policy:\n  network: mlp\nlearner:\n  algorithm: facmac\n  critic: rdhnet\n"),
+            "");
 }
 
 TEST(RunConfigTest, AlgorithmChoosesTheMixer) {

@@ -48,17 +48,20 @@ std::filesystem::path Fresh(const std::string& name) {
 }
 
 // `what`: a network (rdhnet, mlp, hpn: trained by COMIX) or an actor-critic algorithm (facmac,
-// maddpg, iddpg: an MLP actor; facmac_rdhnet, maddpg_rdhnet: RDHNet's actor).
+// maddpg, iddpg: an MLP actor; facmac_rdhnet, maddpg_rdhnet: RDHNet's actor; facmac_rdhnet_critic,
+// iddpg_rdhnet_critic: RDHNet's actor and critic).
 RunConfig Small(const std::string& what, int64_t t_max) {
   const std::string algorithm = what.substr(0, what.find('_'));
   const bool actor_critic = algorithm == "facmac" || algorithm == "maddpg" || algorithm == "iddpg";
-  const bool rdhnet_actor = what.ends_with("_rdhnet");
+  const bool rdhnet_critic = what.ends_with("_rdhnet_critic");
+  const bool rdhnet_actor = what.ends_with("_rdhnet") || rdhnet_critic;
   return LoadRunConfig(
       RDH_SOURCE_DIR "/config/cn3.yaml",
       {"policy.network=" + std::string(rdhnet_actor   ? "rdhnet"
                                        : actor_critic ? "mlp"
                                                       : what),
        "learner.algorithm=" + std::string(actor_critic ? algorithm : "comix"),
+       "learner.critic=" + std::string(rdhnet_critic ? "rdhnet" : "mlp"),
        "learner.t_max=" + std::to_string(t_max), "learner.batch_size=4", "learner.buffer_size=50",
        "learner.eval_interval=100", "learner.eval_episodes=2", "learner.checkpoint_interval=100",
        "policy.references=random", "policy.num_references=2", "seed=3"});
@@ -95,7 +98,8 @@ TEST_P(TrainerResumeTest, AResumedRunReproducesTheUninterruptedRun) {
 // Every algorithm of Table 1 and the ablation trains in-process, and resumes exactly.
 INSTANTIATE_TEST_SUITE_P(Algorithms, TrainerResumeTest,
                          ::testing::Values("mlp", "rdhnet", "hpn", "facmac", "maddpg", "iddpg",
-                                           "facmac_rdhnet", "maddpg_rdhnet"));
+                                           "facmac_rdhnet", "maddpg_rdhnet", "facmac_rdhnet_critic",
+                                           "iddpg_rdhnet_critic"));
 
 // A run checkpointed by a build of checkpoint format 1 (before the TrainingLoop: counters under
 // the trainer's own keys) resumes as if it had never stopped. data/format1_mlp was written by
