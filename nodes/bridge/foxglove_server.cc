@@ -3,6 +3,7 @@
 #include "nodes/bridge/foxglove_server.h"
 
 #include <chrono>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -42,8 +43,9 @@ struct FoxgloveServer::Impl {
   struct Client {
     Server::connection_ptr con;
     std::string remote;
-    std::map<uint32_t, uint32_t> subscriptions;  // subscription id -> channel
-    std::map<uint32_t, Json> advertised;         // the client's own channels, by its id
+    std::map<uint32_t, uint32_t> subscriptions;    // subscription id -> channel
+    std::multimap<uint32_t, uint32_t> by_channel;  // channel -> subscription ids (the same)
+    std::map<uint32_t, Json> advertised;           // the client's own channels, by its id
     uint64_t sent = 0, dropped = 0, dropped_told = 0;
     Clock::time_point told{};
   };
@@ -60,7 +62,35 @@ struct FoxgloveServer::Impl {
   std::map<uint32_t, Channel> channels;
   std::map<uint32_t, Kept> kept;
   std::map<Hdl, Client, std::owner_less<Hdl>> clients;
+  std::map<uint32_t, size_t> subscribers;  // channel -> subscriptions of every client (> 0)
   uint64_t errors = 0;
+
+  // Every subscription change goes through these two, which keep the indexes in step, so that
+  // a sample nobody subscribed to costs one lookup and a subscribed one only its subscriptions.
+  void AddSubscription(Client& c, uint32_t id, uint32_t channel) {
+    c.subscriptions[id] = channel;
+    c.by_channel.emplace(channel, id);
+    ++subscribers[channel];
+  }
+  // Removes subscription `id` of `c`; false if it has none by that id.
+  bool RemoveSubscription(Client& c, uint32_t id) {
+    const auto it = c.subscriptions.find(id);
+    if (it == c.subscriptions.end()) return false;
+    const uint32_t channel = it->second;
+    c.subscriptions.erase(it);
+    auto [first, last] = c.by_channel.equal_range(channel);
+    for (; first != last; ++first) {
+      if (first->second == id) {
+        c.by_channel.erase(first);
+        break;
+      }
+    }
+    if (--subscribers[channel] == 0) subscribers.erase(channel);
+    return true;
+  }
+  void RemoveAllSubscriptions(Client& c) {
+    while (!c.subscriptions.empty()) RemoveSubscription(c, c.subscriptions.begin()->first);
+  }
 
   void Log(const std::string& line) const {
     if (o.log) o.log(line);
@@ -132,9 +162,10 @@ struct FoxgloveServer::Impl {
     std::lock_guard<std::mutex> lock(mu);
     const auto it = clients.find(h);
     if (it == clients.end()) return;
-    const Client& c = it->second;
+    Client& c = it->second;
     Log("client " + c.remote + " left: " + std::to_string(c.sent) + " messages sent, " +
         std::to_string(c.dropped) + " dropped");
+    RemoveAllSubscriptions(it->second);
     clients.erase(it);
   }
 
@@ -162,7 +193,7 @@ struct FoxgloveServer::Impl {
         for (const Json& s : m.at("subscriptions")) Subscribe(c, s.at("id"), s.at("channelId"));
       } else if (op == "unsubscribe") {
         for (const Json& id : m.at("subscriptionIds")) {
-          if (!c.subscriptions.erase(id.get<uint32_t>())) {
+          if (!RemoveSubscription(c, id.get<uint32_t>())) {
             ProtocolError(c, "unsubscribe: no subscription " + id.dump());
           }
         }
@@ -205,7 +236,7 @@ struct FoxgloveServer::Impl {
       ProtocolError(c, "subscribe: subscription id " + std::to_string(id) + " is already used");
       return;
     }
-    c.subscriptions[id] = channel;
+    AddSubscription(c, id, channel);
     const auto k = kept.find(channel);
     if (k != kept.end()) {
       SendSample(c, id, k->second.time_ns, k->second.data.data(), k->second.data.size());
@@ -345,9 +376,10 @@ void FoxgloveServer::Unadvertise(uint32_t channel) {
   const std::string text =
       Json{{"op", "unadvertise"}, {"channelIds", Json::array({channel})}}.dump();
   for (auto& [h, c] : s.clients) {
-    for (auto it = c.subscriptions.begin(); it != c.subscriptions.end();) {
-      it = it->second == channel ? c.subscriptions.erase(it) : std::next(it);
-    }
+    std::vector<uint32_t> ids;
+    auto [first, last] = c.by_channel.equal_range(channel);
+    for (; first != last; ++first) ids.push_back(first->second);
+    for (const uint32_t id : ids) s.RemoveSubscription(c, id);
     s.SendText(c, text);
   }
 }
@@ -357,22 +389,17 @@ void FoxgloveServer::Publish(uint32_t channel, uint64_t time_ns, const uint8_t* 
   Impl& s = *impl_;
   std::lock_guard<std::mutex> lock(s.mu);
   if (keep && s.channels.count(channel)) s.kept[channel] = {time_ns, {data, data + size}};
+  if (!s.subscribers.count(channel)) return;
   for (auto& [h, c] : s.clients) {
-    for (const auto& [id, ch] : c.subscriptions) {
-      if (ch == channel) s.SendSample(c, id, time_ns, data, size);
-    }
+    auto [first, last] = c.by_channel.equal_range(channel);
+    for (; first != last; ++first) s.SendSample(c, first->second, time_ns, data, size);
   }
 }
 
 bool FoxgloveServer::Subscribed(uint32_t channel) const {
   const Impl& s = *impl_;
   std::lock_guard<std::mutex> lock(s.mu);
-  for (const auto& [h, c] : s.clients) {
-    for (const auto& [id, ch] : c.subscriptions) {
-      if (ch == channel) return true;
-    }
-  }
-  return false;
+  return s.subscribers.count(channel) != 0;
 }
 
 std::vector<ClientCounts> FoxgloveServer::Clients() const {

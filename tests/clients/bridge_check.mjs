@@ -204,14 +204,30 @@ async function malformed() {
           got.length === 1 && got[0].level === 2);
   }
   const ch = [...state.channels.values()].find((c) => c.topic.endsWith("/world/state"));
-  let samples = 0;
+  const counts = new Map();
+  state.client.on("message", (m) => counts.set(m.subscriptionId, (counts.get(m.subscriptionId) ?? 0) + 1));
+  const count = (id) => counts.get(id) ?? 0;
+  let first = -1, second = -1;
   if (ch) {
-    const id = state.client.subscribe(ch.id);
-    state.client.on("message", (m) => m.subscriptionId === id && samples++);
+    first = state.client.subscribe(ch.id);
     await sleep(1500);
   }
-  check(`after all of them the connection still serves a subscription (${samples} world states)`,
-        samples > 0);
+  check(`after all of them the connection still serves a subscription (${count(first)} world states)`,
+        count(first) > 0);
+  // Two subscriptions of one channel each get every sample; after an unsubscribe the other
+  // still does and the ended one gets nothing more.
+  if (ch) {
+    second = state.client.subscribe(ch.id);
+    await sleep(1500);
+    state.client.unsubscribe(first);
+    await sleep(300);  // what was in flight
+    const [a, b] = [count(first), count(second)];
+    await sleep(1500);
+    check(`a second subscription of the channel is served too (${b} world states)`, b > 0);
+    check(`an ended subscription gets no more samples (${count(first) - a} after it)`, count(first) === a);
+    check(`and the other goes on (${count(second) - b} more)`, count(second) > b);
+    state.client.unsubscribe(second);
+  }
   state.client.close();
   // A connection that does not ask for the protocol's subprotocol is refused.
   const plain = new WebSocket(url);
