@@ -109,16 +109,13 @@ std::shared_ptr<policy::AgentPolicy> LoadTransferPolicy(const RunConfig& run,
                                                         const RunConfig& target,
                                                         const std::filesystem::path& model,
                                                         bool untrained) {
-  if (run.learner.actor_critic_algorithm() && run.policy.network == NetworkKind::kRdhNet) {
-    throw ConfigError(
-        "RDHNet's actor (learner.algorithm " + std::string(AlgorithmName(run.learner.algorithm)) +
-        ", policy.network rdhnet) is not transferred to another task yet; RDHNet and HPN "
-        "utilities (comix, covdn) are");
-  }
-  if (run.learner.actor_critic_algorithm() || run.policy.network == NetworkKind::kMlp) {
+  // RDHNet's utility and actor and HPN's utility hold weights per entity class; an MLP (utility
+  // or actor) reads the flat observation.
+  if (run.policy.network == NetworkKind::kMlp) {
     throw ConfigError(
         "a " +
-        std::string(run.learner.actor_critic_algorithm() ? "deterministic actor" : "mlp utility") +
+        std::string(run.learner.actor_critic_algorithm() ? "deterministic MLP actor"
+                                                         : "mlp utility") +
         " cannot act in another task: it reads the flat observation, whose size the team size "
         "sets; RDHNet and HPN weights are per entity class and transfer (policy.network rdhnet or "
         "hpn)");

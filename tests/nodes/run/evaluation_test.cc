@@ -113,8 +113,9 @@ TEST(TransferTest, TheTargetTakesTheTasksSimSectionAndKeepsTheRunsPolicy) {
   EXPECT_EQ(TransferConfig(run, "", {"sim.num_agents=7"}).env.params.num_agents, 7);
 }
 
+// RDHNet's utility, RDHNet's actor (the encoder and its force head) and HPN's utility.
 TEST(TransferTest, RdhNetAndHpnWeightsActInATeamOfAnotherSize) {
-  for (const char* preset : {"cn3", "cn3_hpn", "pp3"}) {
+  for (const char* preset : {"cn3", "cn3_hpn", "pp3", "cn3_facmac_rdhnet", "pp3_maddpg_rdhnet"}) {
     const RunConfig run = LoadRunConfig(RDH_SOURCE_DIR "/config/" + std::string(preset) + ".yaml");
     const std::string bigger = std::string(preset).substr(0, 2) == "pp" ? "pp6" : "cn5";
     const RunConfig target = TransferConfig(run, RDH_SOURCE_DIR "/config/" + bigger + ".yaml", {});
@@ -155,7 +156,7 @@ TEST(TransferTest, TheMlpAndTheActorsAndOtherEntityClassesAreRefusedWithTheReaso
             "a mlp utility cannot act in another task: it reads the flat observation, whose size "
             "the team size sets; RDHNet and HPN weights are per entity class and transfer "
             "(policy.network rdhnet or hpn)");
-  EXPECT_NE(TransferError("cn3_facmac", "cn5").find("a deterministic actor cannot act"),
+  EXPECT_NE(TransferError("cn3_facmac", "cn5").find("a deterministic MLP actor cannot act"),
             std::string::npos);
   EXPECT_EQ(TransferError("cn3", "pp3"),
             "the target task's entity classes {agent, prey, obstacle} are not the run's {agent, "
