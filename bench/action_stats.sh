@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Do the greedy actions sit on the bound of the action set? For every run folder (config.yaml and
 # model.rdhw) at or under each DIR: EPISODES greedy episodes of its final weights with
-# `rdh_rollout --stats`, one row per run with the mean |action| over agents and steps, the mean
+# `rdh_rollout --stats`, one row per run with the mean |action| over agents and steps, the share
+# of forces at a corner of the action box (both components within 5% of 1), the share on or past
+# the unit circle (|a| >= 0.95), in how many of 16 heading sectors the forces lie, the mean
 # distance of the agents from the origin and the mean return; then per task and algorithm the
 # range over seeds. An MLP actor's actions fill the box [-1, 1]^2 (|a| up to sqrt 2 = 1.414 at a
-# corner); RDHNet's actor's fill the unit disk (|a| up to 1); CEM's the box.
+# corner, where only 4 headings are left); RDHNet's actor's fill the unit disk (|a| up to 1, at
+# any heading); CEM's the box.
 #   bench/action_stats.sh [--episodes N=10] [--out OUT.tsv] DIR...
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -30,7 +33,7 @@ mapfile -t runs < <(find "${dirs[@]}" -name model.rdhw -printf '%h\n' | sort)
 ((${#runs[@]})) || { echo "action_stats.sh: no run folder (model.rdhw) under ${dirs[*]}" >&2; exit 1; }
 rows="$(mktemp)"
 trap 'rm -f "$rows"' EXIT
-echo -e "run\tmean_abs_action\tmean_distance_m\tmean_return" > "$rows"
+echo -e "run\tmean_abs_action\tcorner_pct\tcircle_pct\tsectors\tmean_distance_m\tmean_return" > "$rows"
 for r in "${runs[@]}"; do
   [[ -f "$r/config.yaml" ]] || { echo "action_stats.sh: $r has model.rdhw but no config.yaml" >&2; exit 1; }
   if ! text="$("$BIN/rdh_rollout" --model "$r/model.rdhw" --config "$r/config.yaml" \
@@ -46,19 +49,29 @@ for r in "${runs[@]}"; do
                              if ($i == "origin") { d += $(i + 1) + 0 } }
                            n++ }
     /^mean return over/ { ret = $NF }
-    END { if (n == 0 || ret == "") exit 1
-          printf "%s\t%.3f\t%.3f\t%s\n", run, a / n, d / n, ret }' >> "$rows" ||
+    # "forces N: C% at a corner of the box, R% on the unit circle or past it; headings in S of 16"
+    /^forces [0-9]+:/ { corner = $3; circle = $10; sectors = $20; sub(/%/, "", corner)
+                        sub(/%/, "", circle) }
+    END { if (n == 0 || ret == "" || sectors == "") exit 1
+          printf "%s\t%.3f\t%s\t%s\t%s\t%.3f\t%s\n", run, a / n, corner, circle, sectors, d / n, ret }' >> "$rows" ||
     { echo "action_stats.sh: no --stats lines from rdh_rollout on $r" >&2; exit 1; }
 done
 [[ -n "$out" ]] && { mkdir -p "$(dirname "$out")"; cp "$rows" "$out"; }
 cat "$rows"
 # Per task and algorithm (the run folder's parent, as reproduce.sh lays them out): the range.
 echo
-echo -e "group\truns\tmean_abs_action\tmean_distance_m\tmean_return"
-awk -F'\t' 'NR > 1 { g = $1; sub(/\/[^\/]*$/, "", g); sub(/.*\//, "", g)
+echo -e "group\truns\tmean_abs_action\tcorner_pct\tsectors\tmean_distance_m\tmean_return"
+awk -F'\t' 'function range(lo, hi, f) { return lo == hi ? sprintf(f, lo) : sprintf(f "-" f, lo, hi) }
+            NR > 1 { g = $1; sub(/\/[^\/]*$/, "", g); sub(/.*\//, "", g)
+                     if (!(g in n)) { amin[g] = amax[g] = $2; cmin[g] = cmax[g] = $3
+                                      smin[g] = smax[g] = $5; dmin[g] = dmax[g] = $6 }
                      n[g]++
-                     if (!(g in amin) || $2 < amin[g]) amin[g] = $2; if ($2 > amax[g]) amax[g] = $2
-                     if (!(g in dmin) || $3 < dmin[g]) dmin[g] = $3; if ($3 > dmax[g]) dmax[g] = $3
-                     s[g] += $4 }
-            END { for (g in n) printf "%s\t%d\t%.2f-%.2f\t%.1f-%.1f\t%.2f\n", g, n[g], amin[g], amax[g],
-                                      dmin[g], dmax[g], s[g] / n[g] }' "$rows" | sort
+                     if ($2 < amin[g]) amin[g] = $2; if ($2 > amax[g]) amax[g] = $2
+                     if ($3 < cmin[g]) cmin[g] = $3; if ($3 > cmax[g]) cmax[g] = $3
+                     if ($5 < smin[g]) smin[g] = $5; if ($5 > smax[g]) smax[g] = $5
+                     if ($6 < dmin[g]) dmin[g] = $6; if ($6 > dmax[g]) dmax[g] = $6
+                     s[g] += $7 }
+            END { for (g in n) printf "%s\t%d\t%s\t%s\t%s\t%s\t%.2f\n", g, n[g],
+                                      range(amin[g], amax[g], "%.2f"), range(cmin[g], cmax[g], "%.0f"),
+                                      range(smin[g], smax[g], "%d"), range(dmin[g], dmax[g], "%.1f"),
+                                      s[g] / n[g] }' "$rows" | sort

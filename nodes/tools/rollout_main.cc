@@ -3,7 +3,9 @@
 #include <ATen/Parallel.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include "nodes/base/main_guard.h"
@@ -31,8 +33,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"scripted", "random"}));
   bool stats = false;
   app.add_flag("--stats", stats,
-               "also print each episode's mean agent speed, force and distance "
-               "from the origin (do the agents fly off?)");
+               "also print each episode's mean agent speed, force and distance from the origin "
+               "(do the agents fly off?), and where the forces lie: at a corner of the action "
+               "box, on the unit circle, in how many of 16 headings");
   std::string model;
   app.add_option(
       "--model", model,
@@ -75,6 +78,12 @@ int main(int argc, char** argv) {
     const double start = nodes::MonotonicSeconds();
     int64_t steps = 0;
     double total = 0.0;
+    // Where the forces lie, over every agent and step: both components within 5% of the box's
+    // bound (a corner: sqrt 2 long, one of 4 headings), the length within 5% of 1 or more (on or
+    // past the unit circle, the bound of RDHNet's actor), and the heading's sector of 16.
+    constexpr int kSectors = 16;
+    int64_t forces = 0, at_corner = 0, at_circle = 0, headed = 0;
+    int64_t sectors[kSectors] = {};
     for (int e = 0; e < episodes; ++e) {
       double speed = 0.0, force = 0.0, spread = 0.0;
       const double ret = nodes::PlayEpisode(
@@ -85,6 +94,16 @@ int main(int argc, char** argv) {
               speed += w.world().state(i).vel.norm();
               force += actions[i].norm();
               spread += w.world().state(i).pos.norm();
+              const rdh::sim::Vec2 a = actions[i];
+              ++forces;
+              at_corner += std::abs(a.x()) >= 0.95 && std::abs(a.y()) >= 0.95;
+              at_circle += a.norm() >= 0.95;
+              if (a.norm() > 0.05) {
+                const double turn = std::atan2(a.y(), a.x()) / (2 * std::numbers::pi) + 1.0;
+                // Sectors centred on multiples of 22.5 degrees: each corner mid-sector.
+                ++sectors[static_cast<int>(std::floor(turn * kSectors + 0.5)) % kSectors];
+                ++headed;
+              }
             }
           });
       total += ret;
@@ -99,6 +118,15 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     std::printf("mean return over %d episodes: %.3f\n", episodes, total / episodes);
+    if (stats && forces > 0) {
+      int used = 0;
+      for (const int64_t c : sectors) used += headed > 0 && c * 100 >= headed;
+      std::printf(
+          "forces %lld: %.1f%% at a corner of the box, %.1f%% on the unit circle or past it; "
+          "headings in %d of %d sectors (those with >= 1%% of the forces longer than 0.05)\n",
+          static_cast<long long>(forces), 100.0 * at_corner / forces, 100.0 * at_circle / forces,
+          used, kSectors);
+    }
     const double seconds = nodes::MonotonicSeconds() - start;
     std::printf("%lld steps: %.1f env steps/s; per step %.3f ms\n", static_cast<long long>(steps),
                 steps / seconds, 1e3 * seconds / steps);

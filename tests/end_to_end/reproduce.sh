@@ -94,8 +94,10 @@ check "as its own row" grep -q "^| task | IDDPG (RDHNet actor) |$" "$WORK/actor/
 check "action_stats.sh exits 0" test $? = 0
 check "one row per run" test "$(grep -c $'^/.*/seed[01]\t' "$WORK/stats.out")" = 5
 check "per algorithm the runs counted" grep -q $'^cn3_iddpg\t2\t' "$WORK/stats.out"
-check "RDHNet's actor inside the unit disk" \
-  awk -F'\t' '$1 ~ /cn3_iddpg_rdhnet\/seed/ { n++; if ($2 < 0 || $2 > 1.0005) bad = 1 } END { exit !(n == 1 && !bad) }' "$WORK/stats.out"
+check "RDHNet's actor inside the unit disk, never at a corner of the box" \
+  awk -F'\t' '$1 ~ /cn3_iddpg_rdhnet\/seed/ { n++; if ($2 < 0 || $2 > 1.0005 || $3 != 0) bad = 1 } END { exit !(n == 1 && !bad) }' "$WORK/stats.out"
+check "every run's shares and heading sectors in range" \
+  awk -F'\t' '$1 ~ /\/seed[01]$/ { n++; if ($3 < 0 || $3 > 100 || $4 < 0 || $4 > 100 || $5 !~ /^[0-9]+$/ || $5 > 16) bad = 1 } END { exit !(n == 5 && !bad) }' "$WORK/stats.out"
 check "the MLP actors' inside the box" \
   awk -F'\t' '$1 ~ /cn3_(comix|iddpg)\/seed/ { n++; if ($2 < 0 || $2 > 1.4143) bad = 1 } END { exit !(n == 4 && !bad) }' "$WORK/stats.out"
 "$SRC/bench/action_stats.sh" "$WORK/nowhere" > "$WORK/stats_bad.out" 2>&1
