@@ -17,6 +17,7 @@ policy::ActorConfig AgentActorConfig(const ActorCriticConfig& c, int num_agents,
   a.action_dim = action_dim;
   a.hidden = c.hidden;
   a.rdhnet = c.rdhnet_actor;
+  a.disk = c.actor_disk;
   return a;
 }
 

@@ -44,7 +44,8 @@ struct ActorCriticConfig {
   std::optional<policy::RdhNetConfig> rdhnet_actor;
   // With it the per-agent critic (FACMAC, IDDPG) is RDHNet's invariant utility, not an MLP.
   std::optional<policy::RdhNetConfig> rdhnet_critic;
-  void Validate() const;  // throws std::invalid_argument
+  bool actor_disk = false;  // the MLP actor squashes into the unit disk (policy::ActorConfig)
+  void Validate() const;    // throws std::invalid_argument
 };
 
 // The actor every agent runs for this configuration (the learner's own, for the agent processes).

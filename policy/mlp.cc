@@ -15,6 +15,13 @@ std::string Widths(const std::vector<int64_t>& hidden) {
   return s.str();
 }
 
+// u [.., 2] -> u tanh(|u|) / |u|: the length squashed into [0, 1), the direction kept (the unit
+// disk); 1e-12 keeps the norm's gradient finite at 0.
+torch::Tensor DiskSquash(const torch::Tensor& u) {
+  const torch::Tensor norm = (u.pow(2).sum(-1, true) + 1e-12).sqrt();
+  return u * (torch::tanh(norm) / norm);
+}
+
 }  // namespace
 
 torch::Tensor OneHot(const torch::Tensor& ids, int64_t n, const torch::TensorOptions& options) {
@@ -114,14 +121,13 @@ torch::Tensor ActorImpl::forward(const ObsBatch& obs) {
     const torch::Tensor c = enc.ref_cos, s = enc.ref_sin, w = enc.ref_weight;  // [B, K]
     const torch::Tensor world = torch::stack(
         {((c * along - s * across) * w).sum(1), ((s * along + c * across) * w).sum(1)}, -1);
-    // |a| -> tanh(|a|), the direction kept; 1e-12 keeps the norm's gradient finite at 0.
-    const torch::Tensor norm = (world.pow(2).sum(-1, true) + 1e-12).sqrt();
-    return world * (torch::tanh(norm) / norm);
+    return DiskSquash(world);
   }
   torch::Tensor x = obs.flat;
   if (config_.num_agents > 0) {
     x = torch::cat({x, OneHot(obs.agent_id, config_.num_agents, x.options())}, -1);
   }
+  if (config_.disk) return DiskSquash(mlp_->forward(x));
   return torch::tanh(mlp_->forward(x));
 }
 
@@ -133,6 +139,7 @@ std::string ActorImpl::Architecture() const {
   }
   s << "actor/1 obs=" << config_.obs_dim << " ids=" << config_.num_agents
     << " act=" << config_.action_dim << " hidden=" << Widths(config_.hidden);
+  if (config_.disk) s << " squash=disk";
   return s.str();
 }
 

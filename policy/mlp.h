@@ -56,13 +56,17 @@ struct ActorConfig {
   int num_agents = 0;  // one-hot agent id width; 0 = none
   int action_dim = 2;
   std::vector<int64_t> hidden = {64, 64};
+  // The MLP actor's squash: tanh of each component (the box, the paper's) or, with it, tanh of
+  // the length with the direction kept (the unit disk, as RDHNet's actor).
+  bool disk = false;
   // With it, the actor is RDHNet's (see ActorImpl) and the MLP fields above are not used.
   std::optional<RdhNetConfig> rdhnet;
   void Validate() const;
 };
 
 // The deterministic policy of FACMAC, MADDPG and IDDPG, one of two:
-// - mu(o) = tanh(MLP([obs, one-hot id])), each action component in (-1, 1) (the paper's);
+// - mu(o) = tanh(MLP([obs, one-hot id])), each action component in (-1, 1) (the paper's), or
+//   with `disk` the MLP's output u squashed as u tanh(|u|) / |u| into the unit disk;
 // - RDHNet's actor, equivariant by construction: RDHNet's invariant encoding of o for each
 //   reference entity k (RdhNetImpl::Encode, the utility's own encoder), a linear force head on
 //   it giving the force in k's frame (along and across the direction to k), each turned back

@@ -372,6 +372,17 @@ ReportRow ReportRowOf(const RunConfig& c) {
   const NetworkKind net = c.policy.network;
   for (const FixedRow& f : FixedRows()) {
     if (f.algorithm != a || f.network != net || f.critic != c.learner.critic) continue;
+    // An MLP actor squashed into the disk (the control for RDHNet's actor) is a row of its own.
+    if (IsActorCritic(a) && net == NetworkKind::kMlp &&
+        c.policy.actor_squash == policy::CemSquash::kDisk) {
+      return {f.row.label + " (MLP actor, disk)",
+              f.row.plot_label + " disk",
+              "",
+              f.row.order + 10,
+              0,
+              ReportRow::Ablation::kNone,
+              false};
+    }
     if (!f.row.rdhnet) return f.row;
     // RDHNet with an input other than the default is a row of its own (reproduce.sh
     // rdhnet_<input>).

@@ -38,6 +38,7 @@ policy::RdhNetConfig RdhNetConfigOf(const PolicySection& p, const PolicyLayout& 
 // per-agent critic RDHNet's when learner.critic is (drawing its own random references).
 learner::ActorCriticConfig ActorCriticOf(const RunConfig& c, const PolicyLayout& layout) {
   learner::ActorCriticConfig a = c.learner.actor_critic;
+  a.actor_disk = c.policy.actor_squash == policy::CemSquash::kDisk;
   if (c.policy.network == NetworkKind::kRdhNet)
     a.rdhnet_actor = RdhNetConfigOf(c.policy, layout, c.seed);
   if (c.learner.critic == NetworkKind::kRdhNet)

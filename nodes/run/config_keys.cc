@@ -236,6 +236,16 @@ std::vector<ConfigKey> MakeKeys() {
   k.push_back(Bool("policy", "fold_head", RDH_MEMBER(policy.fold_head),
                    "RDHNet: fold the head's first layer into the hypernetwork (training "
                    "arithmetic; same function)"));
+  {
+    ConfigKey squash =
+        Enum("policy", "actor_squash", RDH_MEMBER(policy.actor_squash),
+             std::vector<std::pair<policy::CemSquash, std::string>>{
+                 {policy::CemSquash::kBox, "box"}, {policy::CemSquash::kDisk, "disk"}},
+             "network mlp, actor-critic: the actor's tanh per component (the box) or of the "
+             "length (the unit disk, as RDHNet's actor always)");
+    squash.applies = [](const RunConfig& c) { return c.policy.network == NetworkKind::kMlp; };
+    k.push_back(std::move(squash));
+  }
   k.push_back(Int("policy.cem", "samples", RDH_MEMBER(policy.cem.samples), 2, 100000,
                   "CEM candidates per iteration"));
   k.push_back(

@@ -41,6 +41,9 @@ struct PolicySection {
   bool fold_head = true;        // RDHNet: policy::RdhNetConfig::fold_head (training arithmetic)
   policy::CemConfig cem;        // acting and the learner's targets
   bool nearest_frame = false;   // CEM draws candidates in the nearest entity's frame
+  // The MLP actor's squash (actor-critic algorithms; policy.network mlp): the box (tanh per
+  // component) or the unit disk (tanh of the length). RDHNet's actor is always the disk.
+  policy::CemSquash actor_squash = policy::CemSquash::kBox;
 };
 
 // The training algorithm, its schedule and its outputs.

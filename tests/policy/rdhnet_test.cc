@@ -626,6 +626,22 @@ TEST(BaselineTest, ActorIsBoundedAndCriticsHaveTheirInputs) {
   const torch::Tensor mu = actor->forward(obs);
   EXPECT_EQ(mu.sizes(), (std::vector<int64_t>{16, 2}));
   EXPECT_LT(mu.abs().max().item<float>(), 1.0f);
+  // The disk actor (the same MLP, its output's length squashed) keeps every force in the unit
+  // disk and off the box's corners, at the heading of the MLP's raw output, and names its
+  // squash in the architecture.
+  torch::manual_seed(4);
+  Actor disk(ActorConfig{.obs_dim = 18, .num_agents = 3, .disk = true});
+  const torch::Tensor d = disk->forward(obs);
+  EXPECT_LT(d.norm(2, 1).max().item<float>(), 1.0f + 1e-6f);
+  EXPECT_EQ((d.abs() > 0.95).all(1).sum().item<int64_t>(), 0);
+  ObsBatch calm = obs;  // inputs where tanh is far from saturating: atanh recovers the MLP's output
+  calm.flat = obs.flat * 0.01;
+  const torch::Tensor raw = torch::atanh(actor->forward(calm)).to(torch::kFloat64);
+  const torch::Tensor dc = disk->forward(calm).to(torch::kFloat64);
+  EXPECT_LT(actor->forward(calm).abs().max().item<float>(), 0.9f);
+  const torch::Tensor cos = (raw * dc).sum(1) / (raw.norm(2, 1) * dc.norm(2, 1));
+  EXPECT_GT(cos.min().item<double>(), 0.9999);
+  EXPECT_EQ(disk->Architecture(), actor->Architecture() + " squash=disk");
   // The per-agent critic is the MLP utility without the agent id: Q(obs, action).
   MlpUtility critic(MlpUtilityConfig{.obs_dim = 18, .num_agents = 0});
   EXPECT_EQ(critic->Forward(obs, mu).sizes(), (std::vector<int64_t>{16}));

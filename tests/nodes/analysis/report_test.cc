@@ -213,6 +213,10 @@ TEST(ReportRowTest, EachPresetHasItsRow) {
   }
   EXPECT_EQ(ReportRowOf(Config("cn3_facmac", {"learner.critic=rdhnet"})).label,
             "facmac+mlp (rdhnet critic)");
+  // The MLP actor squashed into the unit disk: the control for RDHNet's actor.
+  const ReportRow disk = ReportRowOf(Config("pp3_maddpg", {"policy.actor_squash=disk"}));
+  EXPECT_EQ(disk.label, "MADDPG (MLP actor, disk)");
+  EXPECT_NE(disk.label, ReportRowOf(Config("pp3_maddpg")).label);
 }
 
 TEST(ReportModelTest, TasksByScenarioAndTeamRowsByOrderColoursDistinct) {

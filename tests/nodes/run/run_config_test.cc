@@ -233,6 +233,15 @@ TEST(RunConfigTest, LearnerMistakesAreCaughtBeforeAnythingRuns) {
   EXPECT_EQ(ErrorOf("learner:\n  algorithm: iddpg\n  critic: hpn\n"),
             "test.yaml: learner.critic must be one of {mlp, rdhnet}, got 'hpn'");
   EXPECT_EQ(ErrorOf("learner:\n  algorithm: iddpg\n  critic: rdhnet\n"), "");
+  // The MLP actor's squash is a key of the MLP network only (RDHNet's actor is always the disk).
+  EXPECT_EQ(
+      ErrorOf("policy:\n  network: mlp\n  actor_squash: disk\nlearner:\n  algorithm: maddpg\n"),
+      "");
+  EXPECT_NE(ErrorOf("policy:\n  network: rdhnet\n  actor_squash: disk\n")
+                .find("unknown key 'policy.actor_squash'"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("policy:\n  network: mlp\n  actor_squash: round\n"),
+            "test.yaml: policy.actor_squash must be one of {box, disk}, got 'round'");
   EXPECT_EQ(ErrorOf("policy:\n  network: mlp\nlearner:\n  algorithm: facmac\n  critic: rdhnet\n"),
             "");
 }
@@ -286,8 +295,13 @@ TEST(RunConfigTest, EveryRecordedConfigLoadsAndMeansTheSame) {
     const RunConfig c = LoadRunConfig(path);
     const auto recorded = Flatten(YAML::LoadFile(path));
     const auto now = Flatten(YAML::Load(ToYaml(c)));
-    const auto defaults =
-        Flatten(YAML::Load(ToYaml(ParseRunConfig("sim:\n  scenario: " + c.env.scenario, "d"))));
+    // The defaults of a run of the same scenario, network and algorithm (the keys that apply
+    // depend on them).
+    const auto defaults = Flatten(YAML::Load(ToYaml(ParseRunConfig(
+        "sim:\n  scenario: " + c.env.scenario +
+            "\npolicy:\n  network: " + std::string(NetworkKindName(c.policy.network)) +
+            "\nlearner:\n  algorithm: " + AlgorithmName(c.learner.algorithm) + "\n",
+        "d"))));
     for (const auto& [key, value] : recorded) {
       ASSERT_TRUE(now.count(key)) << path << ": " << key << " is no longer written";
       EXPECT_EQ(now.at(key), value) << path << ": " << key;
