@@ -85,8 +85,11 @@ ActorCritic::ActorCritic(const ActorCriticConfig& config, int num_agents, int ob
 }
 
 std::vector<ActorCritic::Network> ActorCritic::Networks() {
-  std::vector<Network> n = {{"actor", actor_.get(), target_actor_.get()}};
-  if (critic_) n.push_back({"critic", critic_.get(), target_critic_.get()});
+  std::vector<Network> n = {{"actor", actor_.get(), target_actor_.get(), actor_->random_generator(),
+                             target_actor_->random_generator()}};
+  if (critic_)
+    n.push_back({"critic", critic_.get(), target_critic_.get(), critic_->random_generator(),
+                 target_critic_->random_generator()});
   if (central_) n.push_back({"central_critic", central_.get(), target_central_.get()});
   if (mixer_) n.push_back({"mixer", mixer_.get(), target_mixer_.get()});
   return n;
@@ -232,15 +235,11 @@ void ActorCritic::Save(torch::serialize::OutputArchive& archive) const {
   archive.write("actor_optimizer", actor_opt);
   archive.write("critic_optimizer", critic_opt);
   archive.write("learner.steps", torch::tensor({steps_}));
-  // RDHNet's actor draws random references (policy.references: random) from its own generators.
-  auto* self = const_cast<ActorCritic*>(this);  // reading a generator's state changes nothing
-  if (auto* g = self->actor_->random_generator()) archive.write("actor.rng", g->get_state());
-  if (auto* g = self->target_actor_->random_generator())
-    archive.write("target_actor.rng", g->get_state());
-  if (critic_) {
-    if (auto* g = critic_->random_generator()) archive.write("critic.rng", g->get_state());
-    if (auto* g = target_critic_->random_generator())
-      archive.write("target_critic.rng", g->get_state());
+  // RDHNet's actor and critic draw random references (policy.references: random) from their own
+  // generators; reading a generator's state changes nothing.
+  for (const Network& n : const_cast<ActorCritic*>(this)->Networks()) {
+    if (n.online_rng) archive.write(n.name + ".rng", n.online_rng->get_state());
+    if (n.target_rng) archive.write("target_" + n.name + ".rng", n.target_rng->get_state());
   }
 }
 
@@ -255,13 +254,9 @@ void ActorCritic::Load(torch::serialize::InputArchive& archive) {
   actor_opt_->load(actor_opt);
   critic_opt_->load(critic_opt);
   steps_ = ReadTensor(archive, "learner.steps")[0].item<int64_t>();
-  if (auto* g = actor_->random_generator()) g->set_state(ReadTensor(archive, "actor.rng"));
-  if (auto* g = target_actor_->random_generator())
-    g->set_state(ReadTensor(archive, "target_actor.rng"));
-  if (critic_) {
-    if (auto* g = critic_->random_generator()) g->set_state(ReadTensor(archive, "critic.rng"));
-    if (auto* g = target_critic_->random_generator())
-      g->set_state(ReadTensor(archive, "target_critic.rng"));
+  for (const Network& n : Networks()) {
+    if (n.online_rng) n.online_rng->set_state(ReadTensor(archive, n.name + ".rng"));
+    if (n.target_rng) n.target_rng->set_state(ReadTensor(archive, "target_" + n.name + ".rng"));
   }
 }
 

@@ -90,10 +90,12 @@ class ActorCritic : public Algorithm {
   torch::Tensor Value(bool target, const policy::ObsBatch& obs, const torch::Tensor& actions,
                       const torch::Tensor& state, int64_t b, int64_t t);
   // Every network with its target, under its checkpoint name ("target_" + name for the target):
-  // the actor, then the critic's modules.
+  // the actor, then the critic's modules. `*_rng`: the generators of RDHNet's random references
+  // (actor, per-agent critic), null for networks that draw none; the checkpoint keeps them.
   struct Network {
     std::string name;
     torch::nn::Module *online, *target;
+    at::Generator *online_rng = nullptr, *target_rng = nullptr;
   };
   std::vector<Network> Networks();
 

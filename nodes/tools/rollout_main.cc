@@ -91,14 +91,15 @@ int main(int argc, char** argv) {
             if (actions.empty()) return;  // the reset
             ++steps;
             for (int i = 0; i < w.num_agents(); ++i) {
-              speed += w.world().state(i).vel.norm();
-              force += actions[i].norm();
-              spread += w.world().state(i).pos.norm();
               const rdh::sim::Vec2 a = actions[i];
+              const double length = a.norm();
+              speed += w.world().state(i).vel.norm();
+              force += length;
+              spread += w.world().state(i).pos.norm();
               ++forces;
               at_corner += std::abs(a.x()) >= 0.95 && std::abs(a.y()) >= 0.95;
-              at_circle += a.norm() >= 0.95;
-              if (a.norm() > 0.05) {
+              at_circle += length >= 0.95;
+              if (length > 0.05) {
                 const double turn = std::atan2(a.y(), a.x()) / (2 * std::numbers::pi) + 1.0;
                 // Sectors centred on multiples of 22.5 degrees: each corner mid-sector.
                 ++sectors[static_cast<int>(std::floor(turn * kSectors + 0.5)) % kSectors];
