@@ -18,7 +18,9 @@
 # run them from the repository root, then rerun without --list, or rdh_report, on the collected
 # folders) and exits; --status prints where each run of the plan stands (done, at N env steps,
 # running, not started), the training time so far and an estimate of the time left, and exits;
-# --no-report skips the report at the end.
+# --no-report skips the report at the end. A run another process is training (its run.lock is
+# held: a second reproduce.sh on an overlapping plan) is left to it, reported "busy", and counts
+# as not done.
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
@@ -103,7 +105,11 @@ if ((status)); then
       state="at $at"
     fi
     [[ -f "$dir/done" && "$(cat "$dir/done")" -ge "$steps" ]] && state="done"
-    [[ "$state" != done ]] && pgrep -f -- "rdh_train .*$dir( |$)" > /dev/null && state="$state, running"
+    # Held run.lock: a trainer has the folder (rdh_train or the DDS learner, however started).
+    if [[ "$state" != done ]] && { { [[ -f "$dir/run.lock" ]] && ! flock -n "$dir/run.lock" true; } ||
+                                   pgrep -f -- "rdh_train .*$dir( |$)" > /dev/null; }; then
+      state="$state, running"
+    fi
     echo "$t $a $s $at $wall $speed $state"
   done | awk -v steps="$steps" -v jobs="$jobs" '
     { task[NR] = $1; alg[NR] = $2; seed[NR] = $3; at[NR] = $4; wall[NR] = $5
@@ -169,6 +175,12 @@ run_one() {  # task alg seed
     echo "skip  $t $a seed $s (done: $(cat "$dir/done") env steps)"
     return 0
   fi
+  # Another process trains this run (a second reproduce.sh on an overlapping plan, a --resume by
+  # hand): rdh_train would refuse it anyway, but it must not be cleared below first.
+  if [[ -f "$dir/run.lock" ]] && ! flock -n "$dir/run.lock" true; then
+    echo "busy  $t $a seed $s ($(cat "$dir/run.lock" 2>/dev/null) is training it; left to it)" >&2
+    return 3
+  fi
   local start=$SECONDS rc
   if [[ -f "$dir/checkpoint.pt" ]]; then
     "$BIN/rdh_train" --resume "$dir" --set learner.t_max="$steps" >>"$dir/train.log" 2>&1
@@ -223,9 +235,9 @@ if ((stopping)); then
   exit 130
 fi
 if ((report == 0)); then
-  ((failed == 0)) || { echo "reproduce: $failed run(s) failed" >&2; exit 1; }
+  ((failed == 0)) || { echo "reproduce: $failed run(s) not done (failed or busy)" >&2; exit 1; }
   exit 0
 fi
 "$BIN/rdh_report" --out "$out/report" --budget "$steps" "$out" || exit 1
 echo "reproduce: report in $out/report/report.md"
-((failed == 0)) || { echo "reproduce: $failed run(s) failed" >&2; exit 1; }
+((failed == 0)) || { echo "reproduce: $failed run(s) not done (failed or busy)" >&2; exit 1; }

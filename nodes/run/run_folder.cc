@@ -12,6 +12,13 @@ namespace rdh::nodes {
 
 RunFolder::RunFolder(std::filesystem::path dir, bool resume) : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_);
+  std::string holder;
+  lock_ = FileLock::TryAcquire(lock(), &holder);
+  if (!lock_) {
+    throw RunFolderError(dir_.string() + ": " + holder +
+                         " is training this run (it holds run.lock until it ends); wait for "
+                         "it, or stop it and resume");
+  }
   const bool had_log = std::filesystem::exists(log());
   if (!resume && had_log) {
     throw RunFolderError("--out " + dir_.string() +

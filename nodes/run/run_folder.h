@@ -6,8 +6,12 @@
 //   checkpoint.pt   the latest checkpoint (written to a temporary file, then renamed)
 //   journal.bin     the DDS learner's episodes and evaluations since it (episode_journal.h)
 //   model.rdhw      the final agent network as a weights blob
+//   run.lock        held (flock) by the process training the run, for as long as it runs: a
+//                   second trainer of the same folder (another reproduce.sh, a --resume beside
+//                   the running run) is refused instead of training it twice
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "nodes/base/files.h"
@@ -52,7 +56,8 @@ struct RowAccumulator {
 
 class RunFolder {
  public:
-  // Creates the folder; `resume` keeps (and appends to) an existing log.
+  // Creates the folder and takes its lock; `resume` keeps (and appends to) an existing log.
+  // RunFolderError when another process holds the lock, or when a log exists without `resume`.
   RunFolder(std::filesystem::path dir, bool resume);
 
   const std::filesystem::path& dir() const { return dir_; }
@@ -61,6 +66,7 @@ class RunFolder {
   std::filesystem::path journal() const { return dir_ / "journal.bin"; }
   std::filesystem::path config() const { return dir_ / "config.yaml"; }
   std::filesystem::path log() const { return dir_ / "log.csv"; }
+  std::filesystem::path lock() const { return dir_ / "run.lock"; }
 
   void WriteConfig(const std::string& yaml) const;
   void Append(const LogRow& row);
@@ -71,6 +77,7 @@ class RunFolder {
 
  private:
   std::filesystem::path dir_;
+  std::optional<FileLock> lock_;
   std::ofstream log_;
 };
 

@@ -110,6 +110,20 @@ pid=$!
 set +m
 for _ in $(seq 100); do grep -qs "^training" "$WORK/long/cn3_comix/seed1/train.log" && break; sleep 0.2; done
 sleep 2
+# A second instance on an overlapping plan, or a --resume by hand, leaves a run being trained alone.
+trainer="$(pgrep -f "rdh_train .*$WORK/long/cn3_comix/seed0( |$)" | head -n 1)"
+"$R" --tasks cn3 --algs comix --seeds 0 --steps 1000000 --no-report --out "$WORK/long" > "$WORK/busy.out" 2>&1
+check "a second instance on the same run exits 1" test $? = 1
+check "saying who trains it" grep -q "^busy  cn3 comix seed 0 (pid $trainer is training it; left to it)$" "$WORK/busy.out"
+check "and that it is not done" grep -q "^reproduce: 1 run(s) not done (failed or busy)$" "$WORK/busy.out"
+"$BUILD/nodes/rdh_train" --resume "$WORK/long/cn3_comix/seed0" > "$WORK/resume_busy.out" 2>&1
+check "rdh_train --resume of it is refused (exit 2)" test $? = 2
+check "naming the folder and the trainer" \
+  grep -q "$WORK/long/cn3_comix/seed0: pid $trainer is training this run" "$WORK/resume_busy.out"
+check "the running run goes on, untouched" pgrep -f "rdh_train .*$WORK/long/cn3_comix/seed0( |$)" > /dev/null
+check "(its log never resumed)" bash -c "! grep -q '^resuming' '$WORK/long/cn3_comix/seed0/train.log'"
+"$R" --tasks cn3 --algs comix --seeds "0 1" --steps 1000000 --out "$WORK/long" --status > "$WORK/busy_status.out" 2>&1
+check "--status shows both running" test "$(grep -c ', running ' "$WORK/busy_status.out")" = 2
 kill -TERM "$pid"
 wait "$pid"
 rc=$?

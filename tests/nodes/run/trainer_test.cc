@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "nodes/base/input_error.h"
 #include "nodes/run/agent_factory.h"
 #include "tests/test_files.h"
 
@@ -206,6 +208,31 @@ TEST(TrainerTest, WritesTheRunFolder) {
   EXPECT_EQ(LoadRunConfig((dir / "config.yaml").string()).learner.t_max, 100);
   // A second run into the same folder without --resume is refused.
   EXPECT_THROW(Trainer(Small("mlp", 100), dir, false), std::runtime_error);
+}
+
+TEST(TrainerTest, ARunBeingTrainedIsNotTrainedTwice) {
+  std::atomic<bool> stop{false};
+  const auto dir = Fresh("locked");
+  {
+    Trainer t(Small("mlp", 100), dir, false);
+    t.Run(stop);
+    // While `t` holds the folder, a resume of it is refused, naming who trains it.
+    try {
+      Trainer second(LoadRunConfig((dir / "config.yaml").string(), {"learner.t_max=200"}), dir,
+                     true);
+      FAIL() << "a second trainer of a held folder";
+    } catch (const RunFolderError& e) {
+      EXPECT_NE(
+          std::string(e.what()).find("pid " + std::to_string(::getpid()) + " is training this run"),
+          std::string::npos)
+          << e.what();
+    }
+  }
+  // Once it is gone the resume goes on, and the log has no row twice.
+  Trainer resumed(LoadRunConfig((dir / "config.yaml").string(), {"learner.t_max=200"}), dir, true);
+  resumed.Run(stop);
+  const std::string log = tests::ReadFile(dir / "log.csv");
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 4);  // header, steps 0, 100, 200
 }
 
 TEST(TrainerTest, StopsBetweenEpisodesAndLeavesACheckpoint) {
