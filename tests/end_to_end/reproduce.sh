@@ -100,6 +100,20 @@ check "every run's shares and heading sectors in range" \
   awk -F'\t' '$1 ~ /\/seed[01]$/ { n++; if ($3 < 0 || $3 > 100 || $4 < 0 || $4 > 100 || $5 !~ /^[0-9]+$/ || $5 > 16) bad = 1 } END { exit !(n == 5 && !bad) }' "$WORK/stats.out"
 check "the MLP actors' inside the box" \
   awk -F'\t' '$1 ~ /cn3_(comix|iddpg)\/seed/ { n++; if ($2 < 0 || $2 > 1.4143) bad = 1 } END { exit !(n == 4 && !bad) }' "$WORK/stats.out"
+check "each row ends with its run's env steps" \
+  awk -F'\t' '$1 ~ /\/seed[01]$/ { n++; if ($8 != ($1 ~ /cn3_iddpg_rdhnet/ ? 50 : 150)) bad = 1 } END { exit !(n == 5 && !bad) }' "$WORK/stats.out"
+# Only runs at the budget, and never one being trained (a held run.lock: its model is not final).
+exec {held}>> "$WORK/out/cn3_comix/seed0/run.lock"  # this shell holds it, as a trainer would
+check "the test holds a run's lock" flock -n "$held"
+"$SRC/bench/action_stats.sh" --episodes 2 --budget 100 "$WORK/actor" "$WORK/out" > "$WORK/stats_budget.out" 2> "$WORK/stats_budget.err"
+check "--budget exits 0" test $? = 0
+check "three rows: the short run and the one being trained left out" \
+  test "$(grep -c $'^/.*/seed[01]\t' "$WORK/stats_budget.out")" = 3
+check "the short one named" grep -q "left out .*/cn3_iddpg_rdhnet/seed0 (at 50 of 100 env steps)" "$WORK/stats_budget.err"
+check "the held one named" grep -q "left out .*/cn3_comix/seed0 (pid [0-9]* is training it)" "$WORK/stats_budget.err"
+exec {held}>&-
+"$SRC/bench/action_stats.sh" --budget 1000 "$WORK/actor" > "$WORK/stats_none.out" 2>&1
+check "nothing left: exit 1, said" test $? = 1 -a -n "$(grep "every run under $WORK/actor was left out" "$WORK/stats_none.out")"
 "$SRC/bench/action_stats.sh" "$WORK/nowhere" > "$WORK/stats_bad.out" 2>&1
 check "a missing folder is refused (exit 2)" test $? = 2 -a -n "$(grep "no folder $WORK/nowhere" "$WORK/stats_bad.out")"
 
