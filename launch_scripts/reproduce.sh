@@ -27,6 +27,8 @@ BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
 tasks="cn3 pp3" algs="rdhnet comix covdn facmac maddpg iddpg hpn" seeds="0 1 2"
 steps=10000 jobs=2 out="$ROOT/results/reproduce" eval_episodes=50 sets=() list=0 status=0 report=1
 out_given=""
+# A trainer holds the run folder's run.lock (rdh_train or the DDS learner, however started).
+training() { [[ -f "$1/run.lock" ]] && ! flock -n "$1/run.lock" true; }
 usage() { sed -n '2,/^set -uo pipefail/{/^#/p}' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while (($#)); do
   case "$1" in
@@ -105,11 +107,7 @@ if ((status)); then
       state="at $at"
     fi
     [[ -f "$dir/done" && "$(cat "$dir/done")" -ge "$steps" ]] && state="done"
-    # Held run.lock: a trainer has the folder (rdh_train or the DDS learner, however started).
-    if [[ "$state" != done ]] && { { [[ -f "$dir/run.lock" ]] && ! flock -n "$dir/run.lock" true; } ||
-                                   pgrep -f -- "rdh_train .*$dir( |$)" > /dev/null; }; then
-      state="$state, running"
-    fi
+    [[ "$state" != done ]] && training "$dir" && state="$state, running"
     echo "$t $a $s $at $wall $speed $state"
   done | awk -v steps="$steps" -v jobs="$jobs" '
     { task[NR] = $1; alg[NR] = $2; seed[NR] = $3; at[NR] = $4; wall[NR] = $5
@@ -177,7 +175,7 @@ run_one() {  # task alg seed
   fi
   # Another process trains this run (a second reproduce.sh on an overlapping plan, a --resume by
   # hand): rdh_train would refuse it anyway, but it must not be cleared below first.
-  if [[ -f "$dir/run.lock" ]] && ! flock -n "$dir/run.lock" true; then
+  if training "$dir"; then
     echo "busy  $t $a seed $s ($(cat "$dir/run.lock" 2>/dev/null) is training it; left to it)" >&2
     return 3
   fi
