@@ -5,8 +5,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <fstream>
+#include <thread>
 
 #include "nodes/base/input_error.h"
 
@@ -26,11 +28,17 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& b
   if (ec) throw InputError(path.string() + ": cannot be written (" + ec.message() + ")");
 }
 
-std::optional<FileLock> FileLock::TryAcquire(const std::filesystem::path& path,
-                                             std::string* holder) {
+std::optional<FileLock> FileLock::TryAcquire(const std::filesystem::path& path, std::string* holder,
+                                             std::chrono::milliseconds patience) {
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(path.string() + ": cannot be opened (" + std::strerror(errno) + ")");
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+  const auto give_up = std::chrono::steady_clock::now() + patience;
+  int locked = ::flock(fd, LOCK_EX | LOCK_NB);
+  while (locked != 0 && errno == EWOULDBLOCK && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    locked = ::flock(fd, LOCK_EX | LOCK_NB);
+  }
+  if (locked != 0) {
     const int err = errno;
     if (err != EWOULDBLOCK) {
       ::close(fd);

@@ -1,6 +1,7 @@
 #include "nodes/run/run_folder.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,7 +14,8 @@ namespace rdh::nodes {
 RunFolder::RunFolder(std::filesystem::path dir, bool resume) : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_);
   std::string holder;
-  lock_ = FileLock::TryAcquire(lock(), &holder);
+  // Half a second waits out a probe of the lock (reproduce.sh --status, flock -n), never a trainer.
+  lock_ = FileLock::TryAcquire(lock(), &holder, std::chrono::milliseconds(500));
   if (!lock_) {
     throw RunFolderError(dir_.string() + ": " + holder +
                          " is training this run (it holds run.lock until it ends); wait for "

@@ -1,5 +1,6 @@
 // Atomic writes: the whole new content or the old one, and a path that cannot be written named.
-// File locks: one holder at a time, named to the one refused, and gone with a killed holder.
+// File locks: one holder at a time, named to the one refused, a probe waited out, and gone with a
+// killed holder.
 #include "nodes/base/files.h"
 
 #include <gtest/gtest.h>
@@ -7,9 +8,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "nodes/base/input_error.h"
 #include "tests/test_files.h"
@@ -88,6 +91,27 @@ TEST(FileLockTest, AKilledHolderLeavesNoStaleLock) {
   EXPECT_TRUE(FileLock::TryAcquire(path, nullptr).has_value());
   ::close(ready[0]);
   ::close(ready[1]);
+}
+
+TEST(FileLockTest, AHolderThatLetsGoWithinThePatienceIsWaitedOut) {
+  const auto path = FreshDir("rdh_lock_patience_test") / "run.lock";
+  auto probe = FileLock::TryAcquire(path, nullptr);  // a probe, such as `flock -n FILE true`
+  ASSERT_TRUE(probe.has_value());
+  std::string holder;
+  EXPECT_FALSE(FileLock::TryAcquire(path, &holder).has_value());  // no patience: refused at once
+  std::thread let_go([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    probe.reset();
+  });
+  const auto start = std::chrono::steady_clock::now();
+  auto lock = FileLock::TryAcquire(path, &holder, std::chrono::milliseconds(2000));
+  const auto waited = std::chrono::steady_clock::now() - start;
+  let_go.join();
+  EXPECT_TRUE(lock.has_value());
+  EXPECT_LT(waited, std::chrono::milliseconds(2000));  // taken when let go, not at the deadline
+  // A holder that keeps it past the patience still refuses, naming itself.
+  EXPECT_FALSE(FileLock::TryAcquire(path, &holder, std::chrono::milliseconds(30)).has_value());
+  EXPECT_EQ(holder, "pid " + std::to_string(::getpid()));
 }
 
 TEST(FileLockTest, AnUnopenablePathIsAnInputErrorNamingIt) {
