@@ -13,8 +13,8 @@
 # with that policy.static_velocity input (rdhnet has the default, zero); facmac_rdhnet,
 # maddpg_rdhnet and iddpg_rdhnet are those algorithms with RDHNet's encoder as the actor
 # (config/<task>_<alg>_rdhnet.yaml). Resumable: a run that reached the budget is not redone, a
-# stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C stops every run with
-# a checkpoint. --list prints one self-contained command per run (to spread them over machines;
+# stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C, or a SIGTERM to
+# any of its processes (pkill -f reproduce.sh), stops every run with a checkpoint. --list prints one self-contained command per run (to spread them over machines;
 # run them from the repository root, then rerun without --list, or rdh_report, on the collected
 # folders) and exits; --status prints where each run of the plan stands (done, at N env steps,
 # running, not started), the training time so far and an estimate of the time left, and exits;
@@ -159,35 +159,56 @@ rm -rf "$check" "$check.log"
 export OMP_NUM_THREADS=1
 stopping=0
 # Ctrl-C reaches every process of the terminal's group; a signal sent to this script alone is
-# passed on to the runs (each stops after its episode with a checkpoint).
+# passed on to the runs (each stops after its episode with a checkpoint). Each run has a shell of
+# its own, with the script's command line: a signal sent to one of those (kill by pid, or
+# pkill -f reproduce.sh, which reaches them all) is passed back to the script, so that it too
+# stops the campaign and leaves no trainer behind without its shell.
 forward() {
   stopping=1
   local j
   for j in $(jobs -p); do pkill -INT -P "$j" 2>/dev/null; done
 }
 trap forward INT TERM
+# Runs "$@" as a child that this run's shell waits for, so that the shell's trap runs at once
+# when it is signalled instead of once the child ends; returns the child's exit status.
+supervised() {
+  "$@" &
+  local pid=$! rc last
+  wait "$pid"; rc=$?
+  while kill -0 "$pid" 2>/dev/null; do wait "$pid"; rc=$?; done  # a trap cut the wait short
+  wait "$pid" 2>/dev/null; last=$?
+  ((last == 127)) || rc=$last  # the status, when the child ended just after a cut-short wait
+  return "$rc"
+}
 
-run_one() {  # task alg seed
+run_one() {  # task alg seed; in a shell of its own (started with &)
   local t="$1" a="$2" s="$3" dir="$out/$1_$2/seed$3"
+  trap 'kill -TERM $$ 2>/dev/null' INT TERM  # $$ is the script's pid, also in this shell
   if [[ -f "$dir/done" && "$(cat "$dir/done")" -ge "$steps" ]]; then
     echo "skip  $t $a seed $s (done: $(cat "$dir/done") env steps)"
     return 0
   fi
   # Another process trains this run (a second reproduce.sh on an overlapping plan, a --resume by
-  # hand): rdh_train would refuse it anyway, but it must not be cleared below first.
-  if training "$dir"; then
-    echo "busy  $t $a seed $s ($(cat "$dir/run.lock" 2>/dev/null) is training it; left to it)" >&2
+  # hand): rdh_train would refuse it anyway, but it must not be cleared below first. The claim,
+  # held by this shell and the trainer it starts, covers the second between this check and the
+  # trainer taking run.lock, when a second reproduce.sh reaching this run would find it free.
+  local claim
+  mkdir -p "$out/.claims" && exec {claim}>>"$out/.claims/$1_$2_seed$3.lock" || return 2
+  if ! flock -n "$claim" || training "$dir"; then
+    local who="another reproduce.sh"
+    training "$dir" && who="$(cat "$dir/run.lock")"
+    echo "busy  $t $a seed $s ($who is training it; left to it)" >&2
     return 3
   fi
   local start=$SECONDS rc
   if [[ -f "$dir/checkpoint.pt" ]]; then
-    "$BIN/rdh_train" --resume "$dir" --set learner.t_max="$steps" >>"$dir/train.log" 2>&1
+    supervised "$BIN/rdh_train" --resume "$dir" --set learner.t_max="$steps" >>"$dir/train.log" 2>&1
   else
     rm -rf "$dir" && mkdir -p "$dir"
     local extra
     read -ra extra <<<"$(variant "$a")"
-    "$BIN/rdh_train" --config "$(preset "$t" "$a")" --seed "$s" --out "$dir" "${sets[@]}" \
-      "${extra[@]}" --set learner.t_max="$steps" >"$dir/train.log" 2>&1
+    supervised "$BIN/rdh_train" --config "$(preset "$t" "$a")" --seed "$s" --out "$dir" \
+      "${sets[@]}" "${extra[@]}" --set learner.t_max="$steps" >"$dir/train.log" 2>&1
   fi
   rc=$?
   # The log gathers every session of the run: its last word decides.

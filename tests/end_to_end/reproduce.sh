@@ -5,7 +5,7 @@ set -uo pipefail
 BUILD="$1" SRC="$2"
 export RDH_SKIP_SETUP=1 RDH_BUILD_DIR="$BUILD"
 WORK="$(mktemp -d)"
-trap 'rm -rf "$WORK"' EXIT
+trap 'pkill -INT -f "$WORK"; rm -rf "$WORK"' EXIT  # a failed check leaves no trainer behind
 fail() { echo "FAIL: $*"; tail -20 "$WORK"/*.out 2>/dev/null; exit 1; }
 check() { local what="$1"; shift; if "$@"; then echo "ok: $what"; else fail "$what"; fi; }
 SMALL=(--tasks cn3 --algs "comix iddpg" --seeds "0 1" --jobs 2 --eval-episodes 2 --out "$WORK/out"
@@ -145,3 +145,37 @@ check "stopped: exit 130 (got $rc)" test "$rc" = 130
 check "both runs report their stop" test "$(grep -c '^stop  cn3 comix seed [01] at [0-9]* env steps' "$WORK/long.out")" = 2
 check "and keep a checkpoint" test -s "$WORK/long/cn3_comix/seed0/checkpoint.pt" -a -s "$WORK/long/cn3_comix/seed1/checkpoint.pt"
 check "no run left" test -z "$(pgrep -f "$WORK/long" || true)"
+
+# A campaign in the background without job control (nohup setsid ... &), where a signal to one
+# run's own shell (a kill by pid, pkill -f reproduce.sh) used to kill that shell alone: its
+# trainer went on orphaned and the script started the next run beside it.
+setsid "$R" --tasks cn3 --algs comix --seeds "0 1" --steps 1000000 --jobs 1 --no-report \
+  --out "$WORK/bg" > "$WORK/bg.out" 2>&1 < /dev/null &
+pid=$!
+for _ in $(seq 100); do grep -qs "^training" "$WORK/bg/cn3_comix/seed0/train.log" && break; sleep 0.2; done
+trainer="$(pgrep -f "rdh_train .*$WORK/bg/cn3_comix/seed0( |$)" | head -n 1)"
+check "the run is training" test -n "$trainer"
+shell="$(ps -o ppid= -p "$trainer" | tr -d ' ')"
+check "under a shell of its own" test -n "$shell" -a "$shell" != "$pid"
+kill -TERM "$shell"
+for _ in $(seq 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
+check "the script ends within 30 s" bash -c "! kill -0 $pid 2>/dev/null"
+wait "$pid"
+rc=$?
+check "a signal to the run's shell stops the campaign: exit 130 (got $rc)" test "$rc" = 130
+check "the run reports its stop" grep -q '^stop  cn3 comix seed 0 at [0-9]* env steps' "$WORK/bg.out"
+check "with a checkpoint" test -s "$WORK/bg/cn3_comix/seed0/checkpoint.pt"
+check "no next run started" test ! -e "$WORK/bg/cn3_comix/seed1"
+check "no trainer left" test -z "$(pgrep -f "$WORK/bg" || true)"
+
+# A run claimed by another reproduce.sh whose trainer has not yet taken run.lock (the second
+# between the check and the trainer's start) is left to it, and its folder is not cleared.
+mkdir -p "$WORK/claimed/.claims" "$WORK/claimed/cn3_comix/seed0"
+echo keep > "$WORK/claimed/cn3_comix/seed0/marker"
+exec {claim}>> "$WORK/claimed/.claims/cn3_comix_seed0.lock"
+flock -n "$claim"
+"$R" --tasks cn3 --algs comix --seeds 0 --steps 1000 --no-report --out "$WORK/claimed" > "$WORK/claimed.out" 2>&1
+check "a claimed run is busy: exit 1" test $? = 1
+check "left to the other instance" grep -q "^busy  cn3 comix seed 0 (another reproduce.sh is training it; left to it)$" "$WORK/claimed.out"
+check "its folder untouched" test "$(cat "$WORK/claimed/cn3_comix/seed0/marker")" = keep
+exec {claim}>&-
