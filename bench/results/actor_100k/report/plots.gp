@@ -27,6 +27,24 @@ plot 'bench/results/actor_100k/report/data/cn3_RDHNet.dat' using 1:($2-$3):($2+$
      'bench/results/actor_100k/report/data/cn3_IDDPG (MLP actor, disk).dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc rgb '#17becf' notitle, \
      'bench/results/actor_100k/report/data/cn3_IDDPG (MLP actor, disk).dat' using 1:2 with lines lw 2 lc rgb '#17becf' title 'IDDPG disk'
 unset output
+set output 'bench/results/actor_100k/report/curves_cn7.png'
+set key bottom right
+set title 'cn7 (3 seeds)'
+plot 'bench/results/actor_100k/report/data/cn7_RDHNet.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 1 notitle, \
+     'bench/results/actor_100k/report/data/cn7_RDHNet.dat' using 1:2 with lines lw 2 lc 1 title 'RDHNet', \
+     'bench/results/actor_100k/report/data/cn7_FACMAC.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 5 notitle, \
+     'bench/results/actor_100k/report/data/cn7_FACMAC.dat' using 1:2 with lines lw 2 lc 5 title 'FACMAC', \
+     'bench/results/actor_100k/report/data/cn7_MADDPG.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 6 notitle, \
+     'bench/results/actor_100k/report/data/cn7_MADDPG.dat' using 1:2 with lines lw 2 lc 6 title 'MADDPG', \
+     'bench/results/actor_100k/report/data/cn7_IDDPG.dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc 7 notitle, \
+     'bench/results/actor_100k/report/data/cn7_IDDPG.dat' using 1:2 with lines lw 2 lc 7 title 'IDDPG', \
+     'bench/results/actor_100k/report/data/cn7_FACMAC (RDHNet actor).dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc rgb '#8c564b' notitle, \
+     'bench/results/actor_100k/report/data/cn7_FACMAC (RDHNet actor).dat' using 1:2 with lines lw 2 lc rgb '#8c564b' title 'FACMAC+RDHNet', \
+     'bench/results/actor_100k/report/data/cn7_MADDPG (RDHNet actor).dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc rgb '#bcbd22' notitle, \
+     'bench/results/actor_100k/report/data/cn7_MADDPG (RDHNet actor).dat' using 1:2 with lines lw 2 lc rgb '#bcbd22' title 'MADDPG+RDHNet', \
+     'bench/results/actor_100k/report/data/cn7_IDDPG (RDHNet actor).dat' using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.18 noborder lc rgb '#e377c2' notitle, \
+     'bench/results/actor_100k/report/data/cn7_IDDPG (RDHNet actor).dat' using 1:2 with lines lw 2 lc rgb '#e377c2' title 'IDDPG+RDHNet'
+unset output
 set output 'bench/results/actor_100k/report/curves_pp3.png'
 set key top left
 set title 'pp3 (3 seeds)'
