@@ -6,6 +6,8 @@
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "learner/comix.h"
 #include "nodes/run/agent_factory.h"
@@ -23,10 +25,11 @@ struct Setup {
   learner::EpisodeSpec spec;
 };
 
-Setup Make(const std::string& preset) {
+Setup Make(const std::string& preset, const std::vector<std::string>& overrides = {}) {
   torch::set_num_threads(1);
   Setup s;
-  s.config = nodes::LoadRunConfig(std::string(RDH_SOURCE_DIR) + "/config/" + preset + ".yaml");
+  s.config =
+      nodes::LoadRunConfig(std::string(RDH_SOURCE_DIR) + "/config/" + preset + ".yaml", overrides);
   s.env = std::make_unique<sim::Env>(s.config.env);
   s.layout = nodes::MakePolicyLayout(*s.env);
   s.spec = {s.env->num_agents(),       s.config.env.episode_limit, s.env->state_dim(),
@@ -54,21 +57,15 @@ void BM_GradientStep(benchmark::State& state, const char* preset) {
   for (auto _ : state) benchmark::DoNotOptimize(algorithm->Train(batch).loss);
 }
 
-// Team size: RDHNet's gradient step (COMIX, 32 episodes) on cooperative navigation with
-// state.range(0) agents, every entity a reference (range(1) 0) or the range(1) nearest.
+// Team size: RDHNet's gradient step (COMIX, 32 episodes) on cooperative navigation with `agents`
+// agents, every entity a reference (`references` 0) or the `references` nearest.
+Setup MakeTeam(int64_t agents, int64_t references) {
+  return Make("cn3", {"sim.num_agents=" + std::to_string(agents),
+                      references == 0 ? "policy.references=all" : "policy.references=nearest",
+                      "policy.num_references=" + std::to_string(references == 0 ? 3 : references)});
+}
 void BM_GradientStepTeam(benchmark::State& state) {
-  const std::string n = std::to_string(state.range(0)), refs = std::to_string(state.range(1));
-  Setup s;
-  torch::set_num_threads(1);
-  s.config = nodes::LoadRunConfig(
-      std::string(RDH_SOURCE_DIR) + "/config/cn3.yaml",
-      {"sim.num_agents=" + n,
-       state.range(1) == 0 ? "policy.references=all" : "policy.references=nearest",
-       "policy.num_references=" + (state.range(1) == 0 ? std::string("3") : refs)});
-  s.env = std::make_unique<sim::Env>(s.config.env);
-  s.layout = nodes::MakePolicyLayout(*s.env);
-  s.spec = {s.env->num_agents(),       s.config.env.episode_limit, s.env->state_dim(),
-            s.env->num_entities() - 1, s.env->flat_obs_dim(),      2};
+  Setup s = MakeTeam(state.range(0), state.range(1));
   auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
   const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
   for (auto _ : state) benchmark::DoNotOptimize(algorithm->Train(batch).loss);
@@ -80,6 +77,26 @@ BENCHMARK(BM_GradientStepTeam)
     ->ArgsProduct({{3, 5, 7, 10, 15, 20}, {3}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
+
+// The same step (3 nearest references) in its steady state, after one untimed step: what each of a
+// run's thousands of steps costs. bench/allocator_bench.sh runs it in fresh processes with every
+// block from the heap (policy/allocator.h) and with RDH_BENCH_MMAP_LARGE=1 (blocks above 32 MiB
+// in a mapping each, unmapped on free: glibc's default), side by side.
+void BM_GradientStepSteady(benchmark::State& state) {
+  Setup s = MakeTeam(state.range(0), 3);
+  auto algorithm = nodes::MakeAlgorithm(s.config, s.layout, *s.env);
+  const learner::EpisodeBatch batch = RandomBatch(s.spec, s.config.learner.batch_size);
+  algorithm->Train(batch);
+  for (auto _ : state) benchmark::DoNotOptimize(algorithm->Train(batch).loss);
+}
+BENCHMARK(BM_GradientStepSteady)
+    ->ArgName("agents")
+    ->Arg(3)
+    ->Arg(7)
+    ->Arg(10)
+    ->Arg(20)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(4);
 
 // The same step on state.range(0) torch threads (learner.threads), in wall time.
 // Args: intra-op threads, the fused learner arithmetic (learner.fused_targets, and RDHNet's

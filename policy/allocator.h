@@ -1,13 +1,18 @@
 #pragma once
 // Keeps freed tensor memory in the process instead of handing it back to the kernel.
 //
-// glibc serves blocks above its mmap threshold (dynamic, from 128 KiB) with fresh mappings and
-// unmaps them on free, so every CEM iteration's multi-MB candidate tensors fault their pages in
-// again. On the virtual machines this project is measured on a page fault costs ~10 us, which
-// made a small COMIX gradient step 15x slower (79 ms vs 5 ms, bench/RESULTS.md). Call once at the
-// start of every process that runs networks.
+// glibc serves large blocks with fresh mappings and unmaps them on free, so every CEM iteration's
+// candidate tensors, and every gradient step's activations, fault their pages in again and are
+// zeroed by the kernel. On the virtual machines this project is measured on a page fault costs
+// ~10 us, which made a small COMIX gradient step 15x slower (79 ms vs 5 ms) and a cn10 step, whose
+// largest blocks are 100+ MB, 1.9x slower (bench/RESULTS.md). Call once at the start of every
+// process that runs networks. The process then keeps its peak heap for its lifetime: a trainer
+// needs that peak again at every step.
 namespace rdh::policy {
 
-void KeepTensorMemoryInProcess();
+// Every block from the heap, none from mmap(2), and the heap never trimmed. `mmap_large` true
+// restores glibc's default for blocks above 32 MiB (their own mapping each): only for the
+// benchmark that measures the difference.
+void KeepTensorMemoryInProcess(bool mmap_large = false);
 
 }  // namespace rdh::policy
