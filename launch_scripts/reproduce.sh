@@ -14,13 +14,14 @@
 # maddpg_rdhnet and iddpg_rdhnet are those algorithms with RDHNet's encoder as the actor
 # (config/<task>_<alg>_rdhnet.yaml). Resumable: a run that reached the budget is not redone, a
 # stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C, or a SIGTERM to
-# any of its processes (pkill -f reproduce.sh), stops every run with a checkpoint. --list prints one self-contained command per run (to spread them over machines;
-# run them from the repository root, then rerun without --list, or rdh_report, on the collected
-# folders) and exits; --status prints where each run of the plan stands (done, at N env steps,
-# running, not started), the training time so far and an estimate of the time left, and exits;
-# --no-report skips the report at the end. A run another process is training (its run.lock is
-# held: a second reproduce.sh on an overlapping plan) is left to it, reported "busy", and counts
-# as not done.
+# any of its processes (pkill -f reproduce.sh), stops every run with a checkpoint. --list prints
+# one self-contained command per run (to spread them over machines; run them from the repository
+# root, then rerun without --list, or rdh_report, on the collected folders) and exits; --status
+# prints where each run of the plan stands (done, at N env steps, running, not started), the
+# training time so far and an estimate of the time left, and exits; --no-report skips the report
+# at the end. A run another process is training (its run.lock is held, or a second reproduce.sh
+# on an overlapping plan has claimed it in OUT/.claims/) is left to it, reported "busy", and
+# counts as not done.
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
