@@ -29,6 +29,7 @@ rdh_test_binary(sim_tests
   LIBS rdh_sim)
 rdh_test_binary(policy_tests TORCH
   SOURCES
+    policy/allocator_test.cc
     policy/cem_test.cc
     policy/fused_kernels_test.cc
     policy/fused_mlp_test.cc
