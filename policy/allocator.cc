@@ -13,4 +13,6 @@ void KeepTensorMemoryInProcess(bool mmap_large) {
   mallopt(M_TOP_PAD, 64 << 20);                 // and grows in large steps
 }
 
+void ReleaseFreedMemory() { malloc_trim(0); }
+
 }  // namespace rdh::policy

@@ -7,6 +7,7 @@
 #include "nodes/run/agent_factory.h"
 #include "nodes/run/checkpoint.h"
 #include "nodes/run/seeds.h"
+#include "policy/allocator.h"
 
 namespace rdh::nodes {
 namespace {
@@ -179,6 +180,7 @@ void TrainingLoop::SaveCheckpoint() {
   WriteArchive(folder_.checkpoint(), a);
   // What the journal held is in the checkpoint now.
   if (journal_) journal_->Reset(episodes_);
+  policy::ReleaseFreedMemory();  // the archive's copy of the buffer, freed with it
 }
 
 void TrainingLoop::LoadCheckpoint() {
@@ -217,6 +219,7 @@ void TrainingLoop::LoadCheckpoint() {
     }
     if (extras_.load) extras_.load(a);
   });
+  policy::ReleaseFreedMemory();  // the file's bytes and the archive's copies, freed with them
 }
 
 }  // namespace rdh::nodes
