@@ -5,9 +5,9 @@
 // candidate tensors, and every gradient step's activations, fault their pages in again and are
 // zeroed by the kernel. On the virtual machines this project is measured on a page fault costs
 // ~10 us, which made a small COMIX gradient step 15x slower (79 ms vs 5 ms) and a cn10 step, whose
-// largest blocks are 100+ MB, 1.9x slower (bench/RESULTS.md). Call once at the start of every
-// process that runs networks. The process then keeps its peak heap: a trainer needs that peak again
-// at every step.
+// largest blocks are 100+ MB, 3.8x slower (bench/RESULTS.md). Call once at the start of every
+// process that runs networks. The process then keeps the heap of its largest step: a trainer needs
+// it again at every step.
 namespace rdh::policy {
 
 // Every block from the heap, none from mmap(2), and the heap never trimmed. `mmap_large` true
