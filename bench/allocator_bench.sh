@@ -30,11 +30,15 @@ for ((r = 0; r < rounds; r++)); do
     done
   done
 done
-median() { sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'; }
+# The median of column $3 over the rows of agents $1 and mode $2.
+median() {
+  awk -v n="$1" -v m="$2" -v c="$3" '$1 == n && $2 == m { print $c }' "$work/rows" | sort -n |
+    awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'
+}
 printf "%-7s %-5s %10s %16s %10s\n" agents mode step_ms faults_per_step peak_MiB
 for n in $agents; do
   for mode in heap mmap; do
-    col() { awk -v n="$n" -v m="$mode" -v c="$1" '$1 == n && $2 == m { print $c }' "$work/rows" | median; }
-    printf "%-7s %-5s %10.0f %16s %10s\n" "$n" "$mode" "$(col 3)" "$(col 4)" "$(col 5)"
+    printf "%-7s %-5s %10.0f %16s %10s\n" "$n" "$mode" "$(median "$n" "$mode" 3)" \
+      "$(median "$n" "$mode" 4)" "$(median "$n" "$mode" 5)"
   done
 done
