@@ -15,13 +15,17 @@
        minutes).
      - LeaseDuration 2 s: a crashed process disappears from discovery in ~2 s (default 10 s).
      - MaxMessageSize 65500 B: about twice the large-sample throughput of the default here.
-     - WhcHigh 64 MB: how much unacknowledged data a reliable writer holds before its writes
-       block. A reader that stops acknowledging (a suspended `ros2 topic echo`, a host asleep)
-       holds it until its participant lease ends (ROS 2: 10-20 s); with Cyclone's default
-       (500 kB) the transitions writer blocked after a second or two and skipped a write after
-       10 s (Dds.stalled_reader). Only keep-all writers (transitions, evaluations) fill it;
-       64 MB is over a minute of the largest preset's transitions (pp9: 7 KB per step at 100
-       steps/s).
+     - WhcHigh and WhcHighInit 64 MB: how much unacknowledged data a reliable writer holds
+       before its writes block. A reader that stops acknowledging (a suspended `ros2 topic
+       echo`, a host asleep) holds it until its participant lease ends (ROS 2: 10-20 s); with
+       Cyclone's default (500 kB) the transitions writer blocked after a second or two and
+       skipped a write after 10 s (Dds.stalled_reader). Only keep-all writers (transitions,
+       evaluations) fill it; 64 MB is over a minute of the largest preset's transitions (pp9:
+       7 KB per step at 100 steps/s). WhcHighInit too, because the mark otherwise starts at
+       1 kB and grows only when a write finds it full and the writer is not retransmitting:
+       a write that finds it full while a retransmission is under way (the learner asked for
+       a lost packet again) waits for the stalled reader instead, and 10 s later is skipped
+       (1 run in 3 of Dds.stalled_reader with two training runs on the same cores).
      The domain id comes from the process ($ROS_DOMAIN_ID, as in ROS 2). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
@@ -44,6 +48,7 @@
     <Internal>
       <Watermarks>
         <WhcHigh>64MB</WhcHigh>
+        <WhcHighInit>64MB</WhcHighInit>
       </Watermarks>
     </Internal>
   </Domain>

@@ -17,8 +17,8 @@
      - SocketReceiveBufferSize min 2 MB: above one weights chunk (512 KiB) with room for a few;
        Cyclone refuses to start if it cannot get it. Linux caps it at net.core.rmem_max (Debian:
        208 KiB): `sudo sysctl -w net.core.rmem_max=4194304` (and in /etc/sysctl.d/ to keep it).
-     - WhcHigh 64 MB: as in cyclonedds.xml, a reader that stops acknowledging does not block the
-       transitions writer until its lease ends. -->
+     - WhcHigh and WhcHighInit 64 MB: as in cyclonedds.xml, a reader that stops acknowledging
+       does not block the transitions writer until its lease ends. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
     <General>
@@ -44,6 +44,7 @@
       <SocketReceiveBufferSize min="2MB"/>
       <Watermarks>
         <WhcHigh>64MB</WhcHigh>
+        <WhcHighInit>64MB</WhcHighInit>
       </Watermarks>
     </Internal>
   </Domain>
