@@ -13,15 +13,15 @@
 # with that policy.static_velocity input (rdhnet has the default, zero); facmac_rdhnet,
 # maddpg_rdhnet and iddpg_rdhnet are those algorithms with RDHNet's encoder as the actor
 # (config/<task>_<alg>_rdhnet.yaml). Resumable: a run that reached the budget is not redone, a
-# stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C, or a SIGTERM to
-# any of its processes (pkill -f reproduce.sh), stops every run with a checkpoint. --list prints
-# one self-contained command per run (to spread them over machines; run them from the repository
-# root, then rerun without --list, or rdh_report, on the collected folders) and exits; --status
-# prints where each run of the plan stands (done, at N env steps, running, not started), the
-# training time so far and an estimate of the time left, and exits; --no-report skips the report
-# at the end. A run another process is training (its run.lock is held, or a second reproduce.sh
-# on an overlapping plan has claimed it in OUT/.claims/) is left to it, reported "busy", and
-# counts as not done.
+# stopped one continues from its checkpoint (also to a larger --steps). Ctrl-C, or a SIGTERM to any
+# of its processes (pkill -f reproduce.sh), stops every run with a checkpoint (one stopped in its
+# evaluation is evaluated by the rerun). --list prints one self-contained command per run (to spread
+# them over machines; run them from the repository root, then rerun without --list, or rdh_report,
+# on the collected folders) and exits; --status prints where each run of the plan stands (done, at N
+# env steps, running, not started), the training time so far and an estimate of the time left, and
+# exits; --no-report skips the report at the end. A run another process is training (its run.lock is
+# held, or a second reproduce.sh on an overlapping plan has claimed it in OUT/.claims/) is left to
+# it, reported "busy", and counts as not done.
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="${RDH_BUILD_DIR:-$ROOT/build}/nodes"
@@ -167,7 +167,9 @@ stopping=0
 forward() {
   stopping=1
   local j
-  for j in $(jobs -p); do pkill -INT -P "$j" 2>/dev/null; done
+  # TERM, not INT: a run's programs start in the background, where SIGINT is ignored unless a
+  # program catches it (rdh_train does, for both; rdh_evaluate and rdh_render do not).
+  for j in $(jobs -p); do pkill -TERM -P "$j" 2>/dev/null; done
 }
 trap forward INT TERM
 # Runs "$@" as a child that this run's shell waits for, so that the shell's trap runs at once
@@ -212,11 +214,17 @@ run_one() {  # task alg seed; in a shell of its own (started with &)
       "${sets[@]}" "${extra[@]}" --set learner.t_max="$steps" >"$dir/train.log" 2>&1
   fi
   rc=$?
+  local trained=0
   # The log gathers every session of the run: its last word decides.
   if ((rc == 0)) && grep -E '^(finished|stopped) at' "$dir/train.log" | tail -n 1 | grep -q '^finished'; then
-    "$BIN/rdh_evaluate" "$dir" --episodes "$eval_episodes" >"$dir/rotation.log" 2>&1 || rc=$?
+    trained=1
+    # Supervised too: a signal during the evaluation (a minute or more on the larger tasks)
+    # stops it at once. The run is then not done; a rerun resumes it at its budget, which
+    # trains nothing, and evaluates it.
+    supervised "$BIN/rdh_evaluate" "$dir" --episodes "$eval_episodes" >"$dir/rotation.log" 2>&1 || rc=$?
     # One greedy episode drawn (episode.svg), for the report.
-    ((rc == 0)) && { "$BIN/rdh_render" "$dir" >"$dir/render.log" 2>&1 || rc=$?; }
+    ((rc == 0)) && { supervised "$BIN/rdh_render" "$dir" >"$dir/render.log" 2>&1 || rc=$?; }
+    ((rc == 128 + 15)) && rc=130  # ended by a SIGTERM (the stop's, from forward): a stop
   else
     ((rc == 0)) && rc=130  # stopped before the budget
   fi
@@ -225,6 +233,8 @@ run_one() {  # task alg seed; in a shell of its own (started with &)
     local final
     final="$(tail -n 1 "$dir/log.csv" | cut -d, -f3)"
     echo "done  $t $a seed $s: final test return $final, $((SECONDS - start)) s"
+  elif ((rc == 130 && trained)); then
+    echo "stop  $t $a seed $s in its evaluation (trained to $steps env steps; rerun to evaluate)" >&2
   elif ((rc == 130)); then
     echo "stop  $t $a seed $s at $(sed -n 's/^stopped at \([0-9]*\) env steps.*/\1/p' "$dir/train.log" | tail -n 1) env steps (checkpoint kept)" >&2
   else

@@ -168,6 +168,29 @@ check "with a checkpoint" test -s "$WORK/bg/cn3_comix/seed0/checkpoint.pt"
 check "no next run started" test ! -e "$WORK/bg/cn3_comix/seed1"
 check "no trainer left" test -z "$(pgrep -f "$WORK/bg" || true)"
 
+# The same signal during a run's evaluation stops the evaluation at once (it used to reach the
+# script only when rdh_evaluate ended); a rerun evaluates the run without training it again.
+EVAL=(--tasks cn3 --algs comix --seeds 0 --steps 100 --jobs 1 --no-report --out "$WORK/ev"
+      --set learner.batch_size=2 --set learner.eval_interval=50 --set learner.eval_episodes=2)
+setsid "$R" "${EVAL[@]}" --eval-episodes 100000 > "$WORK/ev.out" 2>&1 < /dev/null &
+pid=$!
+for _ in $(seq 150); do pgrep -f "rdh_evaluate $WORK/ev/" > /dev/null && break; sleep 0.2; done
+evaluator="$(pgrep -f "rdh_evaluate $WORK/ev/" | head -n 1)"
+check "the run is being evaluated" test -n "$evaluator"
+kill -TERM "$(ps -o ppid= -p "$evaluator" | tr -d ' ')"
+for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
+check "the script ends within 10 s" bash -c "! kill -0 $pid 2>/dev/null"
+wait "$pid"
+rc=$?
+check "stopped in the evaluation: exit 130 (got $rc)" test "$rc" = 130
+check "saying so" grep -q '^stop  cn3 comix seed 0 in its evaluation (trained to 100 env steps; rerun to evaluate)$' "$WORK/ev.out"
+check "not done, no evaluator left" test ! -e "$WORK/ev/cn3_comix/seed0/done" -a -z "$(pgrep -f "$WORK/ev/" || true)"
+rows="$(wc -l < "$WORK/ev/cn3_comix/seed0/log.csv")"
+"$R" "${EVAL[@]}" --eval-episodes 2 > "$WORK/ev2.out" 2>&1
+check "the rerun exits 0" test $? = 0
+check "and evaluates the run" test -s "$WORK/ev/cn3_comix/seed0/rotation.tsv" -a "$(cat "$WORK/ev/cn3_comix/seed0/done")" = 100
+check "without training it again ($rows log rows)" test "$(wc -l < "$WORK/ev/cn3_comix/seed0/log.csv")" = "$rows"
+
 # A run claimed by another reproduce.sh whose trainer has not yet taken run.lock (the second
 # between the check and the trainer's start) is left to it, and its folder is not cleared.
 mkdir -p "$WORK/claimed/.claims" "$WORK/claimed/cn3_comix/seed0"
