@@ -28,10 +28,12 @@ fail() { echo "FAIL: $*"; dump; exit 1; }
 check() { local what="$1"; shift; if "$@"; then echo "ok: $what"; else fail "$what"; fi; }
 leftovers() { pgrep -f "runtime.namespace=$NS" || true; }
 none_left() { test -z "$(leftovers)"; }  # for wait_for
+# Every process naming the namespace: the run's (runtime.namespace=NS) and the test's own tools
+# (rdh_fault NS, rdh_topic ... rt/NS/...), which a failed check leaves running otherwise.
 cleanup() {
-  pkill -INT -f "runtime.namespace=$NS" 2>/dev/null
+  pkill -INT -f -- "$NS" 2>/dev/null
   sleep 1
-  pkill -KILL -f "runtime.namespace=$NS" 2>/dev/null
+  pkill -KILL -f -- "$NS" 2>/dev/null
   rm -rf "$WORK"
 }
 trap cleanup EXIT
