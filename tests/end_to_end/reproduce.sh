@@ -11,6 +11,14 @@ check() { local what="$1"; shift; if "$@"; then echo "ok: $what"; else fail "$wh
 SMALL=(--tasks cn3 --algs "comix iddpg" --seeds "0 1" --jobs 2 --eval-episodes 2 --out "$WORK/out"
        --set learner.batch_size=2 --set learner.eval_interval=50 --set learner.eval_episodes=2)
 R="$SRC/launch_scripts/reproduce.sh"
+# ended_within SECONDS PID: true if the background script PID ends within SECONDS; its exit
+# status is then in $rc.
+ended_within() {
+  for _ in $(seq $(($1 * 5))); do kill -0 "$2" 2>/dev/null || break; sleep 0.2; done
+  kill -0 "$2" 2>/dev/null && return 1
+  wait "$2"
+  rc=$?
+}
 
 "$R" "${SMALL[@]}" --steps 100 > "$WORK/first.out" 2>&1
 check "first pass exits 0" test $? = 0
@@ -158,10 +166,7 @@ check "the run is training" test -n "$trainer"
 shell="$(ps -o ppid= -p "$trainer" | tr -d ' ')"
 check "under a shell of its own" test -n "$shell" -a "$shell" != "$pid"
 kill -TERM "$shell"
-for _ in $(seq 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-check "the script ends within 30 s" bash -c "! kill -0 $pid 2>/dev/null"
-wait "$pid"
-rc=$?
+check "the script ends within 30 s" ended_within 30 "$pid"
 check "a signal to the run's shell stops the campaign: exit 130 (got $rc)" test "$rc" = 130
 check "the run reports its stop" grep -q '^stop  cn3 comix seed 0 at [0-9]* env steps' "$WORK/bg.out"
 check "with a checkpoint" test -s "$WORK/bg/cn3_comix/seed0/checkpoint.pt"
@@ -178,10 +183,7 @@ for _ in $(seq 150); do pgrep -f "rdh_evaluate $WORK/ev/" > /dev/null && break; 
 evaluator="$(pgrep -f "rdh_evaluate $WORK/ev/" | head -n 1)"
 check "the run is being evaluated" test -n "$evaluator"
 kill -TERM "$(ps -o ppid= -p "$evaluator" | tr -d ' ')"
-for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-check "the script ends within 10 s" bash -c "! kill -0 $pid 2>/dev/null"
-wait "$pid"
-rc=$?
+check "the script ends within 10 s" ended_within 10 "$pid"
 check "stopped in the evaluation: exit 130 (got $rc)" test "$rc" = 130
 check "saying so" grep -q '^stop  cn3 comix seed 0 in its evaluation (trained to 100 env steps; rerun to evaluate)$' "$WORK/ev.out"
 check "not done, no evaluator left" test ! -e "$WORK/ev/cn3_comix/seed0/done" -a -z "$(pgrep -f "$WORK/ev/" || true)"
