@@ -25,7 +25,7 @@
        1 kB and grows only when a write finds it full and the writer is not retransmitting:
        a write that finds it full while a retransmission is under way (the learner asked for
        a lost packet again) waits for the stalled reader instead, and 10 s later is skipped
-       (1 run in 3 of Dds.stalled_reader with two training runs on the same cores).
+       (2 runs in 5 of Dds.stalled_reader with two training runs on the same cores).
      The domain id comes from the process ($ROS_DOMAIN_ID, as in ROS 2). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
