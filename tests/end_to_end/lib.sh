@@ -37,12 +37,7 @@ cleanup() {
   rm -rf "$WORK"
 }
 trap cleanup EXIT
-# wait_for SECONDS COMMAND...: polls the command every 0.1 s; false on timeout.
-wait_for() {
-  local until=$(( $(date +%s%N) + $1 * 1000000000 )); shift
-  while (( $(date +%s%N) < until )); do "$@" && return 0; sleep 0.1; done
-  return 1
-}
+source "$(dirname "${BASH_SOURCE[0]}")/wait_for.sh"
 # at_least N FILE PATTERN: the file has at least N lines matching PATTERN (for wait_for).
 at_least() { test "$(grep -c -- "$3" "$2" 2>/dev/null)" -ge "$1"; }
 # A field of a latched status: status NODE FIELD

@@ -11,11 +11,12 @@ check() { local what="$1"; shift; if "$@"; then echo "ok: $what"; else fail "$wh
 SMALL=(--tasks cn3 --algs "comix iddpg" --seeds "0 1" --jobs 2 --eval-episodes 2 --out "$WORK/out"
        --set learner.batch_size=2 --set learner.eval_interval=50 --set learner.eval_episodes=2)
 R="$SRC/launch_scripts/reproduce.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/wait_for.sh"
+gone() { ! kill -0 "$1" 2>/dev/null; }  # gone PID: for wait_for
 # ended_within SECONDS PID: true if the background script PID ends within SECONDS; its exit
 # status is then in $rc.
 ended_within() {
-  for _ in $(seq $(($1 * 5))); do kill -0 "$2" 2>/dev/null || break; sleep 0.2; done
-  kill -0 "$2" 2>/dev/null && return 1
+  wait_for "$1" gone "$2" || return 1
   wait "$2"
   rc=$?
 }
@@ -130,7 +131,7 @@ set -m
 "$R" --tasks cn3 --algs comix --seeds "0 1" --steps 1000000 --out "$WORK/long" > "$WORK/long.out" 2>&1 &
 pid=$!
 set +m
-for _ in $(seq 100); do grep -qs "^training" "$WORK/long/cn3_comix/seed1/train.log" && break; sleep 0.2; done
+wait_for 20 grep -qs "^training" "$WORK/long/cn3_comix/seed1/train.log"
 sleep 2
 # A second instance on an overlapping plan, or a --resume by hand, leaves a run being trained alone.
 trainer="$(pgrep -f "rdh_train .*$WORK/long/cn3_comix/seed0( |$)" | head -n 1)"
@@ -160,7 +161,7 @@ check "no run left" test -z "$(pgrep -f "$WORK/long" || true)"
 setsid "$R" --tasks cn3 --algs comix --seeds "0 1" --steps 1000000 --jobs 1 --no-report \
   --out "$WORK/bg" > "$WORK/bg.out" 2>&1 < /dev/null &
 pid=$!
-for _ in $(seq 100); do grep -qs "^training" "$WORK/bg/cn3_comix/seed0/train.log" && break; sleep 0.2; done
+wait_for 20 grep -qs "^training" "$WORK/bg/cn3_comix/seed0/train.log"
 trainer="$(pgrep -f "rdh_train .*$WORK/bg/cn3_comix/seed0( |$)" | head -n 1)"
 check "the run is training" test -n "$trainer"
 shell="$(ps -o ppid= -p "$trainer" | tr -d ' ')"
@@ -179,7 +180,7 @@ EVAL=(--tasks cn3 --algs comix --seeds 0 --steps 100 --jobs 1 --no-report --out 
       --set learner.batch_size=2 --set learner.eval_interval=50 --set learner.eval_episodes=2)
 setsid "$R" "${EVAL[@]}" --eval-episodes 100000 > "$WORK/ev.out" 2>&1 < /dev/null &
 pid=$!
-for _ in $(seq 150); do pgrep -f "rdh_evaluate $WORK/ev/" > /dev/null && break; sleep 0.2; done
+wait_for 30 pgrep -f "rdh_evaluate $WORK/ev/" > /dev/null
 evaluator="$(pgrep -f "rdh_evaluate $WORK/ev/" | head -n 1)"
 check "the run is being evaluated" test -n "$evaluator"
 kill -TERM "$(ps -o ppid= -p "$evaluator" | tr -d ' ')"
