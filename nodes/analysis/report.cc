@@ -172,7 +172,8 @@ void WriteLast5(std::ostream& md, const ReportModel& m) {
 }
 
 // table1.md: the final tests as the README shows them, one decimal (one rounding, from the mean
-// and std themselves), the best mean of each task in bold, the paper's row under it as printed.
+// and std themselves), the best mean of each task in bold, the paper's row under it as printed
+// (none for a task the paper has no figure for).
 std::string CompactTable1(const ReportModel& m) {
   std::ostringstream out;
   TableHead(out, m);
@@ -197,12 +198,16 @@ std::string CompactTable1(const ReportModel& m) {
       }
       out << " " << cell << " |";
     }
-    out << "\n| " << t << ", paper |";
+    out << "\n";
+    // The paper's row, where the paper has a figure for the task (cn10 and the like it has not).
+    std::string paper;
+    bool any = false;
     for (const ReportRow& row : m.rows) {
       const PaperCell* p = PaperCellOf(t, row);
-      out << " " << (p != nullptr ? PaperText(*p) : "") << " |";
+      any = any || p != nullptr;
+      paper += " " + (p != nullptr ? PaperText(*p) : std::string()) + " |";
     }
-    out << "\n";
+    if (any) out << "| " << t << ", paper |" << paper << "\n";
   }
   return out.str();
 }

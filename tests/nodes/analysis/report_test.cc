@@ -114,6 +114,26 @@ TEST(ReportTest, TableOneHoldsMeanAndStdOverSeedsBesideThePaper) {
             std::string::npos);
 }
 
+// table1.md, the README's table: one decimal, the best of each task in bold, the paper's row under
+// a task the paper has figures for (cn3), and none under a task it has no figure for (cn10).
+TEST(ReportTest, CompactTableHasThePapersRowOnlyWhereThePaperHasFigures) {
+  const fs::path root = tests::ScratchDir("report_test_table1");
+  nodes::Run(root / "runs", "cn3", 0, -140, -35);
+  nodes::Run(root / "runs", "cn3", 1, -150, -37);
+  nodes::Run(root / "runs", "cn10", 0, -180, -80);
+  nodes::Run(root / "runs", "cn10_covdn", 0, -190, -140);
+  ReportOptions o;
+  o.out = root / "report";
+  o.budget = 2000;
+  WriteReport(FindRuns({root / "runs"}), o);
+  const std::string t = tests::ReadFile(o.out / "table1.md");
+  EXPECT_NE(t.find("| cn3 | **-36.0 ± 1.0** |  |\n| cn3, paper | -36.50 ± 0.80 |"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("| cn10 | **-80.0** | -140.0 |\n"), std::string::npos) << t;
+  EXPECT_EQ(t.find("cn10, paper"), std::string::npos) << t;
+}
+
 TEST(ReportTest, EmbedsTheEpisodeOfRdhnetsMedianSeed) {
   const fs::path root = Fixture();
   nodes::Run(root / "runs", "cn3", 2, -150, -50);  // RDHNet's finals: -35, -37, -50 -> seed 1
