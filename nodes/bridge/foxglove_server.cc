@@ -3,6 +3,7 @@
 #include "nodes/bridge/foxglove_server.h"
 
 #include <chrono>
+#include <future>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -338,12 +339,24 @@ FoxgloveServer::FoxgloveServer(ServerOptions options) : impl_(std::make_unique<I
 
 FoxgloveServer::~FoxgloveServer() {
   Impl& s = *impl_;
-  asio::error_code ec;
-  s.server.stop_listening(ec);
-  {
-    std::lock_guard<std::mutex> lock(s.mu);
-    for (auto& [h, c] : s.clients) c.con->close(websocketpp::close::status::going_away, "", ec);
-  }
+  // The acceptor and the connections belong to the server's thread: closed from here, the
+  // acceptor raced with that thread re-arming its accept (asio's start_op on a socket being
+  // closed, a crash at exit seen once in many runs). So they are closed on that thread.
+  std::promise<void> closed;
+  asio::post(s.server.get_io_service(), [&s, &closed] {
+    asio::error_code ec;
+    s.server.stop_listening(ec);
+    std::vector<Server::connection_ptr> open;
+    {
+      std::lock_guard<std::mutex> lock(s.mu);
+      for (auto& [h, c] : s.clients) open.push_back(c.con);
+    }
+    for (const Server::connection_ptr& con : open) {
+      con->close(websocketpp::close::status::going_away, "", ec);
+    }
+    closed.set_value();
+  });
+  closed.get_future().wait_for(std::chrono::seconds(1));
   // A client that answers the close is gone within moments; a stalled one is not waited for.
   const Clock::time_point until = Clock::now() + std::chrono::seconds(1);
   while (Clock::now() < until) {
