@@ -200,14 +200,14 @@ std::string CompactTable1(const ReportModel& m) {
     }
     out << "\n";
     // The paper's row, where the paper has a figure for the task (cn10 and the like it has not).
-    std::string paper;
-    bool any = false;
+    const auto has_paper = [&](const ReportRow& row) { return PaperCellOf(t, row) != nullptr; };
+    if (std::none_of(m.rows.begin(), m.rows.end(), has_paper)) continue;
+    out << "| " << t << ", paper |";
     for (const ReportRow& row : m.rows) {
       const PaperCell* p = PaperCellOf(t, row);
-      any = any || p != nullptr;
-      paper += " " + (p != nullptr ? PaperText(*p) : std::string()) + " |";
+      out << " " << (p != nullptr ? PaperText(*p) : "") << " |";
     }
-    if (any) out << "| " << t << ", paper |" << paper << "\n";
+    out << "\n";
   }
   return out.str();
 }
